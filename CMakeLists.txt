@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.22)
+project(autograsp CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(AUTOGRASP_WERROR "Treat warnings as errors" OFF)
+option(AUTOGRASP_SANITIZE "Build with ASan + UBSan" OFF)
+option(AUTOGRASP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(AUTOGRASP_BUILD_BENCH "Build the Google Benchmark programs" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(AUTOGRASP_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(AUTOGRASP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
+find_package(mujoco REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+if(AUTOGRASP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# Source root for the model/task/data files, so tests and the CLI find them
+# from any working directory.
+add_compile_definitions(AUTOGRASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+include(cmake/AutograspModule.cmake)
+
+add_subdirectory(src/autograsp/common)
+add_subdirectory(src/autograsp/math)
+add_subdirectory(src/autograsp/robot)
+add_subdirectory(src/autograsp/perception)
+add_subdirectory(src/autograsp/planning)
+add_subdirectory(src/autograsp/control)
+add_subdirectory(src/autograsp/task)
+add_subdirectory(src/autograsp/sim)
+add_subdirectory(src/autograsp/eval)
+add_subdirectory(apps)
+if(AUTOGRASP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+autograsp_module(NAME common DEPS Eigen3::Eigen PRIVATE_DEPS spdlog::spdlog)

@@ -1,0 +1,1 @@
+autograsp_module(NAME control DEPS autograsp::robot autograsp::planning)

@@ -1,0 +1,1 @@
+autograsp_module(NAME math DEPS autograsp::common Eigen3::Eigen)

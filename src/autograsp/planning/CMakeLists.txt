@@ -1,0 +1,1 @@
+autograsp_module(NAME planning DEPS autograsp::robot)
