@@ -1,9 +1,153 @@
-// The autograsp command line. Subcommands are added as modules land.
+// The autograsp command line:
+//   autograsp calibrate stereo --seed S --out FILE
+//   autograsp run pick-place --seed S [--record DIR] [--calibration FILE]
+//   autograsp eval pick-place --trials N --seed S --out DIR
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "autograsp/common/log.h"
+#include "autograsp/eval/pick_place_suite.h"
+#include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/eval/trial_recorder.h"
+
+namespace ag = autograsp;
+
+namespace {
+
+int Fail(const ag::Status& s) {
+  std::fprintf(stderr, "autograsp: %s\n", s.ToString().c_str());
+  return 1;
+}
+
+std::string SceneOf(const std::string& root, const std::string& scene) {
+  return scene[0] == '/' ? scene : root + "/" + scene;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"autograsp: autonomous vision-guided grasping"};
+  CLI::App app{"autograsp: autonomous vision-guided grasping (MuJoCo world, C++ stack)"};
   app.require_subcommand(1);
+  std::string root = AUTOGRASP_SOURCE_DIR;
+  app.add_option("--root", root, "project directory (models/, tasks/, data/)");
+
+  // calibrate stereo
+  CLI::App* calibrate = app.add_subcommand("calibrate", "calibrate sensors");
+  CLI::App* cal_stereo = calibrate->add_subcommand("stereo", "chessboard stereo calibration + table PnP");
+  calibrate->require_subcommand(1);
+  uint64_t cal_seed = 1;
+  int cal_views = 24;
+  std::string cal_out = "data/calibration/stereo.yml";
+  std::string scene = "models/scenes/pick_place.json";
+  cal_stereo->add_option("--seed", cal_seed, "seed of the board poses");
+  cal_stereo->add_option("--views", cal_views, "board poses");
+  cal_stereo->add_option("--out", cal_out, "calibration file (OpenCV YAML)");
+  cal_stereo->add_option("--scene", scene, "scene description");
+
+  // run pick-place
+  CLI::App* run = app.add_subcommand("run", "run one trial");
+  CLI::App* run_pp = run->add_subcommand("pick-place", "paper 002 pick-and-place");
+  run->require_subcommand(1);
+  uint64_t run_seed = 7;
+  std::string record_dir, calibration = "data/calibration/stereo.yml";
+  double noise = 0;
+  run_pp->add_option("--seed", run_seed, "trial seed (item placement, noise)");
+  run_pp->add_option("--record", record_dir, "save pictures and the trial's JSON here");
+  run_pp->add_option("--calibration", calibration, "stereo calibration file");
+  run_pp->add_option("--noise", noise, "camera pixel noise sigma, intensity units");
+
+  // eval pick-place
+  CLI::App* ev = app.add_subcommand("eval", "run a scored suite of trials");
+  CLI::App* ev_pp = ev->add_subcommand("pick-place", "paper 002 pick-and-place suite");
+  ev->require_subcommand(1);
+  int trials = 20;
+  uint64_t ev_seed = 1;
+  std::string out_dir;
+  ev_pp->add_option("--trials", trials, "number of trials");
+  ev_pp->add_option("--seed", ev_seed, "suite seed (trial i uses seed + 1 + i)");
+  ev_pp->add_option("--out", out_dir, "output directory")->required();
+  ev_pp->add_option("--noise", noise, "camera pixel noise sigma, intensity units");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*cal_stereo) {
+    ag::eval::CalibrationSessionOptions co;
+    co.num_views = cal_views;
+    const std::string out = cal_out[0] == '/' ? cal_out : root + "/" + cal_out;
+    auto r = ag::eval::CalibrateAndSave(SceneOf(root, scene), cal_seed, co, out);
+    if (!r.ok()) return Fail(r.status());
+    std::printf("calibration: %d views used (%zu skipped), stereo RMS %.3f px (cam1 %.3f, cam2 %.3f)\n",
+                r->calibration.num_views, r->calibration.skipped_views.size(), r->calibration.rms_px,
+                r->calibration.rms1_px, r->calibration.rms2_px);
+    std::printf("baseline: %.2f mm estimated, %.2f mm true, error %.3f mm; table PnP RMS %.3f px\n",
+                r->baseline_estimated_m * 1e3, r->baseline_true_m * 1e3, r->baseline_error_mm,
+                r->calibration.table_rms_px);
+    std::printf("wrote %s\n", out.c_str());
+    return 0;
+  }
+
+  if (*run_pp) {
+    ag::eval::PickPlaceTrialOptions to;
+    to.root_dir = root;
+    to.calibration_file = calibration;
+    to.pixel_noise_sigma = noise;
+    to.keep_diagnostics = !record_dir.empty();
+    auto progress = [](const ag::task::ActionRecord& a) {
+      std::printf("  %-16s %-8s compute %8.2f ms  sim %6.2f-%6.2f s  %s\n", a.name.c_str(),
+                  a.status.ok() ? "ok" : "FAILED", a.compute_ms, a.start_time_s, a.end_time_s,
+                  a.status.ok() ? "" : a.status.ToString().c_str());
+      std::fflush(stdout);
+    };
+    std::printf("pick-place seed %llu\n", static_cast<unsigned long long>(run_seed));
+    auto r = ag::eval::RunPickPlaceTrial(0, run_seed, to, progress);
+    if (!r.ok()) return Fail(r.status());
+    const auto& rec = r->record;
+    for (const auto& [k, v] : rec.metrics) {
+      std::printf("  metric %-26s", k.c_str());
+      for (double x : v) std::printf(" %.3f", x);
+      std::printf("\n");
+    }
+    for (const auto& [k, v] : rec.timings_ms) {
+      if (k.rfind("action_", 0) == 0) continue;
+      std::printf("  timing %-26s", (k + " ms").c_str());
+      for (double x : v) std::printf(" %.3f", x);
+      std::printf("\n");
+    }
+    std::printf("outcome: %s%s%s (sim %.1f s, wall %.1f s)\n", rec.success ? "SUCCESS" : "FAILURE",
+                rec.success ? "" : ": ", rec.failure_reason.c_str(), rec.sim_time_s, rec.wall_time_s);
+    if (!record_dir.empty()) {
+      auto files = ag::eval::RecordTrial(record_dir, *r);
+      if (!files.ok()) return Fail(files.status());
+      std::printf("recorded:\n%s", files->c_str());
+    }
+    return rec.success ? 0 : 3;
+  }
+
+  if (*ev_pp) {
+    ag::eval::PickPlaceSuiteOptions so;
+    so.trials = trials;
+    so.seed = ev_seed;
+    so.out_dir = out_dir;
+    so.trial.root_dir = root;
+    so.trial.pixel_noise_sigma = noise;
+    const bool tty = isatty(fileno(stderr));
+    int done = 0, ok = 0;
+    auto r = ag::eval::RunPickPlaceSuite(so, [&](const ag::eval::TrialRecord& t) {
+      ++done;
+      ok += t.success ? 1 : 0;
+      if (tty) {
+        std::fprintf(stderr, "[%d/%d] seed %llu %s %s (%d ok)\n", done, trials,
+                     static_cast<unsigned long long>(t.seed), t.success ? "ok" : "FAIL",
+                     t.failure_reason.c_str(), ok);
+      }
+    });
+    if (!r.ok()) return Fail(r.status());
+    std::printf("%s\n", ag::eval::SummaryJson(*r).c_str());
+    std::printf("wrote %s/summary.json and %s/trials.jsonl\n", out_dir.c_str(), out_dir.c_str());
+    return 0;
+  }
   return 0;
 }

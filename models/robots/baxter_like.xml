@@ -11,7 +11,7 @@
   <compiler angle="radian" autolimits="true"/>
   <default>
     <joint type="hinge" axis="0 0 1" damping="1.0" armature="0.05" limited="true"/>
-    <geom contype="2" conaffinity="1" rgba="0.7 0.1 0.1 1" condim="3" friction="0.8 0.005 0.0001"/>
+    <geom contype="2" conaffinity="1" rgba="0.42 0.43 0.46 1" condim="3" friction="0.8 0.005 0.0001"/>
     <default class="finger">
       <geom condim="4" friction="1.5 0.02 0.001" solref="0.004 1" solimp="0.95 0.99 0.001" rgba="0.2 0.2 0.2 1"/>
     </default>
@@ -111,7 +111,13 @@
                         <geom name="l_palm_geom" type="box" size="0.03 0.04 0.015" pos="0 0 0.015" rgba="0.25 0.25 0.28 1"/>
                         <!-- left_hand_camera mount: pose relative to the flange set so that, at the
                              left arm hold configuration of the scene, the camera looks at the workspace. -->
-                        <camera name="left_hand_camera" pos="0 0 0.04" quat="0 1 0 0" fovy="50"/>
+                        <camera name="left_hand_camera" pos="0.00005 0.00009 0.04013" quat="0.000159 1 -0.000037 0.000089" fovy="50"/>
+                        <!-- Derived with MuJoCo FK (mj_kinematics) at the scene's left-arm hold configuration
+                             q = (1.524, -0.279, -2.868, 1.709, 0.161, 1.920, -1.294) rad, which was found by
+                             damped-least-squares IK so that a camera 4 cm in front of the flange along its z
+                             sits at (0.20, 0.30, 1.45) in B and looks at (0.70, -0.22, 0.72), image x to the
+                             robot's right; this mount is X_EC = X_WE^-1 X_WC of that camera pose (the small
+                             residuals are the IK's rounding). -->
                       </body>
                     </body></body></body></body></body></body></body>
       </body>

@@ -1,0 +1,93 @@
+#include "autograsp/eval/calibration_session.h"
+
+#include <cmath>
+
+#include "autograsp/common/rng.h"
+#include "autograsp/perception/calibration.h"
+#include "autograsp/sim/sim_world.h"
+
+namespace autograsp::eval {
+
+Status CalibrationSessionOptions::Check() const {
+  if (num_views < 8) return InvalidInput("calibration: num_views must be >= 8");
+  if (!(min_distance_m > 0.1) || !(max_distance_m >= min_distance_m)) {
+    return InvalidInput("calibration: need 0.1 < min_distance_m <= max_distance_m");
+  }
+  if (!(max_tilt_rad >= 0 && max_tilt_rad < 1.2) || !(max_roll_rad >= 0 && max_roll_rad < 1.2)) {
+    return InvalidInput("calibration: tilt and roll limits must be in [0, 1.2) rad");
+  }
+  return Status::Ok();
+}
+
+Result<CalibrationSessionResult> RunCalibrationSession(sim::SimWorld& world,
+                                                       const CalibrationSessionOptions& o) {
+  AG_RETURN_IF_ERROR(o.Check());
+  const sim::CameraTruth cam1 = world.ReadCameraTruth(o.camera1);
+  const sim::CameraTruth cam2 = world.ReadCameraTruth(o.camera2);
+  const sim::ChessboardSpec& board = world.chessboard_spec();
+  perception::ChessboardSpec spec;
+  spec.cols = board.inner_cols;
+  spec.rows = board.inner_rows;
+  spec.square_m = board.square_m;
+  const Vec3 board_centre_B(0.5 * (spec.cols - 1) * spec.square_m,
+                            0.5 * (spec.rows - 1) * spec.square_m, 0);
+
+  // The person stands where both cameras see the board: a viewpoint between
+  // the two cameras, looking along their mean optical axis.
+  const Vec3 p_mid = 0.5 * (cam1.X_WC.translation() + cam2.X_WC.translation());
+  const Vec3 z_mid = (cam1.X_WC.linear().col(2) + cam2.X_WC.linear().col(2)).normalized();
+  Vec3 x_mid = cam1.X_WC.linear().col(0);
+  x_mid = (x_mid - x_mid.dot(z_mid) * z_mid).normalized();
+  Mat3 R_WV;
+  R_WV << x_mid, z_mid.cross(x_mid), z_mid;
+
+  Rng rng(o.seed);
+  std::vector<robot::CameraImage> views1, views2;
+  for (int i = 0; i < o.num_views; ++i) {
+    const double d = rng.Uniform(o.min_distance_m, o.max_distance_m);
+    const Vec3 offset(rng.Uniform(-0.12, 0.12), rng.Uniform(-0.08, 0.08), d);
+    const Mat3 R_VB = RotZ(rng.Uniform(-o.max_roll_rad, o.max_roll_rad)) *
+                      RotX(rng.Uniform(-o.max_tilt_rad, o.max_tilt_rad)) *
+                      RotY(rng.Uniform(-o.max_tilt_rad, o.max_tilt_rad));
+    const Mat3 R_WB = R_WV * R_VB;
+    const Vec3 p_W_centre = p_mid + R_WV * offset;
+    world.SetChessboardPose(MakePose(R_WB, p_W_centre - R_WB * board_centre_B));
+    Result<robot::CameraImage> a = world.Capture(o.camera1, false);
+    Result<robot::CameraImage> b = world.Capture(o.camera2, false);
+    if (!a.ok()) return a.status();
+    if (!b.ok()) return b.status();
+    views1.push_back(std::move(a).value());
+    views2.push_back(std::move(b).value());
+  }
+  Result<perception::StereoCalibration> cal = perception::CalibrateStereo(views1, views2, spec);
+  if (!cal.ok()) return cal.status();
+
+  // The board flat on the cleared table, pattern up (board z down), near the
+  // workspace centre, seen by camera 1.
+  world.ClearTable();
+  const sim::GroundTruth before = world.ReadGroundTruth();
+  const double z_top = before.table_top.X_WO.translation().z() + before.table_top.half_size_m.z();
+  const Mat3 R_W_table_board = (Mat3() << 0, -1, 0, -1, 0, 0, 0, 0, -1).finished();
+  const Vec3 p_W_centre(0.70, -0.22, z_top);
+  const Pose X_W_board = MakePose(R_W_table_board, p_W_centre - R_W_table_board * board_centre_B);
+  world.SetChessboardPose(X_W_board);
+  Result<robot::CameraImage> table_view = world.Capture(o.camera1, false);
+  if (!table_view.ok()) return table_view.status();
+  AG_RETURN_IF_ERROR(perception::AddTableFrame(&cal.value(), *table_view, spec));
+  world.HideChessboard();
+
+  CalibrationSessionResult r;
+  r.calibration = std::move(cal).value();
+  r.baseline_true_m = (cam1.X_WC.translation() - cam2.X_WC.translation()).norm();
+  r.baseline_estimated_m = r.calibration.t_21_m.norm();
+  r.baseline_error_mm = std::fabs(r.baseline_estimated_m - r.baseline_true_m) * 1e3;
+  r.fx_error_px = std::fabs(r.calibration.cam1.K(0, 0) - cam1.fx);
+  // The table frame's origin lies on the table plane at one of the board's
+  // inner corners; compare its height above the true table plane (the corner
+  // the canonical ordering picks is the estimator's choice).
+  const Vec3 p_W_T = cam1.X_WC * r.calibration.X_C1T.translation();
+  r.table_height_error_mm = std::fabs(p_W_T.z() - z_top) * 1e3;
+  return r;
+}
+
+}  // namespace autograsp::eval

@@ -1,0 +1,46 @@
+#pragma once
+/// The stereo calibration session of paper 002 (Sec. 3.2), played in the sim:
+/// a person holds a chessboard in front of the two stereo cameras in many
+/// poses, then lays it flat on the cleared table. The sim moves the board; the
+/// stack's perception sees only the images (perception::CalibrateStereo,
+/// AddTableFrame). Ground truth is read only to report how good the result is.
+#include <cstdint>
+#include <string>
+
+#include "autograsp/common/status.h"
+#include "autograsp/perception/calibration.h"
+
+namespace autograsp::sim {
+class SimWorld;
+}
+
+namespace autograsp::eval {
+
+struct CalibrationSessionOptions {
+  std::string camera1 = "head_camera";
+  std::string camera2 = "left_hand_camera";
+  int num_views = 24;              ///< board poses shown to both cameras
+  double min_distance_m = 0.55;    ///< board centre distance from the cameras, m
+  double max_distance_m = 0.95;
+  double max_tilt_rad = 0.45;      ///< board tilt about its x and y axes, rad
+  double max_roll_rad = 0.3;       ///< board rotation in its plane, rad
+  uint64_t seed = 1;               ///< board poses
+  Status Check() const;
+};
+
+/// What the session produced and how it compares with the truth.
+struct CalibrationSessionResult {
+  perception::StereoCalibration calibration;
+  double baseline_true_m = 0;      ///< |p_C1 - p_C2| from the sim's camera poses, m
+  double baseline_estimated_m = 0; ///< |t_21| of the calibration, m
+  double baseline_error_mm = 0;    ///< |estimated - true|, mm
+  double fx_error_px = 0;          ///< camera 1 fx error, px
+  double table_height_error_mm = 0;  ///< height of the estimated table origin above the true table top, mm
+};
+
+/// Runs the session in `world` (its table is cleared for the table view and
+/// the board hidden at the end; use a world made for calibration).
+Result<CalibrationSessionResult> RunCalibrationSession(sim::SimWorld& world,
+                                                       const CalibrationSessionOptions& options);
+
+}  // namespace autograsp::eval

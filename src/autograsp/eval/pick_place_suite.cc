@@ -1,0 +1,69 @@
+#include "autograsp/eval/pick_place_suite.h"
+
+#include <filesystem>
+
+#include "autograsp/perception/calibration.h"
+#include "autograsp/sim/sim_world.h"
+
+namespace autograsp::eval {
+
+Status PickPlaceSuiteOptions::Check() const {
+  if (trials < 1 || trials > 100000) return InvalidInput("--trials must be in [1, 100000]");
+  if (out_dir.empty()) return InvalidInput("--out must name a directory");
+  AG_RETURN_IF_ERROR(trial.Check());
+  return calibration.Check();
+}
+
+Result<CalibrationSessionResult> CalibrateAndSave(const std::string& scene_path, uint64_t seed,
+                                                  const CalibrationSessionOptions& options,
+                                                  const std::string& out_path) {
+  sim::SimOptions so;
+  so.scene_path = scene_path;
+  so.seed = seed;
+  Result<std::unique_ptr<sim::SimWorld>> world = sim::SimWorld::Create(so);
+  if (!world.ok()) return world.status();
+  CalibrationSessionOptions co = options;
+  co.seed = seed;
+  Result<CalibrationSessionResult> r = RunCalibrationSession(**world, co);
+  if (!r.ok()) return r.status();
+  const std::filesystem::path parent = std::filesystem::path(out_path).parent_path();
+  if (!parent.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);
+    if (ec) return InvalidInput(parent.string() + ": cannot create directory: " + ec.message());
+  }
+  AG_RETURN_IF_ERROR(perception::SaveStereoCalibration(out_path, r->calibration));
+  return r;
+}
+
+Result<SuiteReport> RunPickPlaceSuite(const PickPlaceSuiteOptions& o,
+                                      const std::function<void(const TrialRecord&)>& progress) {
+  AG_RETURN_IF_ERROR(o.Check());
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) return InvalidInput(o.out_dir + ": cannot create output directory: " + ec.message());
+  const std::string cal_path =
+      std::filesystem::absolute(std::filesystem::path(o.out_dir) / "calibration.yml").string();
+  const std::string scene = o.trial.scene[0] == '/' ? o.trial.scene : o.trial.root_dir + "/" + o.trial.scene;
+  Result<CalibrationSessionResult> cal = CalibrateAndSave(scene, o.seed, o.calibration, cal_path);
+  if (!cal.ok()) return cal.status();
+
+  SuiteReport report;
+  report.suite = "pick-place";
+  report.seed = o.seed;
+  report.metric_units = PickPlaceMetricUnits();
+  report.suite_metrics["calibration_rms_px"] = {"px", cal->calibration.rms_px};
+  report.suite_metrics["baseline_error_mm"] = {"mm", cal->baseline_error_mm};
+  PickPlaceTrialOptions to = o.trial;
+  to.calibration_file = cal_path;
+  for (int i = 0; i < o.trials; ++i) {
+    Result<PickPlaceTrialResult> r = RunPickPlaceTrial(i, o.seed + 1 + i, to);
+    if (!r.ok()) return r.status();
+    report.trials.push_back(r->record);
+    if (progress) progress(r->record);
+  }
+  AG_RETURN_IF_ERROR(WriteSuiteReport(o.out_dir, report));
+  return report;
+}
+
+}  // namespace autograsp::eval

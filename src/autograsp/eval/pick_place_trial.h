@@ -1,0 +1,48 @@
+#pragma once
+/// One pick-and-place trial (paper 002) and the suite of many: a seeded
+/// SimWorld, the autonomy stack running tasks/pick_place.xml against it
+/// through RobotInterface, and scoring from ground truth afterwards.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "autograsp/common/status.h"
+#include "autograsp/eval/report.h"
+#include "autograsp/task/executor.h"
+#include "autograsp/task/task_context.h"
+
+namespace autograsp::eval {
+
+struct PickPlaceTrialOptions {
+  std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< resolves the paths below
+  std::string scene = "models/scenes/pick_place.json";
+  std::string task = "tasks/pick_place.xml";
+  std::string calibration_file = "data/calibration/stereo.yml";
+  double pixel_noise_sigma = 0;   ///< camera noise, intensity units (0 = off)
+  bool randomize_lighting = false;
+  bool keep_diagnostics = false;  ///< keep images and paths (for --record)
+  double max_tilt_deg = 10;       ///< "upright": object z within this of vertical
+  Status Check() const;
+};
+
+/// The record plus what a recording needs.
+struct PickPlaceTrialResult {
+  TrialRecord record;
+  task::TaskOutcome outcome;
+  task::Diagnostics diagnostics;
+};
+
+/// Progress callback: one line per finished action.
+using ProgressFn = std::function<void(const task::ActionRecord&)>;
+
+/// Runs trial `trial` with `seed`. Errors are set-up failures (bad scene,
+/// task or model file); a task that fails is a record with success = false.
+Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
+                                               const PickPlaceTrialOptions& options,
+                                               const ProgressFn& progress = {});
+
+/// Units of the pick-and-place metrics.
+std::map<std::string, std::string> PickPlaceMetricUnits();
+
+}  // namespace autograsp::eval

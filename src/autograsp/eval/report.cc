@@ -1,0 +1,111 @@
+#include "autograsp/eval/report.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "autograsp/math/statistics.h"
+
+namespace autograsp::eval {
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json SamplesJson(const MetricSamples& m) {
+  ordered_json j = ordered_json::object();
+  for (const auto& [name, v] : m) {
+    if (v.size() == 1) {
+      j[name] = v[0];
+    } else {
+      j[name] = v;
+    }
+  }
+  return j;
+}
+
+ordered_json SummaryOf(const std::vector<double>& v, const std::string* unit) {
+  const SampleSummary s = Summarize(v);
+  ordered_json j;
+  if (unit) j["unit"] = *unit;
+  j["mean"] = s.mean;
+  j["median"] = s.median;
+  j["p95"] = s.p95;
+  j["max"] = s.max;
+  j["n"] = s.n;
+  return j;
+}
+
+}  // namespace
+
+std::string TrialToJsonLine(const TrialRecord& t) {
+  ordered_json j;
+  j["trial"] = t.trial;
+  j["seed"] = t.seed;
+  j["success"] = t.success;
+  j["failure_reason"] = t.failure_reason;
+  j["metrics"] = SamplesJson(t.metrics);
+  j["timings_ms"] = SamplesJson(t.timings_ms);
+  j["sim_time_s"] = t.sim_time_s;
+  j["wall_time_s"] = t.wall_time_s;
+  return j.dump();
+}
+
+std::string SummaryJson(const SuiteReport& r) {
+  int successes = 0;
+  std::map<std::string, std::vector<double>> metrics, timings;
+  for (const auto& t : r.trials) {
+    successes += t.success ? 1 : 0;
+    for (const auto& [k, v] : t.metrics) metrics[k].insert(metrics[k].end(), v.begin(), v.end());
+    for (const auto& [k, v] : t.timings_ms) timings[k].insert(timings[k].end(), v.begin(), v.end());
+  }
+  for (const auto& [k, uv] : r.suite_metrics) metrics[k].push_back(uv.second);
+  const int n = static_cast<int>(r.trials.size());
+  ordered_json j;
+  j["suite"] = r.suite;
+  j["seed"] = r.seed;
+  j["trials"] = n;
+  j["successes"] = successes;
+  j["success_rate"] = n > 0 ? static_cast<double>(successes) / n : 0.0;
+  const auto [lo, hi] = Wilson95(successes, n);
+  j["wilson95"] = {lo, hi};
+  ordered_json jm = ordered_json::object();
+  for (const auto& [k, v] : metrics) {
+    std::string unit = "";
+    if (auto it = r.metric_units.find(k); it != r.metric_units.end()) unit = it->second;
+    if (auto it = r.suite_metrics.find(k); it != r.suite_metrics.end()) unit = it->second.first;
+    jm[k] = SummaryOf(v, &unit);
+  }
+  j["metrics"] = jm;
+  ordered_json jt = ordered_json::object();
+  for (const auto& [k, v] : timings) jt[k] = SummaryOf(v, nullptr);
+  j["timings_ms"] = jt;
+  return j.dump(2) + "\n";
+}
+
+Status WriteFileAtomic(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return InvalidInput(tmp + ": cannot open for writing");
+    out << text;
+    out.flush();
+    if (!out) return Internal(tmp + ": write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) return Internal(path + ": rename failed: " + ec.message());
+  return Status::Ok();
+}
+
+Status WriteSuiteReport(const std::string& dir, const SuiteReport& r) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return InvalidInput(dir + ": cannot create output directory: " + ec.message());
+  std::string lines;
+  for (const auto& t : r.trials) lines += TrialToJsonLine(t) + "\n";
+  AG_RETURN_IF_ERROR(WriteFileAtomic(dir + "/trials.jsonl", lines));
+  return WriteFileAtomic(dir + "/summary.json", SummaryJson(r));
+}
+
+}  // namespace autograsp::eval

@@ -1,0 +1,54 @@
+#pragma once
+/// The eval output schema of DESIGN.md (other tools read it: extend, never rename).
+///   DIR/summary.json: {"suite", "seed", "trials", "successes", "success_rate",
+///     "wilson95": [lo, hi], "metrics": {NAME: {"unit", "mean", "median", "p95", "max", "n"}},
+///     "timings_ms": {STAGE: {"mean", "median", "p95", "max", "n"}}}
+///   DIR/trials.jsonl: one object a line: {"trial", "seed", "success", "failure_reason",
+///     "metrics": {}, "timings_ms": {}, "sim_time_s", "wall_time_s"}
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "autograsp/common/status.h"
+
+namespace autograsp::eval {
+
+/// A metric sample list of one trial: a trial may contribute several samples
+/// of one metric (e.g. one position error per perceived item).
+using MetricSamples = std::map<std::string, std::vector<double>>;
+
+/// One trial's record.
+struct TrialRecord {
+  int trial = 0;
+  uint64_t seed = 0;
+  bool success = false;
+  std::string failure_reason;  ///< empty on success
+  MetricSamples metrics;       ///< name -> samples (a single sample is written as a number)
+  MetricSamples timings_ms;    ///< stage -> samples, ms
+  double sim_time_s = 0;
+  double wall_time_s = 0;
+};
+
+/// A suite's records plus the units of its metrics.
+struct SuiteReport {
+  std::string suite;
+  uint64_t seed = 0;
+  std::map<std::string, std::string> metric_units;  ///< metric name -> unit, e.g. "mm"
+  std::vector<TrialRecord> trials;
+  /// Extra top-level fields for summary.json (suite-wide figures such as the
+  /// calibration's), name -> {unit, value}.
+  std::map<std::string, std::pair<std::string, double>> suite_metrics;
+};
+
+/// One trial as a JSON line (no trailing newline).
+std::string TrialToJsonLine(const TrialRecord& t);
+/// summary.json text.
+std::string SummaryJson(const SuiteReport& r);
+/// Writes DIR/summary.json and DIR/trials.jsonl (each through a temporary file
+/// and a rename, so a crash leaves no half-written report). Creates DIR.
+Status WriteSuiteReport(const std::string& dir, const SuiteReport& r);
+/// Writes `text` to `path` atomically (temp file + rename).
+Status WriteFileAtomic(const std::string& path, const std::string& text);
+
+}  // namespace autograsp::eval

@@ -1,0 +1,51 @@
+#pragma once
+/// Numerical inverse kinematics for an ArmKinematics chain: damped least squares
+/// with Levenberg-Marquardt adaptive damping, joint-limit clamping (joints at a
+/// limit that the step would push further are frozen for that step), a
+/// null-space pull toward the seed (7-DOF redundancy), and seeded random
+/// restarts within the limits.
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "autograsp/common/status.h"
+#include "autograsp/math/pose.h"
+#include "autograsp/robot/arm_kinematics.h"
+
+namespace autograsp::robot {
+
+/// Options of SolveIk.
+struct IkOptions {
+  int max_iterations = 200;              ///< iterations per attempt (seed or restart), > 0
+  double position_tolerance_m = 1e-4;    ///< converged when |p_target - p_tip| <= this, m
+  double rotation_tolerance_rad = 1e-3;  ///< and the rotation error angle <= this, rad
+  int restarts = 20;                     ///< random restarts after the seed attempt fails, >= 0
+  uint64_t seed = 1;                     ///< seed of the restart sampler
+  double damping = 1e-2;                 ///< initial LM damping added to J J^T's diagonal, m^2, > 0
+  double rotation_weight = 1.0;          ///< weight of rotation error rows, m/rad, > 0
+  double null_space_gain =
+      0.1;  ///< fraction of (q_seed - q) pulled in the null space per step, [0, 1]
+  /// InvalidInput naming the first bad field.
+  Status Check() const;
+};
+
+/// A converged IK solution.
+struct IkSolution {
+  Eigen::VectorXd q;              ///< joint angles within the limits, rad
+  double position_error_m = 0;    ///< |p_target - p_tip(q)|, m
+  double rotation_error_rad = 0;  ///< angle of R_tip(q)^T R_target, rad
+  int iterations = 0;             ///< iterations over all attempts made
+  int restarts_used = 0;          ///< random restarts run (0 when the seed attempt converged)
+};
+
+/// Finds q with ForwardKinematics(q) = X_root_target (tip frame in the root
+/// frame). The attempt from `q_seed` (clamped into the limits) is returned as
+/// soon as it converges; otherwise `restarts` attempts from uniform random q
+/// within the limits ([-pi, pi] for unlimited joints) are run and the converged
+/// solution closest to the seed (Euclidean in joint space) is returned.
+/// Errors: kInvalidInput for bad options or a non-finite / non-rigid target or a
+/// non-finite seed; kNoSolution (with the best residual in the message) when no
+/// attempt converges. A seed of the wrong size throws UsageError.
+Result<IkSolution> SolveIk(const ArmKinematics& arm, const Pose& X_root_target,
+                           const Eigen::VectorXd& q_seed, const IkOptions& options = IkOptions());
+
+}  // namespace autograsp::robot

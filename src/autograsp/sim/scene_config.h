@@ -1,0 +1,83 @@
+#pragma once
+/// Scene description for the sim (models/scenes/*.json): which MJCF to load, the
+/// names of the items and robot parts in it, where the sim may place the items,
+/// and the robot's start configuration. Units: metres, radians, seconds; world
+/// frame W (the scene's MJCF world, which is the robot base frame B).
+#include <string>
+#include <vector>
+
+#include "autograsp/common/status.h"
+
+namespace autograsp::sim {
+
+/// A rectangle of item centres on the table plus a yaw interval, world frame W.
+/// Sampling is uniform in x, y and yaw; an empty interval (lo == hi) is fixed.
+struct PlanarRegion {
+  double x_min_m = 0, x_max_m = 0;
+  double y_min_m = 0, y_max_m = 0;
+  double yaw_min_rad = 0, yaw_max_rad = 0;  ///< about W z
+};
+
+/// One item of the scene: its MJCF body and its (box) geom.
+struct ItemNames {
+  std::string body;  ///< MJCF body (free joint, or mocap for a fixed item)
+  std::string geom;  ///< a box geom; its half-sizes are the item's ground-truth size
+};
+
+/// The chessboard used for calibration. Board frame: origin at an inner corner,
+/// x along the columns, y along the rows, z = x cross y; inner corner (i, j),
+/// i in [0, inner_cols), j in [0, inner_rows), is at (i * square_m, j * square_m, 0).
+/// The printed face is the plane z = 0 and faces -z (as OpenCV's board frame: a
+/// camera seeing the pattern sees board z pointing away from it).
+struct ChessboardSpec {
+  std::string body;     ///< MJCF mocap body whose frame is the board frame
+  int inner_cols = 0;   ///< inner corners along board x
+  int inner_rows = 0;   ///< inner corners along board y
+  double square_m = 0;  ///< side of one square, m
+};
+
+/// Names of the right (manipulating) arm and gripper parts in the MJCF.
+struct RobotNames {
+  std::string base_body;                     ///< frame B
+  std::vector<std::string> arm_joints;       ///< 7 hinge joints, proximal first
+  std::vector<std::string> arm_motors;       ///< one torque motor per arm joint (gear 1)
+  std::string grip_site;                     ///< frame G
+  std::vector<std::string> finger_joints;    ///< 2 slide joints, positive opens
+  std::vector<std::string> finger_motors;    ///< 2 motors along the opening axis, N
+  std::vector<std::string> finger_pads;      ///< 2 box geoms whose inner faces grip
+  std::vector<std::string> left_arm_joints;  ///< 7 joints of the camera-holding arm
+  std::vector<std::string> left_arm_servos;  ///< one position servo per left-arm joint
+};
+
+/// The whole scene description (see models/scenes/pick_place.json).
+struct SceneConfig {
+  std::string json_path;                  ///< the file this was read from
+  std::string mjcf_path;                  ///< MJCF file, resolved against json_path's directory
+  int image_width = 0, image_height = 0;  ///< pixels, every camera
+  double settle_s = 0;                    ///< physics time to let items come to rest at start, s
+
+  std::string table_body;        ///< MJCF body holding every table geom
+  std::string table_top_geom;    ///< a box geom; its top face is the support plane
+  ItemNames object;              ///< the red box to pick
+  ItemNames obstacle;            ///< the blue box to carry it over
+  ItemNames pad;                 ///< the green target pad
+  PlanarRegion object_region;    ///< where the object's centre and yaw are sampled
+  PlanarRegion pad_region;       ///< where the pad's centre and yaw are sampled
+  double obstacle_jitter_m = 0;  ///< obstacle = midpoint(object, pad) + U(+-jitter) in x, y
+
+  RobotNames robot;                   ///< arm, gripper and left-arm part names
+  std::vector<double> home_q;         ///< right arm start, rad (size 7)
+  double gripper_home_opening_m = 0;  ///< each finger joint at start, m
+  std::vector<double> left_hold_q;    ///< left arm hold, rad (size 7)
+
+  std::vector<std::string> cameras;  ///< MJCF camera names, in camera_names() order
+  ChessboardSpec chessboard;         ///< the calibration board
+};
+
+/// Reads a scene description. A missing, unreadable or malformed file gives
+/// kInvalidInput (kNotFound for a missing file) whose message names the file,
+/// the field (e.g. "items.object.region.x") and the problem. Names are not
+/// checked against the MJCF here (SimWorld::Create does that).
+Result<SceneConfig> LoadSceneConfig(const std::string& json_path);
+
+}  // namespace autograsp::sim

@@ -1,0 +1,188 @@
+// SimWorld: stepping, sensing and commanding (RobotInterface), plus Impl helpers.
+#include "autograsp/sim/sim_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "autograsp/common/check.h"
+#include "autograsp/sim/sim_world_internal.h"
+
+namespace autograsp::sim {
+
+// ---- Impl ----------------------------------------------------------------------
+
+SimWorld::Impl::~Impl() {
+  renderer.reset();  // frees GL objects before the model goes
+  if (d) mj_deleteData(d);
+  if (m) mj_deleteModel(m);
+}
+
+void SimWorld::Impl::EnsureForward() {
+  if (!forward_dirty) return;
+  std::vector<mjtNum> warmstart(d->qacc_warmstart, d->qacc_warmstart + m->nv);
+  mj_forward(m, d);
+  std::copy(warmstart.begin(), warmstart.end(), d->qacc_warmstart);
+  forward_dirty = false;
+}
+
+Status SimWorld::Impl::Step() {
+  mj_step(m, d);
+  forward_dirty = true;
+  applied_arm_tau.resize(arm_dadr.size());
+  for (size_t i = 0; i < arm_dadr.size(); ++i) applied_arm_tau[i] = d->qfrc_actuator[arm_dadr[i]];
+  for (int i = 0; i < 2; ++i) applied_finger_force[i] = d->actuator_force[finger_act[i]];
+  UpdateContactFlags();
+  return CheckWarnings();
+}
+
+void SimWorld::Impl::UpdateContactFlags() {
+  for (int i = 0; i < d->ncon; ++i) {
+    const int b1 = m->geom_bodyid[d->contact[i].geom1];
+    const int b2 = m->geom_bodyid[d->contact[i].geom2];
+    const auto is = [&](int body) { return b1 == body || b2 == body; };
+    const bool robot1 = m->body_rootid[b1] == base_body;
+    const bool robot2 = m->body_rootid[b2] == base_body;
+    if (is(object.body) && is(obstacle.body)) flags.object_touched_obstacle = true;
+    if ((robot1 && b2 == obstacle.body) || (robot2 && b1 == obstacle.body)) {
+      flags.robot_touched_obstacle = true;
+    }
+    if ((robot1 && b2 == table_body) || (robot2 && b1 == table_body)) {
+      flags.robot_touched_table = true;
+    }
+  }
+}
+
+Status SimWorld::Impl::CheckWarnings() {
+  struct Kind {
+    int id;
+    const char* what;
+  };
+  static const Kind kFatal[] = {
+      {mjWARN_BADQPOS, "NaN, Inf or huge value in qpos"},
+      {mjWARN_BADQVEL, "NaN, Inf or huge value in qvel"},
+      {mjWARN_BADQACC, "NaN, Inf or huge value in qacc"},
+      {mjWARN_CONTACTFULL, "contact buffer full"},
+      {mjWARN_CNSTRFULL, "constraint buffer full"},
+  };
+  for (const Kind& k : kFatal) {
+    if (d->warning[k.id].number > warning_seen[k.id]) {
+      warning_seen[k.id] = d->warning[k.id].number;
+      if (diverged.ok()) {
+        std::ostringstream os;
+        os << "physics diverged at t=" << d->time << " s: MuJoCo warning '" << k.what << "' (info "
+           << d->warning[k.id].lastinfo
+           << "); MuJoCo reset the state, so this world is no longer valid";
+        diverged = Internal(os.str());
+      }
+    }
+  }
+  return diverged;
+}
+
+int SimWorld::Impl::CameraIndex(const std::string& camera) const {
+  for (size_t i = 0; i < scene.cameras.size(); ++i) {
+    if (scene.cameras[i] == camera) return static_cast<int>(i);
+  }
+  std::string known;
+  for (const std::string& c : scene.cameras) known += (known.empty() ? "" : ", ") + c;
+  throw UsageError("SimWorld: unknown camera '" + camera + "'; expected one of: " + known);
+}
+
+bool SimWorld::Impl::Touching(int body_a, int body_b) const {
+  for (int i = 0; i < d->ncon; ++i) {
+    const int b1 = m->geom_bodyid[d->contact[i].geom1];
+    const int b2 = m->geom_bodyid[d->contact[i].geom2];
+    if ((b1 == body_a && b2 == body_b) || (b1 == body_b && b2 == body_a)) return true;
+  }
+  return false;
+}
+
+// ---- SimWorld: RobotInterface ----------------------------------------------------
+
+SimWorld::SimWorld(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+SimWorld::~SimWorld() = default;
+
+int SimWorld::num_arm_joints() const { return static_cast<int>(impl_->arm_qadr.size()); }
+
+double SimWorld::control_period_s() const { return impl_->options.control_period_s; }
+
+double SimWorld::time_s() const { return impl_->d->time; }
+
+robot::ArmState SimWorld::ReadArmState() const {
+  const Impl& w = *impl_;
+  const int n = num_arm_joints();
+  robot::ArmState s;
+  s.stamp_s = w.d->time;
+  s.q.resize(n);
+  s.qd.resize(n);
+  s.tau.resize(n);
+  for (int i = 0; i < n; ++i) {
+    s.q[i] = w.d->qpos[w.arm_qadr[i]];
+    s.qd[i] = w.d->qvel[w.arm_dadr[i]];
+    s.tau[i] = w.applied_arm_tau.empty() ? 0.0 : w.applied_arm_tau[i];
+  }
+  return s;
+}
+
+robot::GripperState SimWorld::ReadGripperState() const {
+  const Impl& w = *impl_;
+  robot::GripperState g;
+  g.stamp_s = w.d->time;
+  g.width_m = w.finger_gap0_m + w.d->qpos[w.finger_qadr[0]] + w.d->qpos[w.finger_qadr[1]];
+  g.width_rate_mps = w.d->qvel[w.finger_dadr[0]] + w.d->qvel[w.finger_dadr[1]];
+  // Motor force is along the opening axis; closing force is its negative.
+  g.force_N = -0.5 * (w.applied_finger_force[0] + w.applied_finger_force[1]);
+  return g;
+}
+
+namespace {
+double ClipToCtrlRange(const mjModel* m, int a, double u) {
+  if (!m->actuator_ctrllimited[a]) return u;
+  return std::clamp(u, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+}
+}  // namespace
+
+void SimWorld::CommandArmTorques(const Eigen::VectorXd& tau_Nm) {
+  Impl& w = *impl_;
+  if (tau_Nm.size() != num_arm_joints()) {
+    throw UsageError("SimWorld::CommandArmTorques: expected " + std::to_string(num_arm_joints()) +
+                     " torques (r_s0..r_w2), got " + std::to_string(tau_Nm.size()) +
+                     "; hint: size the vector with num_arm_joints()");
+  }
+  if (!tau_Nm.allFinite()) {
+    throw UsageError(
+        "SimWorld::CommandArmTorques: non-finite torque command; hint: check the "
+        "controller output before sending it");
+  }
+  for (int i = 0; i < num_arm_joints(); ++i) {
+    w.d->ctrl[w.arm_act[i]] = ClipToCtrlRange(w.m, w.arm_act[i], tau_Nm[i]);
+  }
+}
+
+void SimWorld::CommandGripperForce(double force_N) {
+  Impl& w = *impl_;
+  if (!std::isfinite(force_N)) {
+    throw UsageError("SimWorld::CommandGripperForce: non-finite force command");
+  }
+  for (int i = 0; i < 2; ++i) {
+    w.d->ctrl[w.finger_act[i]] = ClipToCtrlRange(w.m, w.finger_act[i], -force_N);
+  }
+}
+
+Status SimWorld::Advance() {
+  Impl& w = *impl_;
+  AG_RETURN_IF_ERROR(w.diverged);
+  for (int k = 0; k < w.steps_per_period; ++k) AG_RETURN_IF_ERROR(w.Step());
+  return Status::Ok();
+}
+
+std::vector<std::string> SimWorld::camera_names() const { return impl_->scene.cameras; }
+
+const SceneConfig& SimWorld::scene() const { return impl_->scene; }
+
+const ItemPlacements& SimWorld::placements() const { return impl_->placements; }
+
+RenderStats SimWorld::render_stats() const { return impl_->stats; }
+
+}  // namespace autograsp::sim

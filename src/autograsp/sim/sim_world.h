@@ -1,0 +1,117 @@
+#pragma once
+/// SimWorld: the MuJoCo world of a scene (robot, table, items, cameras) behind
+/// robot::RobotInterface. Physics and rendering are headless (OSMesa). MuJoCo
+/// stays out of this header (pimpl). Only sim/, eval/ and apps/ use this class;
+/// the autonomy stack sees it only as a RobotInterface.
+///
+/// Frames: world W = robot base B (identity X_WB for the scenes we ship); the
+/// right gripper frame G is site r_grip; camera frames C are OpenCV optical
+/// frames (z forward, x right, y down). Units: SI, radians.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "autograsp/math/pose.h"
+#include "autograsp/robot/robot_interface.h"
+#include "autograsp/sim/ground_truth.h"
+#include "autograsp/sim/placement.h"
+#include "autograsp/sim/scene_config.h"
+#include "autograsp/sim/sim_options.h"
+
+namespace autograsp::sim {
+
+/// Wall-clock cost of Capture() calls so far: per frame, render + read-back +
+/// row flip, depth conversion and noise; the one-time renderer set-up apart.
+struct RenderStats {
+  int frames = 0;
+  double setup_ms = 0;  ///< first Capture(): OSMesa + MuJoCo contexts and a warm-up draw, ms
+  double last_ms = 0;   ///< last frame, ms
+  double mean_ms = 0;   ///< mean over all frames, ms
+};
+
+class SimWorld final : public robot::RobotInterface {
+ public:
+  /// Loads the scene JSON and its MJCF, places the items from options.seed (same
+  /// seed, same scene), puts the right arm at home_q with the gripper open at
+  /// gripper_home_opening_m, sets the left arm's servos to hold left_hold_q (with
+  /// gravity feed-forward, so it rests exactly there), and lets the items settle
+  /// for settle_s with the arms held in place. The clock then starts at 0 and the
+  /// right arm is limp: with no torque command it falls under gravity.
+  /// Errors: kInvalidInput for bad options, a malformed scene file or a name or
+  /// geometry the MJCF lacks (message names file and field); kNotFound for a
+  /// missing file; kInternal if physics diverges while settling.
+  static Result<std::unique_ptr<SimWorld>> Create(const SimOptions& options);
+  ~SimWorld() override;
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  // ---- RobotInterface --------------------------------------------------------
+
+  /// 7 (the right arm).
+  int num_arm_joints() const override;
+  /// SimOptions::control_period_s, s.
+  double control_period_s() const override;
+  /// Sim clock, s since Create() finished settling.
+  double time_s() const override;
+  /// q (rad), qd (rad/s) of r_s0..r_w2; tau (N m) = the actuator torque applied
+  /// during the last physics step (the clipped command).
+  robot::ArmState ReadArmState() const override;
+  /// width_m = gap between the finger pads' inner faces, m; width_rate_mps its
+  /// rate; force_N = mean closing force of the two finger motors, N (positive closes).
+  robot::GripperState ReadGripperState() const override;
+  /// Torques for r_s0..r_w2, N m, clipped to the motors' ctrlrange; held until
+  /// the next command. Wrong size or a non-finite entry: throws UsageError.
+  void CommandArmTorques(const Eigen::VectorXd& tau_Nm) override;
+  /// Closing force per finger, N (negative opens), clipped to the finger motors'
+  /// range; held until the next command. Non-finite: throws UsageError.
+  void CommandGripperForce(double force_N) override;
+  /// Steps physics for control_period_s, updating the contact flags every step.
+  /// kInternal if the physics diverged (MuJoCo's bad qpos/qvel/qacc warnings,
+  /// or a full contact/constraint buffer); once diverged, every later call fails.
+  Status Advance() override;
+  /// The scene's cameras: head_camera, left_hand_camera, right_hand_camera.
+  std::vector<std::string> camera_names() const override;
+  /// Renders `camera` now: RGB (and depth along the optical axis, m; 0 where
+  /// nothing is within the far plane), rows top-down, stamp = time_s(), with the
+  /// configured pixel noise. Unknown camera: throws UsageError. kSensorFailure if
+  /// the renderer cannot be set up (it is created on first use) or fails.
+  Result<robot::CameraImage> Capture(const std::string& camera, bool with_depth) override;
+
+  // ---- Calibration support (what a person does with a printed board) ----------
+
+  /// Moves the chessboard so that its board frame (see ChessboardSpec) is X_W_board
+  /// in W; takes effect for the next Capture(). To lay it on the table, face down
+  /// axis z into the table and keep the origin >= 1 mm above the top (the board
+  /// does not collide with anything).
+  void SetChessboardPose(const Pose& X_W_board);
+  /// Moves the chessboard out of every camera's view.
+  void HideChessboard();
+  /// Inner-corner layout and square size of the board.
+  const ChessboardSpec& chessboard_spec() const;
+  /// Clears the table for a calibration view: the object, the obstacle and the
+  /// pad go to the floor behind the robot, out of every camera's view, at rest.
+  /// The world's pick-and-place trial is void afterwards (use a world made for
+  /// calibration).
+  void ClearTable();
+
+  // ---- Ground truth: EVAL ONLY (never hand these to the autonomy stack) -------
+
+  /// Poses, sizes, contact flags and board pose now. EVAL ONLY.
+  GroundTruth ReadGroundTruth() const;
+  /// True extrinsics and intrinsics of `camera` now. Unknown camera: throws
+  /// UsageError. EVAL ONLY.
+  CameraTruth ReadCameraTruth(const std::string& camera) const;
+  /// The item placements sampled from the seed. EVAL ONLY.
+  const ItemPlacements& placements() const;
+  /// The scene description this world was built from.
+  const SceneConfig& scene() const;
+  /// Render timings so far (diagnostics).
+  RenderStats render_stats() const;
+
+ private:
+  struct Impl;
+  explicit SimWorld(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace autograsp::sim

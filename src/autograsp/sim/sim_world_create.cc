@@ -1,0 +1,300 @@
+// SimWorld::Create: loading, name resolution, item placement and settling.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+
+#include "autograsp/sim/sim_world_internal.h"
+
+namespace autograsp::sim {
+namespace {
+
+/// MuJoCo prints warnings (and writes MUJOCO_LOG.TXT) by default; libraries do
+/// not print (DESIGN.md convention 9). SimWorld reads the warning counters in
+/// mjData instead, so the global hook only has to stay quiet.
+void QuietWarning(const char*) {}
+
+void InstallQuietWarningHandler() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = &QuietWarning; });
+}
+
+/// Resolves names against the compiled model; failures name the scene file,
+/// the JSON field and the MJCF file.
+class Resolver {
+ public:
+  Resolver(const mjModel* m, const SceneConfig& s) : m_(m), s_(s) {}
+
+  int Id(mjtObj type, const std::string& name, const std::string& field) {
+    const int id = mj_name2id(m_, type, name.c_str());
+    if (id < 0 && status_.ok()) {
+      status_ = InvalidInput("scene file " + s_.json_path + ": field '" + field + "': no " +
+                             mju_type2Str(type) + " named '" + name + "' in " + s_.mjcf_path);
+    }
+    return id;
+  }
+
+  /// A box geom (half-sizes are then geom_size[0..2]).
+  int BoxGeom(const std::string& name, const std::string& field) {
+    const int g = Id(mjOBJ_GEOM, name, field);
+    if (g >= 0 && m_->geom_type[g] != mjGEOM_BOX && status_.ok()) {
+      status_ = InvalidInput("scene file " + s_.json_path + ": field '" + field + "': geom '" +
+                             name + "' must be a box");
+    }
+    return g;
+  }
+
+  void Fail(const std::string& field, const std::string& problem) {
+    if (status_.ok()) {
+      status_ = InvalidInput("scene file " + s_.json_path + ": field '" + field + "': " + problem);
+    }
+  }
+
+  const Status& status() const { return status_; }
+
+ private:
+  const mjModel* m_;
+  const SceneConfig& s_;
+  Status status_;
+};
+
+ItemIds ResolveItem(Resolver& r, const mjModel* m, const ItemNames& names,
+                    const std::string& field) {
+  ItemIds ids;
+  ids.body = r.Id(mjOBJ_BODY, names.body, field + ".body");
+  ids.geom = r.BoxGeom(names.geom, field + ".geom");
+  if (ids.body < 0 || ids.geom < 0) return ids;
+  if (m->geom_bodyid[ids.geom] != ids.body)
+    r.Fail(field + ".geom", "not a geom of body " + names.body);
+  ids.mocap = m->body_mocapid[ids.body];
+  if (m->body_jntnum[ids.body] == 1 && m->jnt_type[m->body_jntadr[ids.body]] == mjJNT_FREE) {
+    ids.qpos_adr = m->jnt_qposadr[m->body_jntadr[ids.body]];
+    ids.qvel_adr = m->jnt_dofadr[m->body_jntadr[ids.body]];
+  }
+  if (ids.mocap < 0 && ids.qpos_adr < 0) {
+    r.Fail(field + ".body", "body " + names.body + " must have a free joint or be a mocap body");
+  }
+  return ids;
+}
+
+void ResolveJoints(Resolver& r, const mjModel* m, const std::vector<std::string>& joints,
+                   const std::vector<std::string>& actuators, const std::string& field,
+                   std::vector<int>& qadr, std::vector<int>& dadr, std::vector<int>& act) {
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const int j = r.Id(mjOBJ_JOINT, joints[i], field + "_joints");
+    const int a = r.Id(mjOBJ_ACTUATOR, actuators[i], field + "_actuators");
+    if (j < 0 || a < 0) return;
+    if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != j) {
+      r.Fail(field, "actuator " + actuators[i] + " does not drive joint " + joints[i]);
+      return;
+    }
+    qadr.push_back(m->jnt_qposadr[j]);
+    dadr.push_back(m->jnt_dofadr[j]);
+    act.push_back(a);
+  }
+}
+
+Mat3 RowMajor(const mjtNum* xmat) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(xmat);
+}
+
+/// Half-extent of box geom g along unit world direction a.
+double HalfExtentAlong(const mjModel* m, const mjData* d, int g, const Vec3& a) {
+  const Mat3 R = RowMajor(d->geom_xmat + 9 * g);
+  double h = 0;
+  for (int k = 0; k < 3; ++k) h += std::fabs(R.col(k).dot(a)) * m->geom_size[3 * g + k];
+  return h;
+}
+
+void SetYawQuat(double yaw, mjtNum* wxyz) {
+  wxyz[0] = std::cos(0.5 * yaw);
+  wxyz[1] = 0;
+  wxyz[2] = 0;
+  wxyz[3] = std::sin(0.5 * yaw);
+}
+
+/// Puts a box item on the table top at (x, y, yaw), at rest.
+void PlaceItem(const mjModel* m, mjData* d, const ItemIds& item, const PlanarPose& p,
+               double table_top_z) {
+  // A small gap so that nothing starts in penetration; settling closes it.
+  const double z = table_top_z + m->geom_size[3 * item.geom + 2] + 0.0005;
+  if (item.qpos_adr >= 0) {
+    mjtNum* q = d->qpos + item.qpos_adr;
+    q[0] = p.x_m;
+    q[1] = p.y_m;
+    q[2] = z;
+    SetYawQuat(p.yaw_rad, q + 3);
+    for (int k = 0; k < 6; ++k) d->qvel[item.qvel_adr + k] = 0;
+  } else {
+    d->mocap_pos[3 * item.mocap + 0] = p.x_m;
+    d->mocap_pos[3 * item.mocap + 1] = p.y_m;
+    d->mocap_pos[3 * item.mocap + 2] = z - 0.0005;  // fixed: exactly on the table
+    SetYawQuat(p.yaw_rad, d->mocap_quat + 4 * item.mocap);
+  }
+}
+
+}  // namespace
+
+Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
+  AG_RETURN_IF_ERROR(options.Check());
+  Result<SceneConfig> scene = LoadSceneConfig(options.scene_path);
+  if (!scene.ok()) return scene.status();
+  InstallQuietWarningHandler();
+
+  auto impl = std::make_unique<Impl>();
+  impl->options = options;
+  impl->scene = std::move(scene).value();
+  const SceneConfig& s = impl->scene;
+  if (!std::filesystem::exists(s.mjcf_path)) {
+    return NotFound("scene file " + s.json_path + ": field 'mjcf': no file " + s.mjcf_path);
+  }
+  char error[1000] = "";
+  impl->m = mj_loadXML(s.mjcf_path.c_str(), nullptr, error, sizeof(error));
+  if (!impl->m) {
+    return InvalidInput("scene file " + s.json_path + ": field 'mjcf': MuJoCo cannot load " +
+                        s.mjcf_path + ": " + error);
+  }
+  impl->d = mj_makeData(impl->m);
+  const mjModel* m = impl->m;
+  mjData* d = impl->d;
+  Impl& w = *impl;
+
+  // ---- names -> ids ----
+  Resolver r(m, s);
+  w.base_body = r.Id(mjOBJ_BODY, s.robot.base_body, "robot.base_body");
+  w.grip_site = r.Id(mjOBJ_SITE, s.robot.grip_site, "robot.grip_site");
+  w.table_body = r.Id(mjOBJ_BODY, s.table_body, "table.body");
+  w.table_top_geom = r.BoxGeom(s.table_top_geom, "table.top_geom");
+  w.object = ResolveItem(r, m, s.object, "items.object");
+  w.obstacle = ResolveItem(r, m, s.obstacle, "items.obstacle");
+  w.pad = ResolveItem(r, m, s.pad, "items.pad");
+  w.board_body = r.Id(mjOBJ_BODY, s.chessboard.body, "chessboard.body");
+  if (w.board_body >= 0) {
+    w.board_mocap = m->body_mocapid[w.board_body];
+    if (w.board_mocap < 0)
+      r.Fail("chessboard.body", "body " + s.chessboard.body + " must be mocap");
+  }
+  ResolveJoints(r, m, s.robot.arm_joints, s.robot.arm_motors, "robot.arm", w.arm_qadr, w.arm_dadr,
+                w.arm_act);
+  std::vector<int> fq, fd, fa;
+  ResolveJoints(r, m, s.robot.finger_joints, s.robot.finger_motors, "robot.gripper", fq, fd, fa);
+  ResolveJoints(r, m, s.robot.left_arm_joints, s.robot.left_arm_servos, "robot.left_arm",
+                w.left_qadr, w.left_dadr, w.left_act);
+  std::array<int, 2> pads{};
+  for (int i = 0; i < 2; ++i) pads[i] = r.BoxGeom(s.robot.finger_pads[i], "robot.gripper.pads");
+  for (const std::string& cam : s.cameras)
+    w.camera_ids.push_back(r.Id(mjOBJ_CAMERA, cam, "cameras"));
+  AG_RETURN_IF_ERROR(r.status());
+  for (int i = 0; i < 2; ++i) {
+    w.finger_qadr[i] = fq[i];
+    w.finger_dadr[i] = fd[i];
+    w.finger_act[i] = fa[i];
+  }
+
+  // ---- options that depend on the model ----
+  const double period_steps = options.control_period_s / m->opt.timestep;
+  w.steps_per_period = static_cast<int>(std::lround(period_steps));
+  if (w.steps_per_period < 1 || std::fabs(period_steps - w.steps_per_period) > 1e-6) {
+    return InvalidInput("SimOptions.control_period_s: " + std::to_string(options.control_period_s) +
+                        " s is not a whole multiple of the MJCF timestep " +
+                        std::to_string(m->opt.timestep) + " s (" + s.mjcf_path + ")");
+  }
+  if (s.image_width > m->vis.global.offwidth || s.image_height > m->vis.global.offheight) {
+    return InvalidInput("scene file " + s.json_path + ": field 'image': " +
+                        std::to_string(s.image_width) + "x" + std::to_string(s.image_height) +
+                        " exceeds the MJCF offscreen buffer (<visual><global offwidth offheight>)");
+  }
+
+  // ---- seeds: one stream each for placement, lighting and sensor noise ----
+  Rng master(options.seed);
+  const uint64_t placement_seed = master.NextSeed();
+  Rng light_rng(master.NextSeed());
+  w.noise_rng = Rng(master.NextSeed());
+  w.placements = SampleItemPlacements(s, placement_seed);
+
+  if (options.randomize_lighting) {
+    const double j = options.light_intensity_jitter;
+    for (int l = 0; l < m->nlight; ++l) {
+      const double f = 1.0 + light_rng.Uniform(-j, j);
+      for (int k = 0; k < 3; ++k) {
+        w.m->light_diffuse[3 * l + k] = static_cast<float>(m->light_diffuse[3 * l + k] * f);
+        w.m->light_ambient[3 * l + k] = static_cast<float>(m->light_ambient[3 * l + k] * f);
+      }
+    }
+    const double f = 1.0 + light_rng.Uniform(-j, j);
+    for (int k = 0; k < 3; ++k) {
+      w.m->vis.headlight.diffuse[k] = static_cast<float>(m->vis.headlight.diffuse[k] * f);
+      w.m->vis.headlight.ambient[k] = static_cast<float>(m->vis.headlight.ambient[k] * f);
+    }
+  }
+
+  // ---- initial state ----
+  mj_resetData(m, d);
+  for (int i = 0; i < 7; ++i) {
+    d->qpos[w.arm_qadr[i]] = s.home_q[i];
+    d->qpos[w.left_qadr[i]] = s.left_hold_q[i];
+  }
+  for (int i = 0; i < 2; ++i) d->qpos[w.finger_qadr[i]] = s.gripper_home_opening_m;
+  mj_forward(m, d);
+  {
+    const Mat3 R = RowMajor(d->geom_xmat + 9 * w.table_top_geom);
+    if (R.col(2).z() < 1 - 1e-9) r.Fail("table.top_geom", "the table top box must be level");
+    w.table_top_z_m =
+        d->geom_xpos[3 * w.table_top_geom + 2] + m->geom_size[3 * w.table_top_geom + 2];
+  }
+  // Pad gap at zero finger travel: the fingers slide along the pad-to-pad axis.
+  {
+    const Vec3 pl(d->geom_xpos + 3 * pads[0]);
+    const Vec3 pr(d->geom_xpos + 3 * pads[1]);
+    const Vec3 a = (pl - pr).normalized();
+    const Vec3 axis_l(d->xaxis + 3 * m->actuator_trnid[2 * w.finger_act[0]]);
+    const Vec3 axis_r(d->xaxis + 3 * m->actuator_trnid[2 * w.finger_act[1]]);
+    if (axis_l.dot(a) < 0.999 || axis_r.dot(a) > -0.999) {
+      r.Fail("robot.gripper.joints", "finger joints must slide apart along the pad-to-pad axis");
+    }
+    const double gap_now =
+        (pl - pr).dot(a) - HalfExtentAlong(m, d, pads[0], a) - HalfExtentAlong(m, d, pads[1], a);
+    w.finger_gap0_m = gap_now - d->qpos[w.finger_qadr[0]] - d->qpos[w.finger_qadr[1]];
+  }
+  AG_RETURN_IF_ERROR(r.status());
+
+  PlaceItem(m, d, w.object, w.placements.object, w.table_top_z_m);
+  PlaceItem(m, d, w.obstacle, w.placements.obstacle, w.table_top_z_m);
+  PlaceItem(m, d, w.pad, w.placements.pad, w.table_top_z_m);
+  mj_forward(m, d);
+
+  // Left arm: hold servos with gravity feed-forward, ctrl = q_hold + g(q_hold) / kp,
+  // so that at rest kp (ctrl - q) balances gravity exactly at q_hold.
+  for (int i = 0; i < 7; ++i) {
+    const int a = w.left_act[i];
+    const double kp = m->actuator_gainprm[a * mjNGAIN];
+    double ctrl = s.left_hold_q[i] + (kp > 0 ? d->qfrc_bias[w.left_dadr[i]] / kp : 0.0);
+    if (m->actuator_ctrllimited[a]) {
+      ctrl = std::clamp(ctrl, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+    }
+    d->ctrl[a] = ctrl;
+  }
+
+  std::unique_ptr<SimWorld> world(new SimWorld(std::move(impl)));
+  world->HideChessboard();
+
+  // ---- settle: items come to rest; the right arm and fingers are held at home ----
+  const int settle_steps = static_cast<int>(std::lround(s.settle_s / m->opt.timestep));
+  for (int k = 0; k < settle_steps; ++k) {
+    AG_RETURN_IF_ERROR(w.Step());
+    for (int i = 0; i < 7; ++i) {
+      d->qpos[w.arm_qadr[i]] = s.home_q[i];
+      d->qvel[w.arm_dadr[i]] = 0;
+    }
+    for (int i = 0; i < 2; ++i) {
+      d->qpos[w.finger_qadr[i]] = s.gripper_home_opening_m;
+      d->qvel[w.finger_dadr[i]] = 0;
+    }
+  }
+  d->time = 0;
+  w.flags = ContactFlags{};
+  w.forward_dirty = true;
+  return world;
+}
+
+}  // namespace autograsp::sim

@@ -1,0 +1,81 @@
+#pragma once
+/// Private to sim/: the state behind SimWorld (MuJoCo model and data, resolved
+/// ids, contact flags, renderer). Only sim_world*.cc include this.
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "autograsp/common/rng.h"
+#include "autograsp/sim/offscreen_renderer_internal.h"
+#include "autograsp/sim/sim_world.h"
+
+namespace autograsp::sim {
+
+/// Ids of one box item in the compiled model.
+struct ItemIds {
+  int body = -1;
+  int geom = -1;
+  int qpos_adr = -1;  ///< free joint's qpos address, or -1 (fixed / mocap)
+  int qvel_adr = -1;  ///< free joint's qvel address, or -1
+  int mocap = -1;     ///< mocap index, or -1
+};
+
+struct SimWorld::Impl {
+  SimOptions options;
+  SceneConfig scene;
+  ItemPlacements placements;
+
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  int steps_per_period = 1;
+
+  int base_body = -1, grip_site = -1, table_body = -1, table_top_geom = -1;
+  double table_top_z_m = 0;  ///< world z of the table's support plane
+  ItemIds object, obstacle, pad;
+  int board_body = -1, board_mocap = -1;
+  bool board_visible = false;
+
+  std::vector<int> arm_qadr, arm_dadr, arm_act;
+  std::array<int, 2> finger_qadr{}, finger_dadr{}, finger_act{};
+  double finger_gap0_m = 0;  ///< pad gap with both finger joints at 0, m
+  std::vector<int> left_qadr, left_dadr, left_act;
+  std::vector<int> camera_ids;  ///< MJCF camera id per scene.cameras entry
+
+  /// Actuator efforts applied during the last physics step (mj_forward on a
+  /// later read would recompute them from a command not yet applied).
+  std::vector<double> applied_arm_tau;           ///< N m, per arm joint
+  std::array<double, 2> applied_finger_force{};  ///< N along each finger's opening axis
+
+  ContactFlags flags;
+  std::array<int, mjNWARNING> warning_seen{};  ///< warning counts already accounted for
+  Status diverged;                             ///< ok until the physics diverged
+  bool forward_dirty = true;                   ///< derived quantities lag qpos (after mj_step)
+
+  Rng noise_rng{0};
+  std::unique_ptr<internal::OffscreenRenderer> renderer;
+  RenderStats stats;
+  std::vector<unsigned char> rgb_buffer;
+  std::vector<float> depth_buffer;
+
+  ~Impl();
+
+  /// Recomputes positions, contacts etc. for the current state (mj_forward)
+  /// without disturbing the solver warm start, so that observing the world does
+  /// not change its future.
+  void EnsureForward();
+  /// One mj_step plus applied efforts, contact flags and divergence checks.
+  Status Step();
+  /// Sets the sticky flags from the contacts of the last step.
+  void UpdateContactFlags();
+  /// kInternal if MuJoCo raised a divergence warning since the last call.
+  Status CheckWarnings();
+  /// Index into scene.cameras of `camera`; throws UsageError if unknown.
+  int CameraIndex(const std::string& camera) const;
+  /// Whether bodies body_a and body_b touch in the current contact list.
+  bool Touching(int body_a, int body_b) const;
+};
+
+}  // namespace autograsp::sim

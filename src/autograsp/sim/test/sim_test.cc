@@ -1,0 +1,579 @@
+// Tests of the sim: scene loading and seeding, rendering conventions (optical
+// frame, row flip, depth), physics sanity, calibration board, and error paths.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "autograsp/common/check.h"
+#include "autograsp/sim/sim_world.h"
+
+namespace autograsp::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSourceDir = AUTOGRASP_SOURCE_DIR;
+const std::string kScene = kSourceDir + "/models/scenes/pick_place.json";
+
+std::unique_ptr<SimWorld> MakeWorld(uint64_t seed, SimOptions options = {}) {
+  options.scene_path = kScene;
+  options.seed = seed;
+  auto w = SimWorld::Create(options);
+  if (!w.ok()) ADD_FAILURE() << w.status().ToString();
+  return w.ok() ? std::move(w).value() : nullptr;
+}
+
+/// Projects a world point with the camera's true model; false if behind it.
+bool Project(const CameraTruth& cam, const Vec3& p_W, double* u, double* v) {
+  const Vec3 p_C = cam.X_WC.inverse() * p_W;
+  if (p_C.z() <= 0) return false;
+  *u = cam.fx * p_C.x() / p_C.z() + cam.cx;
+  *v = cam.fy * p_C.y() / p_C.z() + cam.cy;
+  return true;
+}
+
+struct Rgb {
+  int r, g, b;
+};
+Rgb PixelAt(const robot::CameraImage& img, double u, double v) {
+  const int c = static_cast<int>(std::lround(u)), r = static_cast<int>(std::lround(v));
+  const uint8_t* p = img.rgb.data() + (static_cast<size_t>(r) * img.width + c) * 3;
+  return {p[0], p[1], p[2]};
+}
+
+/// A scratch directory removed at the end of the test.
+class TempDir {
+ public:
+  TempDir() {
+    path_ = fs::temp_directory_path() /
+            ("autograsp_sim_test_" + std::to_string(getpid()) + "_" + std::to_string(counter_++));
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  static inline int counter_ = 0;
+  fs::path path_;
+};
+
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+void WriteText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// ---- scene description ---------------------------------------------------------
+
+TEST(SceneConfig, LoadsShippedScene) {
+  auto c = LoadSceneConfig(kScene);
+  ASSERT_TRUE(c.ok()) << c.status().ToString();
+  EXPECT_EQ(c->image_width, 640);
+  EXPECT_EQ(c->image_height, 480);
+  EXPECT_EQ(c->home_q.size(), 7u);
+  EXPECT_EQ(c->cameras.size(), 3u);
+  EXPECT_GT(c->chessboard.square_m, 0);
+  EXPECT_TRUE(fs::exists(c->mjcf_path)) << c->mjcf_path;
+}
+
+TEST(SceneConfig, MalformedFileNamesFileAndField) {
+  TempDir dir;
+  nlohmann::json j = ReadJson(kScene);
+  j["items"]["object"]["region"].erase("x");
+  const fs::path bad = dir.path() / "bad_scene.json";
+  WriteText(bad, j.dump());
+  auto c = LoadSceneConfig(bad.string());
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(c.status().message().find(bad.string()), std::string::npos) << c.status().message();
+  EXPECT_NE(c.status().message().find("items.object.region.x"), std::string::npos)
+      << c.status().message();
+
+  j = ReadJson(kScene);
+  j["robot"]["home_q"] = {1, 2, 3};
+  WriteText(bad, j.dump());
+  c = LoadSceneConfig(bad.string());
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.status().message().find("robot.home_q"), std::string::npos) << c.status().message();
+
+  WriteText(bad, "{ \"mjcf\": ");
+  c = LoadSceneConfig(bad.string());
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.status().message().find("not valid JSON"), std::string::npos);
+
+  c = LoadSceneConfig((dir.path() / "missing.json").string());
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.status().code(), StatusCode::kNotFound);
+}
+
+TEST(SimWorld, UnknownNameInSceneIsAnError) {
+  TempDir dir;
+  nlohmann::json j = ReadJson(kScene);
+  j["mjcf"] = kSourceDir + "/models/scenes/pick_place.xml";
+  j["items"]["pad"]["geom"] = "no_such_geom";
+  const fs::path bad = dir.path() / "scene.json";
+  WriteText(bad, j.dump());
+  SimOptions o;
+  o.scene_path = bad.string();
+  auto w = SimWorld::Create(o);
+  ASSERT_FALSE(w.ok());
+  EXPECT_NE(w.status().message().find("items.pad.geom"), std::string::npos) << w.status().message();
+  EXPECT_NE(w.status().message().find("no_such_geom"), std::string::npos);
+}
+
+TEST(SimOptions, CheckRejectsBadValues) {
+  SimOptions o;
+  o.scene_path = kScene;
+  EXPECT_TRUE(o.Check().ok());
+  o.control_period_s = 0;
+  EXPECT_FALSE(o.Check().ok());
+  o.control_period_s = 0.0015;  // not a multiple of the 1 ms timestep
+  auto w = SimWorld::Create(o);
+  ASSERT_FALSE(w.ok());
+  EXPECT_NE(w.status().message().find("control_period_s"), std::string::npos);
+  o.control_period_s = 0.002;
+  o.noise.pixel_sigma = -1;
+  EXPECT_FALSE(o.Check().ok());
+}
+
+// ---- seeding and placement ---------------------------------------------------------
+
+TEST(SimWorld, SameSeedSameSceneDifferentSeedDifferentScene) {
+  auto a = MakeWorld(7), b = MakeWorld(7), c = MakeWorld(8);
+  ASSERT_TRUE(a && b && c);
+  const GroundTruth ta = a->ReadGroundTruth(), tb = b->ReadGroundTruth(), tc = c->ReadGroundTruth();
+  EXPECT_TRUE(ta.object.X_WO.isApprox(tb.object.X_WO, 1e-12));
+  EXPECT_TRUE(ta.obstacle.X_WO.isApprox(tb.obstacle.X_WO, 1e-12));
+  EXPECT_TRUE(ta.pad.X_WO.isApprox(tb.pad.X_WO, 1e-12));
+  EXPECT_GT((ta.object.X_WO.translation() - tc.object.X_WO.translation()).norm(), 1e-4);
+  EXPECT_GT((ta.pad.X_WO.translation() - tc.pad.X_WO.translation()).norm(), 1e-4);
+}
+
+TEST(SimWorld, ItemsInRegionsAndObstacleBetween) {
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    auto w = MakeWorld(seed);
+    ASSERT_TRUE(w);
+    const SceneConfig& s = w->scene();
+    const GroundTruth t = w->ReadGroundTruth();
+    const Vec3 o = t.object.X_WO.translation(), p = t.pad.X_WO.translation(),
+               b = t.obstacle.X_WO.translation();
+    const double tol = 0.003;  // settling may nudge a free item by a little
+    EXPECT_GE(o.x(), s.object_region.x_min_m - tol);
+    EXPECT_LE(o.x(), s.object_region.x_max_m + tol);
+    EXPECT_GE(o.y(), s.object_region.y_min_m - tol);
+    EXPECT_LE(o.y(), s.object_region.y_max_m + tol);
+    EXPECT_GE(p.x(), s.pad_region.x_min_m - 1e-9);
+    EXPECT_LE(p.x(), s.pad_region.x_max_m + 1e-9);
+    EXPECT_GE(p.y(), s.pad_region.y_min_m - 1e-9);
+    EXPECT_LE(p.y(), s.pad_region.y_max_m + 1e-9);
+    const Vec3 mid = 0.5 * (o + p);
+    EXPECT_LE(std::fabs(b.x() - mid.x()), s.obstacle_jitter_m + tol);
+    EXPECT_LE(std::fabs(b.y() - mid.y()), s.obstacle_jitter_m + tol);
+    // At rest on the table top (z = 0.72), upright, untouched.
+    const double top = t.table_top.X_WO.translation().z() + t.table_top.half_size_m.z();
+    EXPECT_NEAR(top, 0.72, 1e-9);
+    EXPECT_NEAR(o.z(), top + t.object.half_size_m.z(), 1e-3);
+    EXPECT_NEAR(b.z(), top + t.obstacle.half_size_m.z(), 1e-3);
+    EXPECT_NEAR(p.z(), top + t.pad.half_size_m.z(), 1e-9);
+    EXPECT_LT(t.object_tilt_rad, 0.01);
+    EXPECT_FALSE(t.object_on_pad);
+    EXPECT_FALSE(t.contacts.object_touched_obstacle || t.contacts.robot_touched_obstacle ||
+                 t.contacts.robot_touched_table);
+    EXPECT_FALSE(t.chessboard_visible);
+    // The sampled yaw shows in the object's pose.
+    const Mat3 R = t.object.X_WO.linear();
+    EXPECT_LT(
+        PeriodicAngleDistance(std::atan2(R(1, 0), R(0, 0)), w->placements().object.yaw_rad, M_PI),
+        0.01);
+  }
+}
+
+// ---- rendering -------------------------------------------------------------------------
+
+TEST(SimWorld, RenderedItemsAppearWhereTheyProject) {
+  auto w = MakeWorld(11);
+  ASSERT_TRUE(w);
+  const GroundTruth t = w->ReadGroundTruth();
+  for (const std::string cam : {"head_camera", "left_hand_camera"}) {
+    auto img = w->Capture(cam, false);
+    ASSERT_TRUE(img.ok()) << img.status().ToString();
+    ASSERT_EQ(img->width, 640);
+    ASSERT_EQ(img->height, 480);
+    ASSERT_EQ(img->rgb.size(), 640u * 480u * 3u);
+    EXPECT_DOUBLE_EQ(img->stamp_s, w->time_s());
+    const CameraTruth c = w->ReadCameraTruth(cam);
+    EXPECT_NEAR(c.cx, 319.5, 1e-12);
+    EXPECT_NEAR(c.fx, 240.0 / std::tan(25.0 * M_PI / 180.0), 1e-9);
+    struct Expect {
+      const BoxTruth* box;
+      int channel;  // 0 red, 1 green, 2 blue
+    };
+    for (const Expect e : {Expect{&t.object, 0}, Expect{&t.pad, 1}, Expect{&t.obstacle, 2}}) {
+      double u = 0, v = 0;
+      ASSERT_TRUE(Project(c, e.box->X_WO.translation(), &u, &v)) << cam << " " << e.box->name;
+      ASSERT_TRUE(u > 2 && u < 637 && v > 2 && v < 477)
+          << cam << " " << e.box->name << " " << u << "," << v;
+      const Rgb p = PixelAt(*img, u, v);
+      const int ch[3] = {p.r, p.g, p.b};
+      EXPECT_GT(ch[e.channel], 80) << cam << " " << e.box->name << " at " << u << "," << v;
+      for (int k = 0; k < 3; ++k) {
+        if (k != e.channel) {
+          EXPECT_LT(ch[k], 40) << cam << " " << e.box->name << " channel " << k;
+        }
+      }
+    }
+  }
+}
+
+/// Parameter t >= 0 where the ray o + t d first enters box b, or +inf.
+double RayBox(const Vec3& o, const Vec3& d, const BoxTruth& b) {
+  const Vec3 ol = b.X_WO.inverse() * o, dl = b.X_WO.linear().transpose() * d;
+  double t0 = 0, t1 = 1e9;
+  for (int k = 0; k < 3; ++k) {
+    const double h = b.half_size_m[k];
+    if (std::fabs(dl[k]) < 1e-12) {
+      if (std::fabs(ol[k]) > h) return INFINITY;
+      continue;
+    }
+    double a = (-h - ol[k]) / dl[k], c = (h - ol[k]) / dl[k];
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, c);
+  }
+  return t0 <= t1 ? t0 : INFINITY;
+}
+
+TEST(SimWorld, DepthMatchesTrueDistanceAlongTheOpticalAxis) {
+  auto w = MakeWorld(4);
+  ASSERT_TRUE(w);
+  const GroundTruth t = w->ReadGroundTruth();
+  for (const std::string cam : {"head_camera", "left_hand_camera"}) {
+    auto img = w->Capture(cam, true);
+    ASSERT_TRUE(img.ok()) << img.status().ToString();
+    ASSERT_EQ(img->depth_m.size(), 640u * 480u);
+    const CameraTruth c = w->ReadCameraTruth(cam);
+    // Pixel (u, v) looks along d = R_WC (x, y, 1): then the ray parameter is the
+    // depth along the optical axis. Check the image centre (on or near the
+    // obstacle, which stands at the workspace centre) and a table point.
+    double u_table = 0, v_table = 0;
+    ASSERT_TRUE(Project(c, Vec3(0.50, -0.20, 0.72), &u_table, &v_table));
+    for (const auto& [u, v] :
+         {std::pair<int, int>{320, 240},
+          std::pair<int, int>{int(std::lround(u_table)), int(std::lround(v_table))}}) {
+      const Vec3 d = c.X_WC.linear() * Vec3((u - c.cx) / c.fx, (v - c.cy) / c.fy, 1.0);
+      const Vec3 o = c.X_WC.translation();
+      double expected = INFINITY;
+      for (const BoxTruth* b : {&t.table_top, &t.object, &t.obstacle, &t.pad}) {
+        expected = std::min(expected, RayBox(o, d, *b));
+      }
+      ASSERT_TRUE(std::isfinite(expected)) << cam;
+      EXPECT_NEAR(img->depth_m[v * 640 + u], expected, 0.01) << cam << " pixel " << u << "," << v;
+    }
+    printf("[ info ] %s depth at centre %.4f m; RGB+depth frame %.1f ms\n", cam.c_str(),
+           img->depth_m[240 * 640 + 320], w->render_stats().last_ms);
+  }
+}
+
+TEST(SimWorld, PixelNoiseIsSeededAndHasTheRequestedSigma) {
+  SimOptions noisy;
+  noisy.noise.pixel_sigma = 6.0;
+  auto a = MakeWorld(3, noisy), b = MakeWorld(3, noisy), clean = MakeWorld(3);
+  ASSERT_TRUE(a && b && clean);
+  auto ia = a->Capture("left_hand_camera", false), ib = b->Capture("left_hand_camera", false),
+       ic = clean->Capture("left_hand_camera", false);
+  ASSERT_TRUE(ia.ok() && ib.ok() && ic.ok());
+  EXPECT_EQ(ia->rgb, ib->rgb);
+  double sum2 = 0;
+  int n = 0;
+  for (size_t i = 0; i < ia->rgb.size(); ++i) {
+    if (ic->rgb[i] < 30 || ic->rgb[i] > 225) continue;  // away from clipping
+    const double e = double(ia->rgb[i]) - ic->rgb[i];
+    sum2 += e * e;
+    ++n;
+  }
+  ASSERT_GT(n, 10000);
+  EXPECT_NEAR(std::sqrt(sum2 / n), 6.0, 0.6);
+}
+
+/// Detected chessboard corners vs the projected inner corners of the board at
+/// X_W_board: the worst distance from a detection to its nearest projection, px
+/// (OpenCV may order a board either way). Negative if no board was found.
+double WorstCornerErrorPx(SimWorld& w, const std::string& cam, const Pose& X_W_board) {
+  const ChessboardSpec& spec = w.chessboard_spec();
+  auto img = w.Capture(cam, false);
+  if (!img.ok()) return -1;
+  cv::Mat rgb(img->height, img->width, CV_8UC3, img->rgb.data()), gray;
+  cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
+  std::vector<cv::Point2f> corners;
+  if (!cv::findChessboardCorners(gray, cv::Size(spec.inner_cols, spec.inner_rows), corners)) {
+    return -1;
+  }
+  cv::cornerSubPix(gray, corners, cv::Size(5, 5), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
+  const CameraTruth c = w.ReadCameraTruth(cam);
+  double worst = 0;
+  for (const cv::Point2f& q : corners) {
+    double best = 1e9;
+    for (int j = 0; j < spec.inner_rows; ++j) {
+      for (int i = 0; i < spec.inner_cols; ++i) {
+        double u, v;
+        if (!Project(c, X_W_board * Vec3(i * spec.square_m, j * spec.square_m, 0), &u, &v))
+          return -1;
+        best = std::min(best, std::hypot(u - q.x, v - q.y));
+      }
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+TEST(SimWorld, ChessboardCornersAreWhereTheBoardFrameSaysOnBothCameras) {
+  auto w = MakeWorld(5);
+  ASSERT_TRUE(w);
+  const ChessboardSpec& spec = w->chessboard_spec();
+  // Hold the board level above the items (the obstacle's top is at 0.86 m),
+  // pattern up: board z points down, so x cross y = down.
+  Mat3 R;
+  R.col(0) = Vec3(0, -1, 0);
+  R.col(1) = Vec3(-1, 0, 0);
+  R.col(2) = R.col(0).cross(R.col(1));
+  const Vec3 centre_offset = R * Vec3(0.5 * (spec.inner_cols - 1) * spec.square_m,
+                                      0.5 * (spec.inner_rows - 1) * spec.square_m, 0);
+  const Pose X_W_board = MakePose(R, Vec3(0.70, -0.22, 0.90) - centre_offset);
+  w->SetChessboardPose(X_W_board);
+  EXPECT_TRUE(w->ReadGroundTruth().chessboard_visible);
+  EXPECT_TRUE(w->ReadGroundTruth().X_W_board.isApprox(X_W_board, 1e-9));
+  for (const std::string cam : {"head_camera", "left_hand_camera"}) {
+    const double err = WorstCornerErrorPx(*w, cam, X_W_board);
+    EXPECT_GE(err, 0) << cam << ": board not found";
+    EXPECT_LT(err, 1.0) << cam;
+    auto img = w->Capture(cam, false);
+    ASSERT_TRUE(img.ok());
+    cv::Mat rgb(img->height, img->width, CV_8UC3, img->rgb.data()), gray;
+    cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
+    const CameraTruth c = w->ReadCameraTruth(cam);
+    // Square (0, 0), centred at (-s/2, -s/2), is black; square (1, 0) is white.
+    double u, v;
+    ASSERT_TRUE(
+        Project(c, X_W_board * Vec3(-0.5 * spec.square_m, -0.5 * spec.square_m, 0), &u, &v));
+    EXPECT_LT(gray.at<uint8_t>(int(std::lround(v)), int(std::lround(u))), 60) << cam;
+    ASSERT_TRUE(Project(c, X_W_board * Vec3(0.5 * spec.square_m, -0.5 * spec.square_m, 0), &u, &v));
+    EXPECT_GT(gray.at<uint8_t>(int(std::lround(v)), int(std::lround(u))), 150) << cam;
+  }
+  w->HideChessboard();
+  EXPECT_FALSE(w->ReadGroundTruth().chessboard_visible);
+  auto img = w->Capture("head_camera", false);
+  ASSERT_TRUE(img.ok());
+  cv::Mat rgb(img->height, img->width, CV_8UC3, img->rgb.data()), gray;
+  cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
+  std::vector<cv::Point2f> corners;
+  EXPECT_FALSE(cv::findChessboardCorners(gray, cv::Size(spec.inner_cols, spec.inner_rows), corners,
+                                         cv::CALIB_CB_FAST_CHECK));
+}
+
+TEST(SimWorld, LightingJitterIsSeeded) {
+  SimOptions lit;
+  lit.randomize_lighting = true;
+  lit.light_intensity_jitter = 0.5;
+  auto a = MakeWorld(12, lit), b = MakeWorld(12, lit), plain = MakeWorld(12);
+  ASSERT_TRUE(a && b && plain);
+  auto ia = a->Capture("head_camera", false), ib = b->Capture("head_camera", false),
+       ip = plain->Capture("head_camera", false);
+  ASSERT_TRUE(ia.ok() && ib.ok() && ip.ok());
+  EXPECT_EQ(ia->rgb, ib->rgb);
+  EXPECT_NE(ia->rgb, ip->rgb);
+}
+
+TEST(SimWorld, CamerasSitWhereDesignedAndTheLeftArmHoldsStill) {
+  auto w = MakeWorld(2);
+  ASSERT_TRUE(w);
+  const Vec3 target(0.70, -0.22, 0.72);
+  struct Design {
+    const char* name;
+    Vec3 p_W;
+  };
+  for (const Design& e : {Design{"head_camera", Vec3(0.15, 0, 1.50)},
+                          Design{"left_hand_camera", Vec3(0.20, 0.30, 1.45)}}) {
+    const CameraTruth c = w->ReadCameraTruth(e.name);
+    EXPECT_LT((c.X_WC.translation() - e.p_W).norm(), 0.01) << e.name;
+    // The optical axis passes through the workspace centre; image x points to the
+    // robot's right (-W y side), image y downwards.
+    const Vec3 z = c.X_WC.linear().col(2), x = c.X_WC.linear().col(0), y = c.X_WC.linear().col(1);
+    const Vec3 to_target = target - c.X_WC.translation();
+    EXPECT_LT((to_target - to_target.dot(z) * z).norm(), 0.01) << e.name;
+    EXPECT_LT(x.y(), -0.5) << e.name;
+    EXPECT_LT(y.z(), -0.3) << e.name;
+  }
+  const Pose before = w->ReadCameraTruth("left_hand_camera").X_WC;
+  for (int k = 0; k < 250; ++k) ASSERT_TRUE(w->Advance().ok());
+  const Pose after = w->ReadCameraTruth("left_hand_camera").X_WC;
+  EXPECT_LT((after.translation() - before.translation()).norm(), 1e-3);
+  EXPECT_LT(RotationAngle(before.linear(), after.linear()), 2e-3);
+}
+
+TEST(SimWorld, RenderTimePerFrame) {
+  auto w = MakeWorld(9);
+  ASSERT_TRUE(w);
+  for (const std::string& cam : w->camera_names()) ASSERT_TRUE(w->Capture(cam, false).ok()) << cam;
+  const int n = 3;
+  double rgb_ms = 0, rgbd_ms = 0;
+  for (int k = 0; k < n; ++k) {
+    for (const std::string& cam : w->camera_names()) {
+      ASSERT_TRUE(w->Capture(cam, false).ok());
+      rgb_ms += w->render_stats().last_ms;
+      ASSERT_TRUE(w->Capture(cam, true).ok());
+      rgbd_ms += w->render_stats().last_ms;
+    }
+  }
+  const double frames = n * 3.0;
+  printf("[ info ] renderer set-up %.1f ms; per 640x480 frame: RGB %.1f ms, RGB+depth %.1f ms\n",
+         w->render_stats().setup_ms, rgb_ms / frames, rgbd_ms / frames);
+  SimOptions noisy;
+  noisy.noise.pixel_sigma = 3.0;
+  auto wn = MakeWorld(9, noisy);
+  ASSERT_TRUE(wn);
+  ASSERT_TRUE(wn->Capture("head_camera", false).ok());
+  double noisy_ms = 0;
+  for (int k = 0; k < n; ++k) {
+    ASSERT_TRUE(wn->Capture("head_camera", false).ok());
+    noisy_ms += wn->render_stats().last_ms;
+  }
+  printf("[ info ] head_camera RGB with pixel noise: %.1f ms per frame\n", noisy_ms / n);
+  RecordProperty("rgb_ms", std::to_string(rgb_ms / frames));
+  RecordProperty("rgbd_ms", std::to_string(rgbd_ms / frames));
+  EXPECT_GT(w->render_stats().frames, 0);
+}
+
+TEST(SimWorld, BoardLaidExactlyOnTheClearedTableIsDetected) {
+  auto w = MakeWorld(6);
+  ASSERT_TRUE(w);
+  w->ClearTable();
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(w->Advance().ok());
+  const GroundTruth t = w->ReadGroundTruth();
+  for (const BoxTruth* b : {&t.object, &t.obstacle, &t.pad}) {
+    EXPECT_LT(b->X_WO.translation().x(), -0.5) << b->name << " should be off the table";
+  }
+  const ChessboardSpec& spec = w->chessboard_spec();
+  const Mat3 R = (Mat3() << 0, -1, 0, -1, 0, 0, 0, 0, -1).finished();  // pattern up
+  const double z_top = t.table_top.X_WO.translation().z() + t.table_top.half_size_m.z();
+  const Vec3 centre_B(0.5 * (spec.inner_cols - 1) * spec.square_m,
+                      0.5 * (spec.inner_rows - 1) * spec.square_m, 0);
+  const Pose X_W_board = MakePose(R, Vec3(0.70, -0.22, z_top) - R * centre_B);
+  w->SetChessboardPose(X_W_board);
+  for (const std::string cam : {"head_camera", "left_hand_camera"}) {
+    const double err = WorstCornerErrorPx(*w, cam, X_W_board);
+    EXPECT_GE(err, 0) << cam << ": board not found";
+    EXPECT_LT(err, 1.0) << cam;
+  }
+}
+
+// ---- physics -----------------------------------------------------------------------------
+
+TEST(SimWorld, LimpArmFallsAndTorquesAreClipped) {
+  auto w = MakeWorld(1);
+  ASSERT_TRUE(w);
+  ASSERT_EQ(w->num_arm_joints(), 7);
+  const robot::ArmState s0 = w->ReadArmState();
+  ASSERT_TRUE(s0.q.isApprox(Eigen::Map<const Eigen::VectorXd>(w->scene().home_q.data(), 7), 1e-9));
+  EXPECT_EQ(w->time_s(), 0.0);
+  for (int k = 0; k < 100; ++k) ASSERT_TRUE(w->Advance().ok());
+  EXPECT_NEAR(w->time_s(), 0.2, 1e-9);
+  const robot::ArmState s1 = w->ReadArmState();
+  EXPECT_GT((s1.q - s0.q).norm(), 0.01) << "a limp arm should sag under gravity";
+  EXPECT_LT(s1.tau.norm(), 1e-12);
+
+  Eigen::VectorXd tau = Eigen::VectorXd::Constant(7, 1000.0);
+  tau[6] = -1000.0;
+  w->CommandArmTorques(tau);
+  w->ReadGroundTruth();  // observing does not apply the command early
+  EXPECT_LT(w->ReadArmState().tau.norm(), 1e-12);
+  ASSERT_TRUE(w->Advance().ok());
+  const robot::ArmState s2 = w->ReadArmState();
+  for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(s2.tau[i], 50.0);
+  EXPECT_DOUBLE_EQ(s2.tau[4], 15.0);
+  EXPECT_DOUBLE_EQ(s2.tau[6], -15.0);
+  EXPECT_THROW(w->CommandArmTorques(Eigen::VectorXd::Zero(6)), UsageError);
+  EXPECT_THROW(w->CommandArmTorques(Eigen::VectorXd::Constant(7, NAN)), UsageError);
+}
+
+TEST(SimWorld, GripperClosesUnderPositiveForce) {
+  auto w = MakeWorld(1);
+  ASSERT_TRUE(w);
+  const robot::GripperState g0 = w->ReadGripperState();
+  // Two fingers at 0.04 m each plus the pads' gap at zero travel.
+  EXPECT_NEAR(g0.width_m, 0.08 + 0.01, 1e-6);
+  const Eigen::VectorXd q_home = Eigen::Map<const Eigen::VectorXd>(w->scene().home_q.data(), 7);
+  w->CommandGripperForce(10.0);
+  double min_rate = 0;
+  for (int k = 0; k < 150; ++k) {
+    const robot::ArmState s = w->ReadArmState();  // hold the arm near home with a stiff PD
+    w->CommandArmTorques(400.0 * (q_home - s.q) - 20.0 * s.qd);
+    ASSERT_TRUE(w->Advance().ok());
+    min_rate = std::min(min_rate, w->ReadGripperState().width_rate_mps);
+  }
+  const robot::GripperState g1 = w->ReadGripperState();
+  EXPECT_LT(g1.width_m, g0.width_m - 0.05);
+  EXPECT_LT(min_rate, -0.05);
+  EXPECT_NEAR(g1.force_N, 10.0, 1e-9);
+  w->CommandGripperForce(-1000.0);  // opens, clipped to the motors' 40 N
+  ASSERT_TRUE(w->Advance().ok());
+  EXPECT_NEAR(w->ReadGripperState().force_N, -40.0, 1e-9);
+  EXPECT_FALSE(w->ReadGroundTruth().contacts.robot_touched_table);
+}
+
+TEST(SimWorld, DivergedPhysicsIsAnErrorNotACrash) {
+  // A copy of the scene with an absurdly stiff spring: explicit in MuJoCo's
+  // integrators, it blows up on the first step (no settling, so Create succeeds).
+  TempDir dir;
+  fs::create_directories(dir.path() / "robots");
+  fs::create_directories(dir.path() / "scenes");
+  fs::copy_file(kSourceDir + "/models/robots/baxter_like.xml",
+                dir.path() / "robots/baxter_like.xml");
+  std::string xml = ReadText(kSourceDir + "/models/scenes/pick_place.xml");
+  const std::string spring =
+      "<body name=\"spring\" pos=\"2 2 0.5\">"
+      "<joint name=\"spring_joint\" type=\"hinge\" axis=\"0 0 1\" limited=\"false\" ref=\"0.5\" "
+      "springref=\"0\" "
+      "stiffness=\"1e9\" damping=\"0\" armature=\"0\"/>"
+      "<inertial pos=\"0 0 0\" mass=\"0.001\" diaginertia=\"1e-6 1e-6 1e-6\"/></body></worldbody>";
+  const size_t at = xml.rfind("</worldbody>");
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, std::string("</worldbody>").size(), spring);
+  WriteText(dir.path() / "scenes/diverge.xml", xml);
+  nlohmann::json j = ReadJson(kScene);
+  j["mjcf"] = "diverge.xml";
+  j["settle_s"] = 0;
+  WriteText(dir.path() / "scenes/diverge.json", j.dump());
+
+  SimOptions o;
+  o.scene_path = (dir.path() / "scenes/diverge.json").string();
+  auto w = SimWorld::Create(o);
+  ASSERT_TRUE(w.ok()) << w.status().ToString();
+  const Status s = (*w)->Advance();
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.code(), StatusCode::kInternal);
+  EXPECT_NE(s.message().find("diverged"), std::string::npos) << s.message();
+  EXPECT_FALSE((*w)->Advance().ok()) << "a diverged world stays failed";
+}
+
+}  // namespace
+}  // namespace autograsp::sim

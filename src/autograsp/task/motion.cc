@@ -1,0 +1,107 @@
+#include "autograsp/task/motion.h"
+
+#include <cmath>
+
+#include "autograsp/control/gripper_controller.h"
+#include "autograsp/control/joint_controller.h"
+#include "autograsp/planning/cartesian_path.h"
+#include "autograsp/planning/joint_space_sampling.h"
+#include "autograsp/planning/joint_trajectory.h"
+#include "autograsp/robot/arm_kinematics.h"
+#include "autograsp/task/task_context.h"
+
+namespace autograsp::task {
+namespace {
+
+/// One control cycle: track `target`, command the gripper, advance the robot.
+Status ControlCycle(TaskContext& ctx, const control::JointTarget& target) {
+  const robot::ArmState state = ctx.robot().ReadArmState();
+  Result<control::JointCommand> cmd = ctx.controller().Compute(state, target);
+  if (!cmd.ok()) return cmd.status();
+  ctx.robot().CommandArmTorques(cmd->tau_Nm);
+  ctx.robot().CommandGripperForce(ctx.gripper().Update(ctx.robot().ReadGripperState()));
+  if (ctx.settings().keep_diagnostics && ctx.cycles % 20 == 0) {
+    ctx.diagnostics.executed_path_B.push_back(ctx.arm().ForwardKinematics(state.q).translation());
+  }
+  ++ctx.cycles;
+  return ctx.robot().Advance();
+}
+
+}  // namespace
+
+Pose MeasuredGripPose(TaskContext& ctx) {
+  return ctx.arm().ForwardKinematics(ctx.robot().ReadArmState().q);
+}
+
+Result<planning::JointTrajectory> PlanPath(TaskContext& ctx, const planning::CartesianPath& path) {
+  // Plan from the joint target the controller holds (where the arm is meant
+  // to be), so that consecutive motions join without a step.
+  const Eigen::VectorXd q_start =
+      ctx.q_target.size() ? ctx.q_target : Eigen::VectorXd(ctx.robot().ReadArmState().q);
+  planning::SampleOptions options;
+  Result<planning::JointTrajectory> traj =
+      planning::SampleIntoJointSpace(path, ctx.arm(), q_start, options);
+  if (traj.ok() && ctx.settings().keep_diagnostics) {
+    for (double t = 0; t <= path.duration_s(); t += 0.05) {
+      ctx.diagnostics.planned_path_B.push_back(path.PoseAt(t).translation());
+    }
+  }
+  return traj;
+}
+
+Result<planning::JointTrajectory> PlanLine(TaskContext& ctx, const std::string& name,
+                                           const Pose& X_BG_goal, const MotionLimits& limits) {
+  if (!IsFinite(X_BG_goal)) return InvalidInput(name + ": goal pose is not finite");
+  const Eigen::VectorXd q_start =
+      ctx.q_target.size() ? ctx.q_target : Eigen::VectorXd(ctx.robot().ReadArmState().q);
+  const Pose X_BG_start = ctx.arm().ForwardKinematics(q_start);
+  const double duration =
+      planning::MinJerkDuration(X_BG_start, X_BG_goal, limits.max_speed_mps,
+                                limits.max_angular_speed_radps, limits.min_duration_s);
+  planning::CartesianPath path(X_BG_start);
+  AG_RETURN_IF_ERROR(path.AppendLine(name, X_BG_goal, duration));
+  return PlanPath(ctx, path);
+}
+
+Status ExecuteTrajectory(TaskContext& ctx, const planning::JointTrajectory& traj,
+                         const std::string& what, const TrackingEnd& end,
+                         const Watchdog& watchdog) {
+  const double t0 = ctx.robot().time_s();
+  const Eigen::VectorXd q_final = traj.positions().back();
+  ctx.q_target = q_final;
+  while (true) {
+    const double t = ctx.robot().time_s() - t0 + traj.start_time_s();
+    const planning::JointState s = traj.Sample(std::min(t, traj.end_time_s()));
+    control::JointTarget target{s.q, s.qd, s.qdd};
+    if (t >= traj.end_time_s()) target = control::JointTarget{q_final, {}, {}};
+    AG_RETURN_IF_ERROR(ControlCycle(ctx, target));
+    if (watchdog) AG_RETURN_IF_ERROR(watchdog());
+    if (t >= traj.end_time_s()) {
+      const Eigen::VectorXd err = (ctx.robot().ReadArmState().q - q_final).cwiseAbs();
+      int joint = 0;
+      const double max_err = err.maxCoeff(&joint);
+      if (max_err <= end.tolerance_rad) return Status::Ok();
+      if (t >= traj.end_time_s() + end.settle_timeout_s) {
+        return Timeout(what + ": target not reached " + std::to_string(end.settle_timeout_s) +
+                       " s after the trajectory ended (joint " + ctx.arm().joint_names()[joint] +
+                       " off by " + std::to_string(max_err) + " rad)");
+      }
+    }
+  }
+}
+
+Status HoldUntil(TaskContext& ctx, const std::function<std::optional<Status>()>& done,
+                 double timeout_s, const std::string& what) {
+  if (ctx.q_target.size() == 0) ctx.q_target = ctx.robot().ReadArmState().q;
+  const control::JointTarget target{ctx.q_target, {}, {}};
+  const double t_end = ctx.robot().time_s() + timeout_s;
+  while (true) {
+    if (std::optional<Status> s = done()) return *s;
+    if (ctx.robot().time_s() >= t_end) {
+      return Timeout(what + ": no end condition within " + std::to_string(timeout_s) + " s");
+    }
+    AG_RETURN_IF_ERROR(ControlCycle(ctx, target));
+  }
+}
+
+}  // namespace autograsp::task

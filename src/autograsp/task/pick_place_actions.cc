@@ -1,0 +1,557 @@
+#include "autograsp/task/pick_place_actions.h"
+
+#include <cmath>
+
+#include "autograsp/common/timer.h"
+#include "autograsp/control/gripper_controller.h"
+#include "autograsp/perception/calibration.h"
+#include "autograsp/perception/color_blob.h"
+#include "autograsp/perception/orientation_estimator.h"
+#include "autograsp/perception/stereo.h"
+#include "autograsp/planning/cartesian_path.h"
+#include "autograsp/planning/joint_trajectory.h"
+#include "autograsp/planning/lift_over_spline.h"
+#include "autograsp/robot/arm_kinematics.h"
+#include "autograsp/robot/inverse_kinematics.h"
+#include "autograsp/task/motion.h"
+#include "autograsp/task/task_context.h"
+
+namespace autograsp::task {
+namespace {
+
+using ActionPtr = std::unique_ptr<Action>;
+
+/// Reads a number port or returns its error from the enclosing factory.
+#define AG_PORT(var, ports, name, fallback, lo, hi)              \
+  double var = 0;                                                \
+  {                                                              \
+    Result<double> r_ = (ports).Number(name, fallback, lo, hi);  \
+    if (!r_.ok()) return r_.status();                            \
+    var = *r_;                                                   \
+  }
+
+Result<perception::HsvRange> RangeForColor(const std::string& color) {
+  if (color == "red") return perception::DefaultRedRange();
+  if (color == "green") return perception::DefaultGreenRange();
+  if (color == "blue") return perception::DefaultBlueRange();
+  return InvalidInput("no HSV range for colour '" + color + "' (known: red, green, blue)");
+}
+
+Result<world::PerceivedItem> Item(TaskContext& ctx, const std::string& name) {
+  auto it = ctx.world.items.find(name);
+  if (it == ctx.world.items.end()) {
+    return Failed("item '" + name + "' has not been perceived (Perceive must run first)");
+  }
+  return it->second;
+}
+
+// ---------------------------------------------------------------- LoadCalibration
+class LoadCalibration : public Action {
+ public:
+  explicit LoadCalibration(std::string file) : file_(std::move(file)) {}
+  Status Run(TaskContext& ctx) override {
+    // No `file` port: the run's calibration (TaskSettings::calibration_file).
+    const std::string path = ctx.settings().Resolve(file_.empty() ? ctx.settings().calibration_file : file_);
+    Result<perception::StereoCalibration> cal = perception::LoadStereoCalibration(path);
+    if (!cal.ok()) return cal.status();
+    if (cal->camera1 != ctx.settings().camera1 || cal->camera2 != ctx.settings().camera2) {
+      return InvalidInput(path + ": calibration is for cameras " + cal->camera1 + "/" +
+                          cal->camera2 + ", the task uses " + ctx.settings().camera1 + "/" +
+                          ctx.settings().camera2);
+    }
+    if (!cal->has_table) return InvalidInput(path + ": calibration has no table frame (X_C1T)");
+    ctx.calibration = std::make_unique<perception::StereoCalibration>(std::move(cal).value());
+    // Camera 1 is fixed to the robot: its pose in B comes from the robot's own description.
+    const Pose X_BC1 = ctx.arm().FramePose(ctx.robot().ReadArmState().q, ctx.settings().camera1_frame);
+    ctx.world.X_BT = X_BC1 * ctx.calibration->X_C1T;
+    return Status::Ok();
+  }
+
+ private:
+  std::string file_;
+};
+
+// ---------------------------------------------------------------- Perceive
+/// HSV blobs of every library item in both stereo images, triangulated
+/// (eq. 5) and expressed in B and T.
+class Perceive : public Action {
+ public:
+  explicit Perceive(int attempts) : attempts_(attempts) {}
+  Status Run(TaskContext& ctx) override {
+    if (!ctx.calibration || !ctx.world.X_BT) {
+      return Failed("no stereo calibration loaded (LoadCalibration must run first)");
+    }
+    Status last = SensorFailure("no attempt made");
+    for (int attempt = 0; attempt < attempts_; ++attempt) {
+      Result<robot::CameraImage> img1 = ctx.robot().Capture(ctx.settings().camera1, false);
+      Result<robot::CameraImage> img2 = ctx.robot().Capture(ctx.settings().camera2, false);
+      if (!img1.ok() || !img2.ok()) {
+        last = !img1.ok() ? img1.status() : img2.status();
+        ctx.diagnostics.events.push_back("Perceive: lost frame: " + last.ToString());
+        continue;
+      }
+      if (ctx.settings().keep_diagnostics) {
+        ctx.diagnostics.image1 = *img1;
+        ctx.diagnostics.image2 = *img2;
+      }
+      last = Locate(ctx, *img1, *img2);
+      if (last.ok()) return last;
+      ctx.diagnostics.events.push_back("Perceive: attempt " + std::to_string(attempt + 1) +
+                                       " failed: " + last.ToString());
+    }
+    return last;
+  }
+
+ private:
+  Status Locate(TaskContext& ctx, const robot::CameraImage& img1, const robot::CameraImage& img2) {
+    ThreadCpuTimer timer;
+    const auto& items = ctx.library().items;
+    std::vector<perception::ColorBlobOptions> options;
+    for (const auto& spec : items) {
+      Result<perception::HsvRange> range = RangeForColor(spec.color);
+      if (!range.ok()) return range.status();
+      perception::ColorBlobOptions o;
+      o.range = *range;
+      options.push_back(o);
+    }
+    const auto blobs1 = perception::FindLargestColorBlobs(img1, options);
+    const auto blobs2 = perception::FindLargestColorBlobs(img2, options);
+    const Pose X_BC1 =
+        ctx.arm().FramePose(ctx.robot().ReadArmState().q, ctx.settings().camera1_frame);
+    const Pose X_TB = ctx.world.X_BT->inverse();
+    std::map<std::string, world::PerceivedItem> found;
+    for (size_t i = 0; i < items.size(); ++i) {
+      if (!blobs1[i].ok()) {
+        return NotFound(items[i].name + " (" + items[i].color + ") not found in " +
+                        img1.camera + ": " + blobs1[i].status().message());
+      }
+      if (!blobs2[i].ok()) {
+        return NotFound(items[i].name + " (" + items[i].color + ") not found in " +
+                        img2.camera + ": " + blobs2[i].status().message());
+      }
+      perception::TriangulationOptions tri;
+      tri.max_epipolar_error_px = 1e9;
+      Result<Vec3> p_C1 = perception::TriangulateRectified(*ctx.calibration, blobs1[i]->centroid_px,
+                                                           blobs2[i]->centroid_px, tri);
+      if (!p_C1.ok()) {
+        return Failed("triangulating " + items[i].name + ": " + p_C1.status().message());
+      }
+      world::PerceivedItem item;
+      item.spec = items[i];
+      item.p_B = X_BC1 * *p_C1;
+      item.p_T = X_TB * item.p_B;
+      item.stamp_s = img1.stamp_s;
+      found[items[i].name] = item;
+    }
+    ctx.timings_ms["perceive"].push_back(timer.ElapsedMs());
+    for (auto& [name, item] : found) ctx.world.items[name] = item;
+    if (ctx.settings().keep_diagnostics) {
+      ctx.diagnostics.detections1.clear();
+      ctx.diagnostics.detections2.clear();
+      for (size_t i = 0; i < items.size(); ++i) {
+        for (int cam = 0; cam < 2; ++cam) {
+          const perception::ColorBlob& b = cam == 0 ? *blobs1[i] : *blobs2[i];
+          ImageDetection d;
+          d.item = items[i].name;
+          d.u = b.centroid_px.x();
+          d.v = b.centroid_px.y();
+          for (const auto& c : b.contour_px) d.contour.emplace_back(c.x(), c.y());
+          (cam == 0 ? ctx.diagnostics.detections1 : ctx.diagnostics.detections2).push_back(d);
+        }
+      }
+    }
+    return Status::Ok();
+  }
+  int attempts_;
+};
+
+// ---------------------------------------------------------------- InspectObject
+/// Moves the hand camera above the object, looking straight down, and
+/// estimates the object's major-axis yaw in B from the hand image.
+class InspectObject : public Action {
+ public:
+  InspectObject(std::string item, double height_m, double settle_s, MotionLimits limits)
+      : item_(std::move(item)), height_m_(height_m), settle_s_(settle_s), limits_(limits) {}
+  Status Run(TaskContext& ctx) override {
+    Result<world::PerceivedItem> item = Item(ctx, item_);
+    if (!item.ok()) return item.status();
+    const Eigen::VectorXd q = ctx.robot().ReadArmState().q;
+    const std::string& cam = ctx.settings().hand_camera_frame;
+    // X_CG is fixed by the robot's description.
+    const Pose X_CG = ctx.arm().FramePose(q, cam).inverse() * ctx.arm().ForwardKinematics(q);
+    // Camera looking straight down (z_C = -z_B), image x along B's -y (as the arm reaches).
+    const Mat3 R_BC = (Mat3() << 0, -1, 0, -1, 0, 0, 0, 0, -1).finished();
+    const Pose X_BC = MakePose(R_BC, item->p_B + Vec3(0, 0, height_m_ + item->spec.height_m() / 2));
+    Result<planning::JointTrajectory> traj = PlanLine(ctx, "inspect", X_BC * X_CG, limits_);
+    if (!traj.ok()) return Failed("inspect pose: " + traj.status().message());
+    AG_RETURN_IF_ERROR(ExecuteTrajectory(ctx, *traj, "inspect"));
+    const double t_end = ctx.robot().time_s() + settle_s_;
+    AG_RETURN_IF_ERROR(HoldUntil(
+        ctx, [&]() -> std::optional<Status> {
+          if (ctx.robot().time_s() >= t_end) return Status::Ok();
+          return std::nullopt;
+        },
+        settle_s_ + 1.0, "inspect settle"));
+    Result<robot::CameraImage> img = ctx.robot().Capture(ctx.settings().hand_camera, false);
+    if (!img.ok()) img = ctx.robot().Capture(ctx.settings().hand_camera, false);
+    if (!img.ok()) return img.status();
+    ThreadCpuTimer timer;
+    Result<double> angle = ctx.orientation_estimator().EstimateAngle(*img);
+    if (!angle.ok()) return Failed(item_ + " orientation: " + angle.status().message());
+    // The image axis direction, as a direction in C, seen from B (the camera
+    // looks straight down, so the table plane maps to the image by a similarity).
+    const Pose X_BC_now = ctx.arm().FramePose(ctx.robot().ReadArmState().q, cam);
+    const Vec3 d_B = X_BC_now.linear() * Vec3(std::cos(*angle), std::sin(*angle), 0);
+    double yaw = std::atan2(d_B.y(), d_B.x());
+    yaw = std::fmod(yaw + 2 * M_PI, M_PI);
+    ctx.timings_ms["orientation"].push_back(timer.ElapsedMs());
+    ctx.world.items[item_].yaw_B = yaw;
+    if (ctx.settings().keep_diagnostics) ctx.diagnostics.hand_image = *img;
+    return Status::Ok();
+  }
+
+ private:
+  std::string item_;
+  double height_m_, settle_s_;
+  MotionLimits limits_;
+};
+
+// ---------------------------------------------------------------- ComputeGrasp
+/// A top grasp across the object's narrow side: G's z down, G's x along the
+/// object's major axis, at `grasp_height_m` above the table (the finger tips
+/// must clear it), with a pre-grasp `pregrasp_height_m` above. Of the two
+/// equivalent yaws (psi, psi + pi) the one IK reaches nearer the current
+/// joint angles is taken. Fails if IK reaches neither.
+class ComputeGrasp : public Action {
+ public:
+  ComputeGrasp(std::string item, double grasp_height_m, double pregrasp_height_m)
+      : item_(std::move(item)), grasp_height_m_(grasp_height_m), pregrasp_m_(pregrasp_height_m) {}
+  Status Run(TaskContext& ctx) override {
+    Result<world::PerceivedItem> item = Item(ctx, item_);
+    if (!item.ok()) return item.status();
+    if (!item->yaw_B) return Failed(item_ + " has no orientation (InspectObject must run first)");
+    const Eigen::VectorXd q = ctx.robot().ReadArmState().q;
+    const double z_table = ctx.world.table_height_B();
+    const double grasp_z = z_table + std::max(grasp_height_m_, 0.0);
+    std::optional<GraspPlan> best;
+    double best_cost = 1e300;
+    std::string why;
+    for (double yaw : {*item->yaw_B, *item->yaw_B + M_PI}) {
+      const Vec3 x(std::cos(yaw), std::sin(yaw), 0), z(0, 0, -1);
+      Mat3 R;
+      R << x, z.cross(x), z;
+      GraspPlan plan;
+      plan.X_BG_grasp = MakePose(R, Vec3(item->p_B.x(), item->p_B.y(), grasp_z));
+      plan.X_BG_pregrasp = MakePose(R, plan.X_BG_grasp.translation() + Vec3(0, 0, pregrasp_m_));
+      plan.p_GO_G = R.transpose() * (item->p_B - plan.X_BG_grasp.translation());
+      plan.object_width_m = std::min(item->spec.size_m.x(), item->spec.size_m.y());
+      Result<robot::IkSolution> pre = robot::SolveIk(ctx.arm(), plan.X_BG_pregrasp, q);
+      if (!pre.ok()) {
+        why = "pre-grasp: " + pre.status().message();
+        continue;
+      }
+      Result<robot::IkSolution> at = robot::SolveIk(ctx.arm(), plan.X_BG_grasp, pre->q);
+      if (!at.ok()) {
+        why = "grasp: " + at.status().message();
+        continue;
+      }
+      const double cost = (pre->q - q).norm();
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = plan;
+      }
+    }
+    if (!best) return NoSolution("no reachable top grasp of " + item_ + ": " + why);
+    ctx.grasp = best;
+    return Status::Ok();
+  }
+
+ private:
+  std::string item_;
+  double grasp_height_m_, pregrasp_m_;
+};
+
+// ---------------------------------------------------------------- Approach
+/// Opens the hand, moves G to the pre-grasp, then straight down to the grasp.
+class Approach : public Action {
+ public:
+  Approach(MotionLimits fast, MotionLimits slow) : fast_(fast), slow_(slow) {}
+  Status Run(TaskContext& ctx) override {
+    if (!ctx.grasp) return Failed("no grasp planned (ComputeGrasp must run first)");
+    ctx.gripper().Open();
+    Result<planning::JointTrajectory> to_pre = PlanLine(ctx, "approach", ctx.grasp->X_BG_pregrasp, fast_);
+    if (!to_pre.ok()) return to_pre.status();
+    AG_RETURN_IF_ERROR(ExecuteTrajectory(ctx, *to_pre, "approach"));
+    Result<planning::JointTrajectory> down = PlanLine(ctx, "descend", ctx.grasp->X_BG_grasp, slow_);
+    if (!down.ok()) return down.status();
+    return ExecuteTrajectory(ctx, *down, "descend");
+  }
+
+ private:
+  MotionLimits fast_, slow_;
+};
+
+// ---------------------------------------------------------------- Grasp
+/// Closes the hand with a force limit until it holds (fingers stopped on the
+/// object at about its width) or closes on nothing.
+class Grasp : public Action {
+ public:
+  Grasp(double force_N, double timeout_s) : force_N_(force_N), timeout_s_(timeout_s) {}
+  Status Run(TaskContext& ctx) override {
+    if (!ctx.grasp) return Failed("no grasp planned (ComputeGrasp must run first)");
+    ctx.gripper().Close(force_N_);
+    const double expected = ctx.grasp->object_width_m;
+    Status s = HoldUntil(
+        ctx, [&]() -> std::optional<Status> {
+          const auto state = ctx.gripper().Detect(ctx.robot().ReadGripperState());
+          if (state == control::GraspState::kHolding) return Status::Ok();
+          if (state == control::GraspState::kEmpty) {
+            return Failed("grasp missed: the fingers closed on nothing");
+          }
+          return std::nullopt;
+        },
+        timeout_s_, "grasp");
+    if (!s.ok()) return s;
+    const double width = ctx.robot().ReadGripperState().width_m;
+    if (std::fabs(width - expected) > 0.015) {
+      return Failed("grasp holds something " + std::to_string(width * 1000) +
+                    " mm wide, the object is " + std::to_string(expected * 1000) + " mm");
+    }
+    return Status::Ok();
+  }
+
+ private:
+  double force_N_, timeout_s_;
+};
+
+/// Fails when the hand no longer holds (the object slipped out).
+Watchdog HoldingWatchdog(TaskContext& ctx, const std::string& what) {
+  return [&ctx, what]() -> Status {
+    if (ctx.gripper().Detect(ctx.robot().ReadGripperState()) == control::GraspState::kEmpty) {
+      return Failed(what + ": the object slipped out of the hand");
+    }
+    return Status::Ok();
+  };
+}
+
+// ---------------------------------------------------------------- Lift
+class Lift : public Action {
+ public:
+  Lift(double height_m, MotionLimits limits) : height_m_(height_m), limits_(limits) {}
+  Status Run(TaskContext& ctx) override {
+    Pose goal = MeasuredGripPose(ctx);
+    if (ctx.grasp) goal.linear() = ctx.grasp->X_BG_grasp.linear();
+    goal.translation() = ctx.grasp ? ctx.grasp->X_BG_grasp.translation() : goal.translation();
+    goal.translation().z() += height_m_;
+    Result<planning::JointTrajectory> traj = PlanLine(ctx, "lift", goal, limits_);
+    if (!traj.ok()) return traj.status();
+    return ExecuteTrajectory(ctx, *traj, "lift", {}, HoldingWatchdog(ctx, "lift"));
+  }
+
+ private:
+  double height_m_;
+  MotionLimits limits_;
+};
+
+// ---------------------------------------------------------------- CarryOver
+/// The paper's lift-over-obstacle spline (eq. 8-15) from the held object's
+/// current centre, over the obstacle, to K2 h_object above the pad.
+class CarryOver : public Action {
+ public:
+  CarryOver(double k1, double k2, double duration_s, double min_clearance_m)
+      : k1_(k1), k2_(k2), duration_s_(duration_s), min_clearance_m_(min_clearance_m) {}
+  Status Run(TaskContext& ctx) override {
+    if (!ctx.grasp) return Failed("no grasp planned");
+    Result<world::PerceivedItem> object = Item(ctx, "object");
+    Result<world::PerceivedItem> obstacle = Item(ctx, "obstacle");
+    Result<world::PerceivedItem> pad = Item(ctx, "pad");
+    if (!object.ok()) return object.status();
+    if (!obstacle.ok()) return obstacle.status();
+    if (!pad.ok()) return pad.status();
+    const Pose X_BG = MeasuredGripPose(ctx);
+    const Pose X_GO = Translation(ctx.grasp->p_GO_G);
+    const Pose X_BO = MakePose(X_BG.linear(), (X_BG * X_GO).translation());
+    planning::LiftOverSplineOptions opt;
+    opt.k1 = k1_;
+    opt.k2 = k2_;
+    opt.duration_s = duration_s_;
+    Result<planning::LiftOverSpline> spline = planning::LiftOverSpline::Create(
+        X_BO.translation(), object->spec.height_m(), obstacle->p_B, obstacle->spec.height_m(),
+        pad->p_B, pad->spec.height_m(), opt);
+    if (!spline.ok()) return spline.status();
+    planning::ObstacleBox box;
+    box.p_T_center = obstacle->p_B;
+    box.half_extents_m = obstacle->spec.size_m.head<2>() / 2;
+    box.height_m = obstacle->spec.height_m();
+    const double object_radius = object->spec.size_m.head<2>().norm() / 2;
+    const double clearance = spline->MinClearance(box, object_radius + 0.01);
+    if (clearance < min_clearance_m_) {
+      return NoSolution("carry-over path clears the obstacle by " +
+                        std::to_string(clearance * 1000) + " mm, less than the " +
+                        std::to_string(min_clearance_m_ * 1000) + " mm required (raise k1)");
+    }
+    Result<planning::LiftOverSegment> seg =
+        planning::LiftOverSegment::Create(*spline, X_BO.linear(), 0.0, X_GO.inverse());
+    if (!seg.ok()) return seg.status();
+    planning::CartesianPath path;
+    AG_RETURN_IF_ERROR(path.Append(planning::segment_names::kCarryOver, *seg));
+    Result<planning::JointTrajectory> traj = PlanPath(ctx, path);
+    if (!traj.ok()) return traj.status();
+    return ExecuteTrajectory(ctx, *traj, "carry_over", {}, HoldingWatchdog(ctx, "carry_over"));
+  }
+
+ private:
+  double k1_, k2_, duration_s_, min_clearance_m_;
+};
+
+// ---------------------------------------------------------------- Place
+/// Lowers the object straight down until its bottom is `gap_m` above the
+/// pad's top.
+class Place : public Action {
+ public:
+  Place(double gap_m, MotionLimits limits) : gap_m_(gap_m), limits_(limits) {}
+  Status Run(TaskContext& ctx) override {
+    if (!ctx.grasp) return Failed("no grasp planned");
+    Result<world::PerceivedItem> object = Item(ctx, "object");
+    Result<world::PerceivedItem> pad = Item(ctx, "pad");
+    if (!object.ok()) return object.status();
+    if (!pad.ok()) return pad.status();
+    const Pose X_BG = MeasuredGripPose(ctx);
+    const double object_z = (X_BG * ctx.grasp->p_GO_G).z();
+    const double target_z = pad->p_B.z() + pad->spec.height_m() / 2 + object->spec.height_m() / 2 + gap_m_;
+    Pose goal = X_BG;
+    goal.translation().z() += target_z - object_z;
+    Result<planning::JointTrajectory> traj = PlanLine(ctx, "place", goal, limits_);
+    if (!traj.ok()) return traj.status();
+    return ExecuteTrajectory(ctx, *traj, "place", {}, HoldingWatchdog(ctx, "place"));
+  }
+
+ private:
+  double gap_m_;
+  MotionLimits limits_;
+};
+
+// ---------------------------------------------------------------- Release
+class Release : public Action {
+ public:
+  explicit Release(double timeout_s) : timeout_s_(timeout_s) {}
+  Status Run(TaskContext& ctx) override {
+    const double needed = (ctx.grasp ? ctx.grasp->object_width_m : 0.0) + 0.02;
+    ctx.gripper().Open();
+    return HoldUntil(
+        ctx, [&]() -> std::optional<Status> {
+          if (ctx.robot().ReadGripperState().width_m >= needed) return Status::Ok();
+          return std::nullopt;
+        },
+        timeout_s_, "release");
+  }
+
+ private:
+  double timeout_s_;
+};
+
+// ---------------------------------------------------------------- Retreat
+class Retreat : public Action {
+ public:
+  Retreat(double height_m, double settle_s, MotionLimits limits)
+      : height_m_(height_m), settle_s_(settle_s), limits_(limits) {}
+  Status Run(TaskContext& ctx) override {
+    Pose goal = MeasuredGripPose(ctx);
+    goal.translation().z() += height_m_;
+    Result<planning::JointTrajectory> traj = PlanLine(ctx, "retreat", goal, limits_);
+    if (!traj.ok()) return traj.status();
+    AG_RETURN_IF_ERROR(ExecuteTrajectory(ctx, *traj, "retreat"));
+    const double t_end = ctx.robot().time_s() + settle_s_;
+    return HoldUntil(
+        ctx, [&]() -> std::optional<Status> {
+          if (ctx.robot().time_s() >= t_end) return Status::Ok();
+          return std::nullopt;
+        },
+        settle_s_ + 1.0, "retreat settle");
+  }
+
+ private:
+  double height_m_, settle_s_;
+  MotionLimits limits_;
+};
+
+Result<MotionLimits> ReadLimits(PortReader& p, double speed, double min_duration) {
+  MotionLimits l;
+  AG_PORT(v, p, "speed_mps", speed, 0.01, 1.0);
+  AG_PORT(w, p, "angular_speed_radps", 1.0, 0.05, 3.0);
+  l.max_speed_mps = v;
+  l.max_angular_speed_radps = w;
+  l.min_duration_s = min_duration;
+  return l;
+}
+
+}  // namespace
+
+void RegisterPickPlaceActions(ActionRegistry& reg) {
+  reg.Register("LoadCalibration", [](PortReader& p) -> Result<ActionPtr> {
+    return ActionPtr(new LoadCalibration(p.String("file", "")));
+  });
+  reg.Register("Perceive", [](PortReader& p) -> Result<ActionPtr> {
+    AG_PORT(attempts, p, "attempts", 3, 1, 20);
+    return ActionPtr(new Perceive(static_cast<int>(attempts)));
+  });
+  reg.Register("InspectObject", [](PortReader& p) -> Result<ActionPtr> {
+    const std::string item = p.String("item", "object");
+    AG_PORT(h, p, "height_m", 0.30, 0.1, 0.8);
+    AG_PORT(settle, p, "settle_s", 0.3, 0.0, 5.0);
+    Result<MotionLimits> l = ReadLimits(p, 0.3, 0.5);
+    if (!l.ok()) return l.status();
+    return ActionPtr(new InspectObject(item, h, settle, *l));
+  });
+  reg.Register("ComputeGrasp", [](PortReader& p) -> Result<ActionPtr> {
+    const std::string item = p.String("item", "object");
+    AG_PORT(gh, p, "grasp_height_m", 0.038, 0.0, 0.3);
+    AG_PORT(ph, p, "pregrasp_height_m", 0.12, 0.02, 0.5);
+    return ActionPtr(new ComputeGrasp(item, gh, ph));
+  });
+  reg.Register("Approach", [](PortReader& p) -> Result<ActionPtr> {
+    Result<MotionLimits> fast = ReadLimits(p, 0.25, 0.5);
+    if (!fast.ok()) return fast.status();
+    AG_PORT(slow, p, "descend_speed_mps", 0.06, 0.01, 0.5);
+    MotionLimits s = *fast;
+    s.max_speed_mps = slow;
+    return ActionPtr(new Approach(*fast, s));
+  });
+  reg.Register("Grasp", [](PortReader& p) -> Result<ActionPtr> {
+    AG_PORT(force, p, "force_N", 15, 0.5, 40);
+    AG_PORT(timeout, p, "timeout_s", 2.0, 0.1, 30);
+    return ActionPtr(new Grasp(force, timeout));
+  });
+  reg.Register("Lift", [](PortReader& p) -> Result<ActionPtr> {
+    AG_PORT(h, p, "height_m", 0.06, 0.005, 0.5);
+    Result<MotionLimits> l = ReadLimits(p, 0.08, 0.5);
+    if (!l.ok()) return l.status();
+    return ActionPtr(new Lift(h, *l));
+  });
+  reg.Register("CarryOver", [](PortReader& p) -> Result<ActionPtr> {
+    AG_PORT(k1, p, "k1", 1.0, 0.5, 5.0);
+    AG_PORT(k2, p, "k2", 0.6, 0.5, 5.0);
+    AG_PORT(d, p, "duration_s", 4.0, 0.5, 30);
+    AG_PORT(c, p, "min_clearance_m", 0.02, 0.0, 0.5);
+    return ActionPtr(new CarryOver(k1, k2, d, c));
+  });
+  reg.Register("Place", [](PortReader& p) -> Result<ActionPtr> {
+    AG_PORT(gap, p, "gap_m", 0.002, -0.01, 0.05);
+    Result<MotionLimits> l = ReadLimits(p, 0.04, 0.3);
+    if (!l.ok()) return l.status();
+    return ActionPtr(new Place(gap, *l));
+  });
+  reg.Register("Release", [](PortReader& p) -> Result<ActionPtr> {
+    AG_PORT(timeout, p, "timeout_s", 2.0, 0.1, 30);
+    return ActionPtr(new Release(timeout));
+  });
+  reg.Register("Retreat", [](PortReader& p) -> Result<ActionPtr> {
+    AG_PORT(h, p, "height_m", 0.12, 0.01, 0.5);
+    AG_PORT(settle, p, "settle_s", 0.5, 0.0, 5.0);
+    Result<MotionLimits> l = ReadLimits(p, 0.15, 0.5);
+    if (!l.ok()) return l.status();
+    return ActionPtr(new Retreat(h, settle, *l));
+  });
+}
+
+}  // namespace autograsp::task

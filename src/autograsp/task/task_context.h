@@ -1,0 +1,121 @@
+#pragma once
+/// The blackboard a task runs against: the robot (through RobotInterface
+/// only), the robot's own description and kinematics, the object library, the
+/// world model perception builds, the plan, and diagnostics for reports.
+/// Nothing here comes from the simulator.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "autograsp/math/pose.h"
+#include "autograsp/robot/sensor_types.h"
+#include "autograsp/task/metered_robot.h"
+#include "autograsp/world/object_library.h"
+#include "autograsp/world/world_model.h"
+
+namespace autograsp::robot {
+class RobotModel;
+class ArmKinematics;
+}  // namespace autograsp::robot
+namespace autograsp::perception {
+struct StereoCalibration;
+class OrientationEstimator;
+}  // namespace autograsp::perception
+namespace autograsp::control {
+class JointTrackingController;
+class GripperController;
+}  // namespace autograsp::control
+
+namespace autograsp::task {
+
+/// Fixed settings of a task run (paths are absolute or relative to root_dir).
+struct TaskSettings {
+  std::string root_dir = ".";                ///< resolves relative paths
+  std::string robot_model = "models/robots/baxter_like.xml";
+  std::string object_library = "models/objects/pick_place_items.json";
+  std::string calibration_file = "data/calibration/stereo.yml";  ///< LoadCalibration's default
+  std::string camera1 = "head_camera";       ///< stereo reference camera (fixed on the robot)
+  std::string camera2 = "left_hand_camera";  ///< second stereo camera
+  std::string hand_camera = "right_hand_camera";
+  std::string camera1_frame = "head_camera_optical";         ///< its optical frame in the description
+  std::string hand_camera_frame = "right_hand_camera_optical";
+  std::string arm_root = "base";             ///< frame B
+  std::string arm_tip = "r_grip";            ///< frame G
+  std::string orientation_estimator = "moments";
+  bool keep_diagnostics = false;             ///< keep images and paths for --record
+  /// Resolves `path` against root_dir unless it is absolute.
+  std::string Resolve(const std::string& path) const;
+};
+
+/// Detection of one item in one image, for drawing.
+struct ImageDetection {
+  std::string item;
+  double u = 0, v = 0;                 ///< centroid, px
+  std::vector<std::pair<int, int>> contour;  ///< outer contour, px
+};
+
+/// What the stack keeps for reports when settings.keep_diagnostics is set.
+struct Diagnostics {
+  robot::CameraImage image1, image2, hand_image;
+  std::vector<ImageDetection> detections1, detections2, hand_detections;
+  std::vector<Vec3> planned_path_B;   ///< planned grasp-frame positions, m
+  std::vector<Vec3> executed_path_B;  ///< measured grasp-frame positions (FK of encoders), m
+  std::vector<std::string> events;    ///< human-readable notes (fallbacks taken etc.)
+};
+
+/// The grasp the planner chose.
+struct GraspPlan {
+  Pose X_BG_grasp;     ///< grasp frame at the grasp, in B
+  Pose X_BG_pregrasp;  ///< above it, in B
+  Vec3 p_GO_G;         ///< object centre in the grasp frame while held, m
+  double object_width_m = 0;  ///< jaw opening the object needs (its narrow side), m
+};
+
+class TaskContext {
+ public:
+  /// The robot must outlive the context.
+  TaskContext(robot::RobotInterface& robot, TaskSettings settings);
+  ~TaskContext();
+  TaskContext(const TaskContext&) = delete;
+  TaskContext& operator=(const TaskContext&) = delete;
+
+  /// Loads the robot description, builds the arm kinematics and the object
+  /// library, and creates the orientation estimator named in the settings.
+  Status Initialize();
+
+  MeteredRobot& robot() { return robot_; }
+  const TaskSettings& settings() const { return settings_; }
+  const robot::RobotModel& model() const { return *model_; }
+  const robot::ArmKinematics& arm() const { return *arm_; }
+  const world::ObjectLibrary& library() const { return library_; }
+  perception::OrientationEstimator& orientation_estimator() { return *orientation_; }
+  control::JointTrackingController& controller() { return *controller_; }
+  control::GripperController& gripper() { return *gripper_; }
+
+  world::WorldModel world;
+  std::unique_ptr<perception::StereoCalibration> calibration;
+  std::optional<GraspPlan> grasp;
+  /// Joint configuration the arm started in (its home), rad.
+  Eigen::VectorXd q_home;
+  /// Stage timings (compute only), ms, e.g. "perceive".
+  std::map<std::string, std::vector<double>> timings_ms;
+  Diagnostics diagnostics;
+  /// Joint target the controller holds between motions, rad.
+  Eigen::VectorXd q_target;
+  /// Control cycles run so far (for sub-sampling diagnostics).
+  long cycles = 0;
+
+ private:
+  MeteredRobot robot_;
+  TaskSettings settings_;
+  std::unique_ptr<robot::RobotModel> model_;
+  std::unique_ptr<robot::ArmKinematics> arm_;
+  world::ObjectLibrary library_;
+  std::unique_ptr<perception::OrientationEstimator> orientation_;
+  std::unique_ptr<control::JointTrackingController> controller_;
+  std::unique_ptr<control::GripperController> gripper_;
+};
+
+}  // namespace autograsp::task

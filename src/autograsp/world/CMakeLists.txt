@@ -1,0 +1,1 @@
+autograsp_module(NAME world DEPS autograsp::math PRIVATE_DEPS nlohmann_json::nlohmann_json)
