@@ -46,9 +46,9 @@ Result<BoardPose> EstimateBoardPoseWithRms(const robot::CameraImage& image,
   cv::Mat R;
   cv::Rodrigues(rvec, R);
   BoardPose out;
-  out.X_CB = MakePose(FromCvMat<3, 3>(R), FromCvMat<3, 1>(tvec));
+  out.X_CP = MakePose(FromCvMat<3, 3>(R), FromCvMat<3, 1>(tvec));
   out.rms_px = std::sqrt(sq / projected.size());
-  if (!IsFinite(out.X_CB)) return Internal("EstimateBoardPose: non-finite pose");
+  if (!IsFinite(out.X_CP)) return Internal("EstimateBoardPose: non-finite pose");
   return out;
 }
 
@@ -58,7 +58,7 @@ Result<Pose> EstimateBoardPose(const robot::CameraImage& image, const CameraIntr
                                const ChessboardSpec& spec) {
   Result<internal::BoardPose> pose = internal::EstimateBoardPoseWithRms(image, intrinsics, spec);
   if (!pose.ok()) return pose.status();
-  return pose->X_CB;
+  return pose->X_CP;
 }
 
 Status AddTableFrame(StereoCalibration* calib, const robot::CameraImage& table_view1,
@@ -66,7 +66,7 @@ Status AddTableFrame(StereoCalibration* calib, const robot::CameraImage& table_v
   Result<internal::BoardPose> pose =
       internal::EstimateBoardPoseWithRms(table_view1, calib->cam1, spec);
   if (!pose.ok()) return pose.status();
-  Pose X_C1T = pose->X_CB;
+  Pose X_C1T = pose->X_CP;
   // z of the table frame must point towards camera 1: the camera origin, seen
   // from the board origin, is -p_C1B.
   const Vec3 z_C1 = X_C1T.linear().col(2);

@@ -4,10 +4,11 @@
 /// board poses by PnP (eq. 2) and the table frame; YAML save/load.
 ///
 /// Frames: C1, C2 the two cameras' optical frames (z forward, x right,
-/// y down); B a chessboard's frame (origin at its first canonical corner, x
-/// along a row of corners, y along a column, z = x cross y, which points
-/// into the board, away from a camera that sees its front); T the table
-/// frame (on the table, z up out of the table). Lengths in metres, pixels px.
+/// y down); P a chessboard's (calibration pattern's) frame: origin at its
+/// first canonical corner, x along a row of corners, y along a column,
+/// z = x cross y, which points into the board, away from a camera that sees
+/// its front; T the table frame (on the table, z up out of the table).
+/// Lengths in metres, pixels px.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -29,8 +30,8 @@ struct ChessboardSpec {
   Status Check() const;
 };
 
-/// The board's inner corners in its own frame B, in canonical order (row
-/// by row, `cols` corners per row): p_B = (c * square_m, r * square_m, 0), m.
+/// The board's inner corners in its own frame P, in canonical order (row
+/// by row, `cols` corners per row): p_P = (c * square_m, r * square_m, 0), m.
 std::vector<Eigen::Vector3d> ChessboardObjectPoints(const ChessboardSpec& spec);
 
 /// Finds the inner corners of `spec`'s board in `image`, refined to sub-pixel
@@ -116,7 +117,7 @@ Result<StereoCalibration> CalibrateStereo(const std::vector<robot::CameraImage>&
                                           const ChessboardSpec& spec,
                                           const StereoCalibrationOptions& options = {});
 
-/// Pose X_CB of the chessboard in the camera frame by PnP (paper eq. 2:
+/// Pose X_CP of the chessboard in the camera frame by PnP (paper eq. 2:
 /// cv::solvePnP, IPPE for planar targets then Levenberg-Marquardt), m.
 /// Errors: InvalidInput for a bad image/spec or an image whose size differs
 /// from the intrinsics'; NotFound if the board is not detected.

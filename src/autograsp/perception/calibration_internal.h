@@ -27,7 +27,7 @@ cv::Mat DistToCv(const CameraIntrinsics& in);
 
 /// A board pose with the RMS reprojection error of its corners.
 struct BoardPose {
-  Pose X_CB;
+  Pose X_CP;
   double rms_px = 0;
 };
 

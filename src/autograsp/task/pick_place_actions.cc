@@ -4,6 +4,7 @@
 
 #include "autograsp/common/timer.h"
 #include "autograsp/control/gripper_controller.h"
+#include "autograsp/perception/box_localizer.h"
 #include "autograsp/perception/calibration.h"
 #include "autograsp/perception/color_blob.h"
 #include "autograsp/perception/orientation_estimator.h"
@@ -136,9 +137,22 @@ class Perceive : public Action {
       if (!p_C1.ok()) {
         return Failed("triangulating " + items[i].name + ": " + p_C1.status().message());
       }
+      // The mask centroids are not images of one 3D point (each camera sees
+      // other faces; perspective): fit the item's known box to both blobs.
+      auto observe = [](const perception::ColorBlob& b) {
+        std::vector<Eigen::Vector2d> outline;
+        outline.reserve(b.contour_px.size());
+        for (const auto& c : b.contour_px) outline.emplace_back(c.x(), c.y());
+        perception::BlobObservation o = perception::PolygonObservation(outline);
+        o.centroid_px = b.centroid_px;
+        return o;
+      };
+      Result<perception::BoxFit> fit = perception::RefineBoxCentre(
+          *ctx.calibration, items[i].size_m, *p_C1, observe(*blobs1[i]), observe(*blobs2[i]));
+      if (!fit.ok()) return Failed("locating " + items[i].name + ": " + fit.status().message());
       world::PerceivedItem item;
       item.spec = items[i];
-      item.p_B = X_BC1 * *p_C1;
+      item.p_B = X_BC1 * fit->p_C1;
       item.p_T = X_TB * item.p_B;
       item.stamp_s = img1.stamp_s;
       found[items[i].name] = item;

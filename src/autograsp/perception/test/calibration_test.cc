@@ -27,9 +27,9 @@ class StereoCalibrationTest : public ::testing::Test {
     poses_ = new std::vector<Pose>(rig_->BoardPoses(15, 42));
     views1_ = new std::vector<robot::CameraImage>;
     views2_ = new std::vector<robot::CameraImage>;
-    for (const Pose& X_C1B : *poses_) {
-      views1_->push_back(RenderBoard(rig_->K1, rig_->width, rig_->height, X_C1B, rig_->spec, "cam1"));
-      views2_->push_back(RenderBoard(rig_->K2, rig_->width, rig_->height, rig_->X_C2C1() * X_C1B,
+    for (const Pose& X_C1P : *poses_) {
+      views1_->push_back(RenderBoard(rig_->K1, rig_->width, rig_->height, X_C1P, rig_->spec, "cam1"));
+      views2_->push_back(RenderBoard(rig_->K2, rig_->width, rig_->height, rig_->X_C2C1() * X_C1P,
                                      rig_->spec, "cam2"));
     }
     Result<StereoCalibration> c = CalibrateStereo(*views1_, *views2_, rig_->spec);
@@ -157,11 +157,11 @@ TEST_F(StereoCalibrationTest, CornersAreAccurateAndInCanonicalOrder) {
   }
   // A board turned upside down in the image: the first corner reported is
   // still the top-left one (the physically last corner).
-  const Pose X_C1B = (*poses_)[0] *
+  const Pose X_C1P = (*poses_)[0] *
                      MakePose(RotZ(M_PI), Vec3((spec.cols - 1) * spec.square_m,
                                                (spec.rows - 1) * spec.square_m, 0));
   const robot::CameraImage flipped =
-      RenderBoard(rig_->K1, rig_->width, rig_->height, X_C1B, spec, "cam1");
+      RenderBoard(rig_->K1, rig_->width, rig_->height, X_C1P, spec, "cam1");
   const Result<std::vector<Eigen::Vector2d>> c0 = FindChessboardCorners((*views1_)[0], spec);
   const Result<std::vector<Eigen::Vector2d>> c1 = FindChessboardCorners(flipped, spec);
   ASSERT_TRUE(c0.ok());
@@ -205,12 +205,12 @@ TEST(ChessboardTest, NoBoardIsNotFound) {
 TEST(BoardPoseTest, PnpRecoversAKnownPose) {
   const StereoRig rig;
   CameraIntrinsics in{rig.K1, Eigen::Matrix<double, 5, 1>::Zero(), rig.width, rig.height};
-  for (const Pose& X_CB : rig.BoardPoses(3, 7)) {
-    const robot::CameraImage im = RenderBoard(rig.K1, rig.width, rig.height, X_CB, rig.spec);
+  for (const Pose& X_CP : rig.BoardPoses(3, 7)) {
+    const robot::CameraImage im = RenderBoard(rig.K1, rig.width, rig.height, X_CP, rig.spec);
     const Result<Pose> X = EstimateBoardPose(im, in, rig.spec);
     ASSERT_TRUE(X.ok()) << X.status().ToString();
-    EXPECT_LT((X->translation() - X_CB.translation()).norm(), 1e-3);
-    EXPECT_LT(RotationAngle(X->linear(), X_CB.linear()), 0.1 * kDeg);
+    EXPECT_LT((X->translation() - X_CP.translation()).norm(), 1e-3);
+    EXPECT_LT(RotationAngle(X->linear(), X_CP.linear()), 0.1 * kDeg);
   }
   CameraIntrinsics wrong = in;
   wrong.width = 800;
@@ -229,27 +229,27 @@ TEST(BoardPoseTest, TableFrameHasZUpTowardsTheCamera) {
   const Mat3 R_C1W = RotX(-(90 + 50) * kDeg).transpose();
   const Vec3 p_C1_board_centre(0.0, 0.0, 0.9);
   const ChessboardSpec& s = rig.spec;
-  const Vec3 centre_B((s.cols - 1) * s.square_m / 2, (s.rows - 1) * s.square_m / 2, 0);
+  const Vec3 centre_P((s.cols - 1) * s.square_m / 2, (s.rows - 1) * s.square_m / 2, 0);
   // Board frame: x along world x, y along world -y (so it looks upright from
   // the camera), z into the table (world -z).
-  const Mat3 R_WB = RotX(M_PI);
-  const Mat3 R_C1B = R_C1W * R_WB;
-  const Pose X_C1B = MakePose(R_C1B, p_C1_board_centre - R_C1B * centre_B);
-  ASSERT_TRUE(testing::BoardVisible(rig.K1, rig.width, rig.height, X_C1B, s));
-  const robot::CameraImage im = RenderBoard(rig.K1, rig.width, rig.height, X_C1B, s, "cam1");
+  const Mat3 R_WP = RotX(M_PI);
+  const Mat3 R_C1P = R_C1W * R_WP;
+  const Pose X_C1P = MakePose(R_C1P, p_C1_board_centre - R_C1P * centre_P);
+  ASSERT_TRUE(testing::BoardVisible(rig.K1, rig.width, rig.height, X_C1P, s));
+  const robot::CameraImage im = RenderBoard(rig.K1, rig.width, rig.height, X_C1P, s, "cam1");
 
   EXPECT_THROW(TableFromCamera1(calib, Vec3::Zero()), std::invalid_argument);
   ASSERT_TRUE(AddTableFrame(&calib, im, s).ok());
   EXPECT_TRUE(calib.has_table);
   EXPECT_LT(calib.table_rms_px, 0.2);
   // The table frame is the board frame turned about x: z = world up.
-  const Pose X_C1T_true = X_C1B * MakePose(RotX(M_PI), Vec3::Zero());
+  const Pose X_C1T_true = X_C1P * MakePose(RotX(M_PI), Vec3::Zero());
   EXPECT_LT((calib.X_C1T.translation() - X_C1T_true.translation()).norm(), 1e-3);
   EXPECT_LT(RotationAngle(calib.X_C1T.linear(), X_C1T_true.linear()), 0.1 * kDeg);
   const Vec3 up_C1 = R_C1W * Vec3::UnitZ();
   EXPECT_GT(calib.X_C1T.linear().col(2).dot(up_C1), 0.999);
   // A point 0.1 m above the board's first corner is at table z = +0.1.
-  const Vec3 p_C1 = X_C1B.translation() + 0.1 * up_C1;
+  const Vec3 p_C1 = X_C1P.translation() + 0.1 * up_C1;
   const Vec3 p_T = TableFromCamera1(calib, p_C1);
   EXPECT_NEAR(p_T.z(), 0.1, 1e-3);
   EXPECT_NEAR(p_T.head<2>().norm(), 0, 1e-3);

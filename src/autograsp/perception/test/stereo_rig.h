@@ -19,21 +19,21 @@ struct StereoRig {
 
   Pose X_C2C1() const { return X_C1C2.inverse(); }
 
-  /// `n` board poses X_C1B, roughly upright and facing the cameras, in front
+  /// `n` board poses X_C1P, roughly upright and facing the cameras, in front
   /// of both, each seen whole by both cameras.
   std::vector<Pose> BoardPoses(int n, uint32_t seed) const {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> tilt(-0.7, 0.7), roll(-0.2, 0.2), depth(0.6, 1.1),
         lateral(-0.12, 0.12);
     std::vector<Pose> out;
-    const Vec3 centre_B((spec.cols - 1) * spec.square_m / 2, (spec.rows - 1) * spec.square_m / 2, 0);
+    const Vec3 centre_P((spec.cols - 1) * spec.square_m / 2, (spec.rows - 1) * spec.square_m / 2, 0);
     while (static_cast<int>(out.size()) < n) {
       const Mat3 R = RotX(tilt(rng)) * RotY(tilt(rng)) * RotZ(roll(rng));
       const Vec3 centre_C1(0.15 + lateral(rng), lateral(rng), depth(rng));
-      const Pose X_C1B = MakePose(R, centre_C1 - R * centre_B);
-      if (BoardVisible(K1, width, height, X_C1B, spec) &&
-          BoardVisible(K2, width, height, X_C2C1() * X_C1B, spec))
-        out.push_back(X_C1B);
+      const Pose X_C1P = MakePose(R, centre_C1 - R * centre_P);
+      if (BoardVisible(K1, width, height, X_C1P, spec) &&
+          BoardVisible(K2, width, height, X_C2C1() * X_C1P, spec))
+        out.push_back(X_C1P);
     }
     return out;
   }

@@ -83,7 +83,7 @@ inline Eigen::Vector2d Project(const Eigen::Matrix3d& K, const Eigen::Vector3d& 
   return h.head<2>() / h.z();
 }
 
-/// The board's outline in its frame B including a one-square white margin
+/// The board's outline in its frame P including a one-square white margin
 /// around the outer squares, m.
 inline std::vector<Eigen::Vector3d> BoardOutline(const ChessboardSpec& s) {
   const double x0 = -2 * s.square_m, y0 = -2 * s.square_m;
@@ -93,10 +93,10 @@ inline std::vector<Eigen::Vector3d> BoardOutline(const ChessboardSpec& s) {
 
 /// True if the whole board (with margin) projects inside the image with
 /// `margin_px` to spare and lies in front of the camera.
-inline bool BoardVisible(const Eigen::Matrix3d& K, int w, int h, const Pose& X_CB,
+inline bool BoardVisible(const Eigen::Matrix3d& K, int w, int h, const Pose& X_CP,
                          const ChessboardSpec& s, double margin_px = 8) {
-  for (const Eigen::Vector3d& p_B : BoardOutline(s)) {
-    const Eigen::Vector3d p_C = X_CB * p_B;
+  for (const Eigen::Vector3d& p_P : BoardOutline(s)) {
+    const Eigen::Vector3d p_C = X_CP * p_P;
     if (p_C.z() < 0.1) return false;
     const Eigen::Vector2d uv = Project(K, p_C);
     if (uv.x() < margin_px || uv.y() < margin_px || uv.x() > w - 1 - margin_px ||
@@ -106,18 +106,18 @@ inline bool BoardVisible(const Eigen::Matrix3d& K, int w, int h, const Pose& X_C
   return true;
 }
 
-/// Renders the chessboard at pose X_CB seen by an ideal pinhole K: a grey
+/// Renders the chessboard at pose X_CP seen by an ideal pinhole K: a grey
 /// background, the white board (with a one-square margin), black squares
 /// (the square whose top-left corner is the board origin is white). Each
 /// pixel averages ss x ss point samples mapped exactly onto the board plane
 /// (inverse homography), so edges are anti-aliased without bias.
-inline robot::CameraImage RenderBoard(const Eigen::Matrix3d& K, int w, int h, const Pose& X_CB,
+inline robot::CameraImage RenderBoard(const Eigen::Matrix3d& K, int w, int h, const Pose& X_CP,
                                       const ChessboardSpec& s, const std::string& name = "cam",
                                       int ss = 4) {
   Eigen::Matrix3d H;  // board (x, y, 1) -> homogeneous pixel
-  H.col(0) = K * X_CB.linear().col(0);
-  H.col(1) = K * X_CB.linear().col(1);
-  H.col(2) = K * X_CB.translation();
+  H.col(0) = K * X_CP.linear().col(0);
+  H.col(1) = K * X_CP.linear().col(1);
+  H.col(2) = K * X_CP.translation();
   const Eigen::Matrix3d Hinv = H.inverse();
   const double q = s.square_m;
   const double x_lo = -2 * q, x_hi = (s.cols + 1) * q, y_lo = -2 * q, y_hi = (s.rows + 1) * q;
