@@ -65,12 +65,12 @@
                         <camera name="right_hand_camera" pos="0.045 0 0.01" quat="0 1 0 0" fovy="60"/>
                         <body name="r_finger_left" pos="0 0 0.03">
                           <inertial pos="0 0.013 0.05" mass="0.05" diaginertia="1e-5 1e-5 1e-5"/>
-                          <joint name="r_finger_left_joint" type="slide" axis="0 1 0" range="0 0.045" damping="2" armature="0.01"/>
+                          <joint name="r_finger_left_joint" type="slide" axis="0 1 0" range="0 0.045" damping="2" armature="0.01" solreflimit="0.002 1"/>
                           <geom name="r_finger_left_pad" class="finger" type="box" size="0.012 0.008 0.04" pos="0 0.013 0.05"/>
                         </body>
                         <body name="r_finger_right" pos="0 0 0.03">
                           <inertial pos="0 -0.013 0.05" mass="0.05" diaginertia="1e-5 1e-5 1e-5"/>
-                          <joint name="r_finger_right_joint" type="slide" axis="0 -1 0" range="0 0.045" damping="2" armature="0.01"/>
+                          <joint name="r_finger_right_joint" type="slide" axis="0 -1 0" range="0 0.045" damping="2" armature="0.01" solreflimit="0.002 1"/>
                           <geom name="r_finger_right_pad" class="finger" type="box" size="0.012 0.008 0.04" pos="0 -0.013 0.05"/>
                         </body>
                       </body>

@@ -36,7 +36,6 @@ TEST(InverseKinematicsTest, RoundTripsFromPerturbedSeeds) {
   Rng rng(2024);
   const int n = 100;
   int ok = 0, iterations = 0;
-  double seconds = 0;
   for (int k = 0; k < n; ++k) {
     const Eigen::VectorXd q_true = RandomQ(arm, rng);
     const Pose X_target = arm.ForwardKinematics(q_true);
@@ -44,9 +43,7 @@ TEST(InverseKinematicsTest, RoundTripsFromPerturbedSeeds) {
     for (int i = 0; i < 7; ++i) seed[i] += rng.Normal(0.1);
     IkOptions o;
     o.seed = 100 + k;
-    const auto t0 = std::chrono::steady_clock::now();
     const Result<IkSolution> s = SolveIk(arm, X_target, seed, o);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!s.ok()) continue;
     ++ok;
     iterations += s->iterations;
@@ -54,15 +51,9 @@ TEST(InverseKinematicsTest, RoundTripsFromPerturbedSeeds) {
     EXPECT_LE(s->position_error_m, o.position_tolerance_m);
     EXPECT_LE(s->rotation_error_rad, o.rotation_tolerance_rad);
   }
-  const double ms_per_solve = 1e3 * seconds / n;
-  std::cout << "[ IK ] perturbed seeds: " << ok << "/" << n << " solved, " << ms_per_solve
-            << " ms per solve, " << static_cast<double>(iterations) / std::max(ok, 1)
-            << " iterations per solve\n";
-  ::testing::Test::RecordProperty("ik_ms_per_solve", std::to_string(ms_per_solve));
+  // Speed is measured in benchmarks, not asserted here.
   EXPECT_GE(ok, 99);
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-  EXPECT_LT(ms_per_solve, 1.0);  // typically ~0.02 ms; loose because the build machine is shared
-#endif
+  EXPECT_LT(static_cast<double>(iterations) / std::max(ok, 1), 50.0);
 }
 
 TEST(InverseKinematicsTest, RestartsFindSolutionsFromAFarSeed) {

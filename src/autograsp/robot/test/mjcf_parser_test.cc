@@ -8,7 +8,7 @@ namespace autograsp::robot {
 namespace {
 
 using testing::Baxter;
-using testing::TempDir;
+using testing::ScopedTempDir;
 using testing::WriteFile;
 
 bool Contains(const std::string& s, const std::string& part) {
@@ -85,8 +85,8 @@ TEST(MjcfParserTest, LoadsTheSceneThroughItsInclude) {
 }
 
 TEST(MjcfParserTest, IncludeIsRelativeToTheIncludingFileAndSectionsMerge) {
-  const auto dir = TempDir("include");
-  WriteFile(dir, "robots/parts/arm.xml", R"(<mujoco>
+  const ScopedTempDir dir("include");
+  WriteFile(dir.path(), "robots/parts/arm.xml", R"(<mujoco>
   <default><joint damping="0.7"/></default>
   <worldbody>
     <body name="link" pos="0 0 1">
@@ -96,7 +96,7 @@ TEST(MjcfParserTest, IncludeIsRelativeToTheIncludingFileAndSectionsMerge) {
   </worldbody>
   <actuator><motor joint="j" ctrlrange="-7 7"/></actuator>
 </mujoco>)");
-  const std::string main = WriteFile(dir, "robots/main.xml", R"(<mujoco model="m">
+  const std::string main = WriteFile(dir.path(), "robots/main.xml", R"(<mujoco model="m">
   <compiler angle="radian" autolimits="true"/>
   <include file="parts/arm.xml"/>
   <worldbody><site name="world_site" pos="1 2 3"/></worldbody>
@@ -110,8 +110,8 @@ TEST(MjcfParserTest, IncludeIsRelativeToTheIncludingFileAndSectionsMerge) {
 }
 
 TEST(MjcfParserTest, NestedDefaultClassesAndChildclass) {
-  const auto dir = TempDir("classes");
-  const std::string path = WriteFile(dir, "m.xml", R"(<mujoco>
+  const ScopedTempDir dir("classes");
+  const std::string path = WriteFile(dir.path(), "m.xml", R"(<mujoco>
   <compiler angle="radian"/>
   <default>
     <joint damping="1" armature="0.1"/>
@@ -148,8 +148,8 @@ TEST(MjcfParserTest, NestedDefaultClassesAndChildclass) {
 }
 
 TEST(MjcfParserTest, OrientationForms) {
-  const auto dir = TempDir("orient");
-  const std::string path = WriteFile(dir, "m.xml", R"(<mujoco>
+  const ScopedTempDir dir("orient");
+  const std::string path = WriteFile(dir.path(), "m.xml", R"(<mujoco>
   <compiler angle="radian"/>
   <worldbody>
     <body name="aa" axisangle="0 0 2 1.5707963267948966"/>
@@ -173,7 +173,8 @@ TEST(MjcfParserTest, OrientationForms) {
 
 /// Loads `xml` from a temp file and returns the failure Status (the test fails if it loads).
 Status LoadError(const std::string& test, const std::string& xml, std::string* path) {
-  *path = WriteFile(TempDir(test), "bad.xml", xml);
+  const ScopedTempDir dir(test);
+  *path = WriteFile(dir.path(), "bad.xml", xml);
   Result<RobotModel> m = RobotModel::LoadMjcf(*path);
   EXPECT_FALSE(m.ok()) << "loaded but should not have: " << test;
   return m.ok() ? Status::Ok() : m.status();
@@ -220,7 +221,8 @@ TEST(MjcfParserErrorTest, TwoOrientationsAreRejected) {
 }
 
 TEST(MjcfParserErrorTest, MissingFileIsNotFound) {
-  const std::string path = (TempDir("missing") / "nope.xml").string();
+  const ScopedTempDir dir("missing");
+  const std::string path = (dir / "nope.xml").string();
   Result<RobotModel> m = RobotModel::LoadMjcf(path);
   ASSERT_FALSE(m.ok());
   EXPECT_EQ(m.status().code(), StatusCode::kNotFound);
@@ -271,10 +273,10 @@ TEST(MjcfParserErrorTest, XmlSyntaxErrorNamesFileAndLine) {
 }
 
 TEST(MjcfParserErrorTest, IncludeCycleIsRejected) {
-  const auto dir = TempDir("cycle");
-  WriteFile(dir, "b.xml", R"(<mujoco><include file="a.xml"/></mujoco>)");
+  const ScopedTempDir dir("cycle");
+  WriteFile(dir.path(), "b.xml", R"(<mujoco><include file="a.xml"/></mujoco>)");
   const std::string a = WriteFile(
-      dir, "a.xml", R"(<mujoco><compiler angle="radian"/><include file="b.xml"/></mujoco>)");
+      dir.path(), "a.xml", R"(<mujoco><compiler angle="radian"/><include file="b.xml"/></mujoco>)");
   Result<RobotModel> m = RobotModel::LoadMjcf(a);
   ASSERT_FALSE(m.ok());
   EXPECT_TRUE(Contains(m.status().message(), "include cycle")) << m.status().message();

@@ -59,15 +59,27 @@ inline Pose DhGripPose(const Eigen::VectorXd& q) {
   return DhFlangePose(q) * Translation(Vec3(0, 0, 0.09));
 }
 
-/// A fresh temp directory for one test.
-inline std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("autograsp_robot_test_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+/// A fresh temp directory for one test, removed when it goes out of scope.
+class ScopedTempDir {
+ public:
+  explicit ScopedTempDir(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() /
+              ("autograsp_robot_test_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScopedTempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScopedTempDir(const ScopedTempDir&) = delete;
+  ScopedTempDir& operator=(const ScopedTempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 /// Writes `text` to dir/name (creating subfolders) and returns the path.
 inline std::string WriteFile(const std::filesystem::path& dir, const std::string& name,

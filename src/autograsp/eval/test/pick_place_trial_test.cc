@@ -1,0 +1,124 @@
+// One complete seeded pick-and-place inside the test run, plus the
+// properties eval promises: determinism per seed, scoring from ground truth,
+// clear errors for bad inputs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "autograsp/eval/pick_place_suite.h"
+#include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/sim/sim_world.h"
+#include "autograsp/world/object_library.h"
+
+namespace autograsp::eval {
+namespace {
+
+const std::string kRoot = AUTOGRASP_SOURCE_DIR;
+
+/// One calibration for the whole test binary (a few seconds).
+const std::string& CalibrationFile() {
+  static const std::string path = [] {
+    const std::string p = ::testing::TempDir() + "/pick_place_trial_test_calibration.yml";
+    CalibrationSessionOptions o;
+    auto r = CalibrateAndSave(kRoot + "/models/scenes/pick_place.json", 3, o, p);
+    if (!r.ok()) throw std::runtime_error(r.status().ToString());
+    return p;
+  }();
+  return path;
+}
+
+PickPlaceTrialOptions Options() {
+  PickPlaceTrialOptions o;
+  o.root_dir = kRoot;
+  o.calibration_file = CalibrationFile();
+  return o;
+}
+
+/// The record as JSON without the fields that measure the machine.
+nlohmann::json Deterministic(const TrialRecord& r) {
+  nlohmann::json j = nlohmann::json::parse(TrialToJsonLine(r));
+  j.erase("timings_ms");
+  j.erase("wall_time_s");
+  return j;
+}
+
+TEST(PickPlaceTrialTest, CalibrationMeetsItsTargets) {
+  CalibrationSessionOptions o;
+  const std::string p = ::testing::TempDir() + "/cal_targets.yml";
+  auto r = CalibrateAndSave(kRoot + "/models/scenes/pick_place.json", 11, o, p);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_LE(r->calibration.rms_px, 0.3);
+  EXPECT_LE(r->baseline_error_mm, 1.0);
+  EXPECT_LE(r->table_height_error_mm, 2.0);
+  EXPECT_GE(r->calibration.num_views, 8);
+}
+
+TEST(PickPlaceTrialTest, OneSeededTrialSucceedsAndIsDeterministic) {
+  auto a = RunPickPlaceTrial(0, 7, Options());
+  ASSERT_TRUE(a.ok()) << a.status().ToString();
+  EXPECT_TRUE(a->record.success) << a->record.failure_reason;
+  const auto& pos = a->record.metrics.at("position_error_mm");
+  ASSERT_EQ(pos.size(), 3u);  // object, obstacle, pad
+  for (double e : pos) EXPECT_LT(e, 6.0);
+  EXPECT_LT(a->record.metrics.at("orientation_error_deg").at(0), 3.0);
+  EXPECT_LT(a->record.metrics.at("place_error_mm").at(0), 40.0);
+  EXPECT_TRUE(a->record.timings_ms.count("perceive"));
+  // Every action of the task ran and succeeded, in order.
+  std::vector<std::string> names;
+  for (const auto& rec : a->outcome.records) names.push_back(rec.name);
+  const std::vector<std::string> expected = {"LoadCalibration", "Perceive", "InspectObject",
+                                             "ComputeGrasp",    "Approach", "Grasp",
+                                             "Lift",            "CarryOver", "Place",
+                                             "Release",         "Retreat"};
+  EXPECT_EQ(names, expected);
+
+  auto b = RunPickPlaceTrial(0, 7, Options());
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(Deterministic(a->record), Deterministic(b->record));
+}
+
+TEST(PickPlaceTrialTest, ObjectLibraryMatchesTheScene) {
+  // The robot is told the item sizes (models/objects); the sim builds them
+  // from the MJCF. They must agree or the stack plans for the wrong boxes.
+  auto lib = world::LoadObjectLibrary(kRoot + "/models/objects/pick_place_items.json");
+  ASSERT_TRUE(lib.ok()) << lib.status().ToString();
+  sim::SimOptions so;
+  so.scene_path = kRoot + "/models/scenes/pick_place.json";
+  auto w = sim::SimWorld::Create(so);
+  ASSERT_TRUE(w.ok());
+  const sim::GroundTruth t = (*w)->ReadGroundTruth();
+  const std::map<std::string, sim::BoxTruth> boxes = {
+      {"object", t.object}, {"obstacle", t.obstacle}, {"pad", t.pad}};
+  for (const auto& [name, box] : boxes) {
+    auto spec = lib->Find(name);
+    ASSERT_TRUE(spec.ok()) << name;
+    EXPECT_LT((spec->size_m - 2 * box.half_size_m).norm(), 1e-6) << name;
+  }
+}
+
+TEST(PickPlaceTrialTest, BadInputsAreClearErrors) {
+  // A malformed task file: the error names the file and the line.
+  const std::string task = ::testing::TempDir() + "/bad_task.xml";
+  std::ofstream(task) << "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"T\">\n<Sequence>\n"
+                         "<Perceive atempts=\"2\"/>\n</Sequence>\n</BehaviorTree>\n</root>\n";
+  PickPlaceTrialOptions o = Options();
+  o.task = task;
+  auto r = RunPickPlaceTrial(0, 1, o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find(task + ":4"), std::string::npos) << r.status().message();
+  EXPECT_NE(r.status().message().find("unknown port 'atempts'"), std::string::npos);
+
+  // A missing calibration file: the trial fails at LoadCalibration, naming it.
+  o = Options();
+  o.calibration_file = "/nonexistent/stereo.yml";
+  r = RunPickPlaceTrial(0, 1, o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_FALSE(r->record.success);
+  EXPECT_NE(r->record.failure_reason.find("LoadCalibration"), std::string::npos);
+  EXPECT_NE(r->record.failure_reason.find("/nonexistent/stereo.yml"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace autograsp::eval
