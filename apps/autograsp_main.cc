@@ -12,6 +12,7 @@
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/trial_recorder.h"
+#include "autograsp/perception/threads.h"
 
 namespace ag = autograsp;
 
@@ -72,6 +73,8 @@ int main(int argc, char** argv) {
   ev_pp->add_option("--noise", noise, "camera pixel noise sigma, intensity units");
 
   CLI11_PARSE(app, argc, argv);
+  // Stage timings are one core's CPU time: keep OpenCV on this thread.
+  ag::perception::SetImageThreads(1);
 
   if (*cal_stereo) {
     ag::eval::CalibrationSessionOptions co;

@@ -88,6 +88,7 @@ rms1_px: 7.5671454572530078e-02
 rms2_px: 8.9041520410536798e-02
 num_views: 15
 skipped_views: [ 2, 5, 6, 8, 11, 14, 20, 21, 23 ]
+reordered_views: []
 has_table: 1
 X_C1T: !!opencv-matrix
    rows: 4

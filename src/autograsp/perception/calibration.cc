@@ -1,5 +1,7 @@
 #include "autograsp/perception/calibration.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <sstream>
@@ -32,6 +34,69 @@ CameraIntrinsics IntrinsicsFromCv(const cv::Mat& K, const cv::Mat& dist, cv::Siz
   out.width = size.width;
   out.height = size.height;
   return out;
+}
+
+Pose PoseFromRvecTvec(const cv::Mat& rvec, const cv::Mat& tvec) {
+  cv::Mat R;
+  cv::Rodrigues(rvec, R);
+  return MakePose(internal::FromCvMat<3, 3>(R), internal::FromCvMat<3, 1>(tvec));
+}
+
+/// Distance between two rigid transforms for clustering: rotation angle
+/// (rad) over 0.05 rad plus translation (m) over 0.03 m; < 1 means "same".
+double PoseDistance(const Pose& a, const Pose& b) {
+  return RotationAngle(a.linear(), b.linear()) / 0.05 +
+         (a.translation() - b.translation()).norm() / 0.03;
+}
+
+/// Makes camera 2's corner order name the same physical corners as camera
+/// 1's in every view. The canonical order (FindChessboardCorners) can pick
+/// opposite first corners in two cameras that see the board turned by very
+/// different angles (e.g. lying on a table seen from two sides); then
+/// camera 2's grid is camera 1's turned by 180 degrees about the board
+/// centre, F. With per-camera board poses X_C1P_i, X_C2P_i, the true
+/// X_C2C1 is the one transform that every view reproduces with one of
+/// X_C2P_i X_C1P_i^-1 or X_C2P_i F X_C1P_i^-1; a wrong labelling gives a
+/// transform that changes with the board pose. Returns the views reordered.
+std::vector<int> AlignCamera2Order(const ChessboardSpec& spec, const std::vector<cv::Mat>& rvecs1,
+                                   const std::vector<cv::Mat>& tvecs1,
+                                   const std::vector<cv::Mat>& rvecs2,
+                                   const std::vector<cv::Mat>& tvecs2,
+                                   std::vector<std::vector<cv::Point2f>>* image_points2) {
+  const size_t n = rvecs1.size();
+  const Pose F = MakePose(RotZ(M_PI), Vec3((spec.cols - 1) * spec.square_m,
+                                           (spec.rows - 1) * spec.square_m, 0));
+  std::vector<std::array<Pose, 2>> cand(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Pose X_PC1 = PoseFromRvecTvec(rvecs1[i], tvecs1[i]).inverse();
+    const Pose X_C2P = PoseFromRvecTvec(rvecs2[i], tvecs2[i]);
+    cand[i] = {X_C2P * X_PC1, X_C2P * F * X_PC1};
+  }
+  auto best_match = [&](const Pose& X, size_t j) {
+    return PoseDistance(X, cand[j][0]) <= PoseDistance(X, cand[j][1]) ? 0 : 1;
+  };
+  // The candidate most views agree with (ties: the as-detected order, first view).
+  int best_votes = -1;
+  Pose best;
+  for (int k = 0; k < 2; ++k) {
+    for (size_t i = 0; i < n; ++i) {
+      int votes = 0;
+      for (size_t j = 0; j < n; ++j)
+        votes += PoseDistance(cand[i][k], cand[j][best_match(cand[i][k], j)]) < 1;
+      if (votes > best_votes) {
+        best_votes = votes;
+        best = cand[i][k];
+      }
+    }
+  }
+  std::vector<int> reordered;
+  for (size_t j = 0; j < n; ++j) {
+    if (best_match(best, j) == 1) {
+      std::reverse((*image_points2)[j].begin(), (*image_points2)[j].end());
+      reordered.push_back(static_cast<int>(j));
+    }
+  }
+  return reordered;
 }
 
 }  // namespace
@@ -115,6 +180,7 @@ Result<StereoCalibration> CalibrateStereo(const std::vector<robot::CameraImage>&
   const std::vector<cv::Point3f> board = internal::ObjectPointsCv(spec);
   std::vector<std::vector<cv::Point3f>> object_points;
   std::vector<std::vector<cv::Point2f>> image_points1, image_points2;
+  std::vector<int> used_views;  // input index of each used view
   for (size_t i = 0; i < views1.size(); ++i) {
     Result<std::vector<cv::Point2f>> c1 = internal::DetectCorners(views1[i], spec);
     Result<std::vector<cv::Point2f>> c2 =
@@ -125,6 +191,7 @@ Result<StereoCalibration> CalibrateStereo(const std::vector<robot::CameraImage>&
       continue;
     }
     object_points.push_back(board);
+    used_views.push_back(static_cast<int>(i));
     image_points1.push_back(std::move(c1).value());
     image_points2.push_back(std::move(c2).value());
   }
@@ -144,11 +211,16 @@ Result<StereoCalibration> CalibrateStereo(const std::vector<robot::CameraImage>&
   cv::Mat D1 = cv::Mat::zeros(1, 5, CV_64F), D2 = cv::Mat::zeros(1, 5, CV_64F);
   cv::Mat R, T, E, F;
   try {
-    std::vector<cv::Mat> rvecs, tvecs;
-    calib.rms1_px = cv::calibrateCamera(object_points, image_points1, size, K1, D1, rvecs, tvecs,
-                                        flags, criteria);
-    calib.rms2_px = cv::calibrateCamera(object_points, image_points2, size, K2, D2, rvecs, tvecs,
-                                        flags, criteria);
+    std::vector<cv::Mat> rvecs1, tvecs1, rvecs2, tvecs2;
+    calib.rms1_px = cv::calibrateCamera(object_points, image_points1, size, K1, D1, rvecs1,
+                                        tvecs1, flags, criteria);
+    calib.rms2_px = cv::calibrateCamera(object_points, image_points2, size, K2, D2, rvecs2,
+                                        tvecs2, flags, criteria);
+    // Each camera's own calibration does not care which corner comes first;
+    // the stereo step needs the same physical corner at the same index.
+    const std::vector<int> reordered =
+        AlignCamera2Order(spec, rvecs1, tvecs1, rvecs2, tvecs2, &image_points2);
+    for (int k : reordered) calib.reordered_views.push_back(used_views[k]);
     calib.rms_px = cv::stereoCalibrate(object_points, image_points1, image_points2, K1, D1, K2, D2,
                                        size, R, T, E, F, cv::CALIB_FIX_INTRINSIC, criteria);
   } catch (const cv::Exception& e) {

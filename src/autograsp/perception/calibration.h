@@ -91,6 +91,9 @@ struct StereoCalibration {
   double rms2_px = 0;  ///< calibrateCamera RMS of camera 2, px
   int num_views = 0;   ///< views used (board found in both images)
   std::vector<int> skipped_views;  ///< indices of views skipped (board not found in both)
+  /// Indices of views whose camera-2 corner order was turned by 180 degrees
+  /// to match camera 1's physical corners (see CalibrateStereo).
+  std::vector<int> reordered_views;
   bool has_table = false;          ///< X_C1T and table_rms_px are set
   Pose X_C1T = Pose::Identity();   ///< table frame in camera 1, from PnP
   double table_rms_px = 0;         ///< PnP RMS reprojection error of the table view, px
@@ -108,7 +111,11 @@ Status ComputeRectification(StereoCalibration* calib);
 /// cv::stereoCalibrate with those intrinsics fixed (the transform between
 /// the per-view PnP poses, eq. 3-4, refined over all views), then
 /// ComputeRectification. Views where the board is not found in both images
-/// are skipped and listed in skipped_views.
+/// are skipped and listed in skipped_views. The canonical corner order may
+/// start at opposite corners in the two cameras when they see the board
+/// turned very differently; such views are detected (the one camera-2 from
+/// camera-1 transform that all views agree on, from the per-camera board
+/// poses) and camera 2's order is reversed (listed in reordered_views).
 /// Errors: InvalidInput if the view lists differ in length, an image is
 /// malformed or of another size than the first, or spec/options are bad;
 /// NotFound if fewer than options.min_views views are usable.

@@ -147,6 +147,7 @@ Status SaveStereoCalibration(const std::string& path, const StereoCalibration& c
     fs << "P1" << ToCvMat(c.P1) << "P2" << ToCvMat(c.P2) << "Q" << ToCvMat(c.Q);
     fs << "rms_px" << c.rms_px << "rms1_px" << c.rms1_px << "rms2_px" << c.rms2_px;
     fs << "num_views" << c.num_views << "skipped_views" << c.skipped_views;
+    fs << "reordered_views" << c.reordered_views;
     fs << "has_table" << static_cast<int>(c.has_table);
     fs << "X_C1T" << ToCvMat(c.X_C1T.matrix()) << "table_rms_px" << c.table_rms_px;
     text = fs.releaseAndGetString();
@@ -202,6 +203,7 @@ Result<StereoCalibration> LoadStereoCalibration(const std::string& path) {
   AG_RETURN_IF_ERROR(r.Real("rms2_px", &c.rms2_px));
   AG_RETURN_IF_ERROR(r.Int("num_views", &c.num_views));
   AG_RETURN_IF_ERROR(r.Ints("skipped_views", &c.skipped_views));
+  AG_RETURN_IF_ERROR(r.Ints("reordered_views", &c.reordered_views));
   int has_table = 0;
   AG_RETURN_IF_ERROR(r.Int("has_table", &has_table));
   if (has_table != 0 && has_table != 1) return r.Error("has_table", "must be 0 or 1");

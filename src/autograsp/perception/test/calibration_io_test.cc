@@ -37,6 +37,7 @@ StereoCalibration Sample() {
   c.rms2_px = 0.2;
   c.num_views = 14;
   c.skipped_views = {3, 9};
+  c.reordered_views = {5};
   c.has_table = true;
   c.X_C1T = MakePose(RotX(2.3) * RotZ(0.4), Vec3(0.05, 0.2, 0.9));
   c.table_rms_px = 0.07;
@@ -68,6 +69,7 @@ TEST(CalibrationIoTest, SaveThenLoadIsEqual) {
   EXPECT_EQ(l->rms2_px, c.rms2_px);
   EXPECT_EQ(l->num_views, c.num_views);
   EXPECT_EQ(l->skipped_views, c.skipped_views);
+  EXPECT_EQ(l->reordered_views, c.reordered_views);
   EXPECT_EQ(l->has_table, c.has_table);
   EXPECT_EQ(l->X_C1T.matrix(), c.X_C1T.matrix());
   EXPECT_EQ(l->table_rms_px, c.table_rms_px);

@@ -60,6 +60,7 @@ TEST_F(StereoCalibrationTest, RecoversTheKnownRig) {
   const StereoCalibration& c = *calib_;
   EXPECT_EQ(c.num_views, 15);
   EXPECT_TRUE(c.skipped_views.empty());
+  EXPECT_TRUE(c.reordered_views.empty());
   EXPECT_EQ(c.camera1, "cam1");
   EXPECT_EQ(c.camera2, "cam2");
   EXPECT_NEAR(c.cam1.K(0, 0), rig_->K1(0, 0), 0.005 * rig_->K1(0, 0));
@@ -123,6 +124,24 @@ TEST_F(StereoCalibrationTest, SkipsViewsWithoutTheBoardAndNeedsMinViews) {
   EXPECT_EQ(too_few.status().code(), StatusCode::kNotFound);
   EXPECT_NE(too_few.status().message().find("only 7 of 9"), std::string::npos)
       << too_few.status().message();
+}
+
+TEST(StereoCalibrationOrderTest, CamerasThatDisagreeOnTheFirstCorner) {
+  // Camera 2 rolled by 180 degrees about its axis: it sees every board upside
+  // down, so its canonical first corner is the physically opposite one.
+  StereoRig rig;
+  rig.X_C1C2 = rig.X_C1C2 * MakePose(RotZ(M_PI), Vec3::Zero());
+  std::vector<robot::CameraImage> v1, v2;
+  for (const Pose& X_C1P : rig.BoardPoses(10, 5)) {
+    v1.push_back(RenderBoard(rig.K1, rig.width, rig.height, X_C1P, rig.spec, "cam1"));
+    v2.push_back(RenderBoard(rig.K2, rig.width, rig.height, rig.X_C2C1() * X_C1P, rig.spec, "cam2"));
+  }
+  const Result<StereoCalibration> c = CalibrateStereo(v1, v2, rig.spec);
+  ASSERT_TRUE(c.ok()) << c.status().ToString();
+  EXPECT_EQ(c->reordered_views.size(), 10u);
+  EXPECT_LT(c->rms_px, 0.3);
+  EXPECT_LT((c->t_21_m - rig.X_C2C1().translation()).norm(), 2e-3);
+  EXPECT_LT(RotationAngle(c->R_21, rig.X_C2C1().linear()), 0.1 * kDeg);
 }
 
 TEST_F(StereoCalibrationTest, BadInputsAreInvalidInput) {
