@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 SEED ?= 7
 
-.PHONY: deps configure build run test bench clean
+.PHONY: deps configure build run test bench fuzz clean
 
 deps:
 	./scripts/install-deps
@@ -26,6 +26,18 @@ bench: deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DAUTOGRASP_BUILD_BENCH=ON $(CMAKE_FLAGS)
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target autograsp-bench
 	$(BUILD_DIR)/bin/autograsp-bench
+
+# libFuzzer harnesses (clang), each run for FUZZ_SECONDS on its seed corpus.
+FUZZ_SECONDS ?= 30
+FUZZERS = task_xml_fuzz mjcf_fuzz object_library_fuzz calibration_yaml_fuzz scene_config_fuzz
+fuzz: deps
+	CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DAUTOGRASP_BUILD_FUZZ=ON -DAUTOGRASP_BUILD_TESTS=OFF
+	cmake --build build-fuzz -j $(JOBS) --target $(FUZZERS)
+	for f in $(FUZZERS); do \
+	  mkdir -p build-fuzz/corpus/$$f && cp fuzz/corpus/$$f/* build-fuzz/corpus/$$f/ 2>/dev/null; \
+	  build-fuzz/bin/$$f -max_total_time=$(FUZZ_SECONDS) build-fuzz/corpus/$$f || exit 1; \
+	done
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
   uint64_t run_seed = 7;
   std::string record_dir, calibration = "data/calibration/stereo.yml";
   double noise = 0;
+  bool lighting = false;
+  run_pp->add_flag("--lighting", lighting, "randomize the lights' intensity from the seed");
   run_pp->add_option("--seed", run_seed, "trial seed (item placement, noise)");
   run_pp->add_option("--record", record_dir, "save pictures and the trial's JSON here");
   run_pp->add_option("--calibration", calibration, "stereo calibration file");
@@ -71,6 +73,7 @@ int main(int argc, char** argv) {
   ev_pp->add_option("--seed", ev_seed, "suite seed (trial i uses seed + 1 + i)");
   ev_pp->add_option("--out", out_dir, "output directory")->required();
   ev_pp->add_option("--noise", noise, "camera pixel noise sigma, intensity units");
+  ev_pp->add_flag("--lighting", lighting, "randomize the lights' intensity from each trial's seed");
 
   CLI11_PARSE(app, argc, argv);
   // Stage timings are one core's CPU time: keep OpenCV on this thread.
@@ -97,6 +100,7 @@ int main(int argc, char** argv) {
     to.root_dir = root;
     to.calibration_file = calibration;
     to.pixel_noise_sigma = noise;
+    to.randomize_lighting = lighting;
     to.keep_diagnostics = !record_dir.empty();
     auto progress = [](const ag::task::ActionRecord& a) {
       std::printf("  %-16s %-8s compute %8.2f ms  sim %6.2f-%6.2f s  %s\n", a.name.c_str(),
@@ -136,6 +140,7 @@ int main(int argc, char** argv) {
     so.out_dir = out_dir;
     so.trial.root_dir = root;
     so.trial.pixel_noise_sigma = noise;
+    so.trial.randomize_lighting = lighting;
     const bool tty = isatty(fileno(stderr));
     int done = 0, ok = 0;
     auto r = ag::eval::RunPickPlaceSuite(so, [&](const ag::eval::TrialRecord& t) {

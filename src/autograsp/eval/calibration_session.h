@@ -20,8 +20,8 @@ struct CalibrationSessionOptions {
   std::string camera1 = "head_camera";
   std::string camera2 = "left_hand_camera";
   int num_views = 24;              ///< board poses shown to both cameras
-  double min_distance_m = 0.55;    ///< board centre distance from the cameras, m
-  double max_distance_m = 0.95;
+  double min_distance_m = 0.45;    ///< board centre distance from the cameras, m
+  double max_distance_m = 0.85;
   double max_tilt_rad = 0.45;      ///< board tilt about its x and y axes, rad
   double max_roll_rad = 0.3;       ///< board rotation in its plane, rad
   uint64_t seed = 1;               ///< board poses

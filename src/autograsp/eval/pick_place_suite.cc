@@ -16,10 +16,12 @@ Status PickPlaceSuiteOptions::Check() const {
 
 Result<CalibrationSessionResult> CalibrateAndSave(const std::string& scene_path, uint64_t seed,
                                                   const CalibrationSessionOptions& options,
-                                                  const std::string& out_path) {
+                                                  const std::string& out_path,
+                                                  double pixel_noise_sigma) {
   sim::SimOptions so;
   so.scene_path = scene_path;
   so.seed = seed;
+  so.noise.pixel_sigma = pixel_noise_sigma;
   Result<std::unique_ptr<sim::SimWorld>> world = sim::SimWorld::Create(so);
   if (!world.ok()) return world.status();
   CalibrationSessionOptions co = options;
@@ -45,7 +47,7 @@ Result<SuiteReport> RunPickPlaceSuite(const PickPlaceSuiteOptions& o,
   const std::string cal_path =
       std::filesystem::absolute(std::filesystem::path(o.out_dir) / "calibration.yml").string();
   const std::string scene = o.trial.scene[0] == '/' ? o.trial.scene : o.trial.root_dir + "/" + o.trial.scene;
-  Result<CalibrationSessionResult> cal = CalibrateAndSave(scene, o.seed, o.calibration, cal_path);
+  Result<CalibrationSessionResult> cal = CalibrateAndSave(scene, o.seed, o.calibration, cal_path, o.trial.pixel_noise_sigma);
   if (!cal.ok()) return cal.status();
 
   SuiteReport report;

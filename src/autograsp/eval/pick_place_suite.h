@@ -21,11 +21,13 @@ struct PickPlaceSuiteOptions {
   Status Check() const;
 };
 
-/// Calibrates a world built from `scene_path` with `seed` and saves the result
-/// to `out_path` (OpenCV YAML).
+/// Calibrates a world built from `scene_path` with `seed` (and the trials'
+/// camera noise, `pixel_noise_sigma`) and saves the result to `out_path`
+/// (OpenCV YAML, written atomically).
 Result<CalibrationSessionResult> CalibrateAndSave(const std::string& scene_path, uint64_t seed,
                                                   const CalibrationSessionOptions& options,
-                                                  const std::string& out_path);
+                                                  const std::string& out_path,
+                                                  double pixel_noise_sigma = 0);
 
 /// Runs the suite and writes its report. `progress` is told each finished trial.
 Result<SuiteReport> RunPickPlaceSuite(const PickPlaceSuiteOptions& options,

@@ -30,9 +30,9 @@ Result<BoardPose> EstimateBoardPoseWithRms(const robot::CameraImage& image,
     // IPPE gives the planar solution in closed form; LM polishes it.
     if (!cv::solvePnP(object, *corners, K, D, rvec, tvec, false, cv::SOLVEPNP_IPPE))
       return NoSolution("EstimateBoardPose: cv::solvePnP found no pose");
-    cv::solvePnPRefineLM(object, *corners, K, D, rvec, tvec,
-                         cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50,
-                                          1e-12));
+    cv::solvePnPRefineLM(
+        object, *corners, K, D, rvec, tvec,
+        cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-12));
   } catch (const cv::Exception& e) {
     return Internal(std::string("EstimateBoardPose: OpenCV failed: ") + e.what());
   }

@@ -64,8 +64,8 @@ std::vector<int> AlignCamera2Order(const ChessboardSpec& spec, const std::vector
                                    const std::vector<cv::Mat>& tvecs2,
                                    std::vector<std::vector<cv::Point2f>>* image_points2) {
   const size_t n = rvecs1.size();
-  const Pose F = MakePose(RotZ(M_PI), Vec3((spec.cols - 1) * spec.square_m,
-                                           (spec.rows - 1) * spec.square_m, 0));
+  const Pose F = MakePose(
+      RotZ(M_PI), Vec3((spec.cols - 1) * spec.square_m, (spec.rows - 1) * spec.square_m, 0));
   std::vector<std::array<Pose, 2>> cand(n);
   for (size_t i = 0; i < n; ++i) {
     const Pose X_PC1 = PoseFromRvecTvec(rvecs1[i], tvecs1[i]).inverse();
@@ -133,7 +133,7 @@ Status ComputeRectification(StereoCalibration* calib) {
   cv::Mat R1, R2, P1, P2, Q;
   try {
     cv::stereoRectify(K1, D1, K2, D2, size, R, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY,
-                      /*alpha=*/0, size);
+                      /*alpha=*/1, size);
   } catch (const cv::Exception& e) {
     return Internal(std::string("ComputeRectification: cv::stereoRectify failed: ") + e.what());
   }
@@ -162,12 +162,11 @@ Result<StereoCalibration> CalibrateStereo(const std::vector<robot::CameraImage>&
   const cv::Size size(views1[0].width, views1[0].height);
   for (size_t i = 0; i < views1.size(); ++i) {
     for (const robot::CameraImage* im : {&views1[i], &views2[i]}) {
-      AG_RETURN_IF_ERROR(
-          internal::ValidateImage(*im, "CalibrateStereo view " + std::to_string(i)));
+      AG_RETURN_IF_ERROR(internal::ValidateImage(*im, "CalibrateStereo view " + std::to_string(i)));
       if (im->width != size.width || im->height != size.height) {
         std::ostringstream os;
-        os << "CalibrateStereo: view " << i << " of camera '" << im->camera << "' is "
-           << im->width << "x" << im->height << "; expected " << size.width << "x" << size.height
+        os << "CalibrateStereo: view " << i << " of camera '" << im->camera << "' is " << im->width
+           << "x" << im->height << "; expected " << size.width << "x" << size.height
            << " like the first view";
         return InvalidInput(os.str());
       }
@@ -183,9 +182,8 @@ Result<StereoCalibration> CalibrateStereo(const std::vector<robot::CameraImage>&
   std::vector<int> used_views;  // input index of each used view
   for (size_t i = 0; i < views1.size(); ++i) {
     Result<std::vector<cv::Point2f>> c1 = internal::DetectCorners(views1[i], spec);
-    Result<std::vector<cv::Point2f>> c2 =
-        c1.ok() ? internal::DetectCorners(views2[i], spec)
-                : Result<std::vector<cv::Point2f>>(c1.status());
+    Result<std::vector<cv::Point2f>> c2 = c1.ok() ? internal::DetectCorners(views2[i], spec)
+                                                  : Result<std::vector<cv::Point2f>>(c1.status());
     if (!c1.ok() || !c2.ok()) {
       calib.skipped_views.push_back(static_cast<int>(i));
       continue;
@@ -212,10 +210,10 @@ Result<StereoCalibration> CalibrateStereo(const std::vector<robot::CameraImage>&
   cv::Mat R, T, E, F;
   try {
     std::vector<cv::Mat> rvecs1, tvecs1, rvecs2, tvecs2;
-    calib.rms1_px = cv::calibrateCamera(object_points, image_points1, size, K1, D1, rvecs1,
-                                        tvecs1, flags, criteria);
-    calib.rms2_px = cv::calibrateCamera(object_points, image_points2, size, K2, D2, rvecs2,
-                                        tvecs2, flags, criteria);
+    calib.rms1_px = cv::calibrateCamera(object_points, image_points1, size, K1, D1, rvecs1, tvecs1,
+                                        flags, criteria);
+    calib.rms2_px = cv::calibrateCamera(object_points, image_points2, size, K2, D2, rvecs2, tvecs2,
+                                        flags, criteria);
     // Each camera's own calibration does not care which corner comes first;
     // the stereo step needs the same physical corner at the same index.
     const std::vector<int> reordered =

@@ -21,9 +21,9 @@ namespace autograsp::perception {
 
 /// A chessboard target: its inner-corner grid and square size.
 struct ChessboardSpec {
-  int cols = 9;           ///< inner corners along a row (board x), >= 3
-  int rows = 6;           ///< inner corners along a column (board y), >= 3, != cols
-  double square_m = 0.04; ///< edge of one square, m, > 0
+  int cols = 9;            ///< inner corners along a row (board x), >= 3
+  int rows = 6;            ///< inner corners along a column (board y), >= 3, != cols
+  double square_m = 0.04;  ///< edge of one square, m, > 0
   /// InvalidInput if cols or rows < 3, cols == rows (a square grid has a
   /// 90-degree ambiguity that no corner ordering can resolve), or square_m
   /// is not a positive finite number.
@@ -61,19 +61,19 @@ struct CameraIntrinsics {
 /// pinhole and k3 over-fits with few views); the other defaults suit the sim
 /// (square pixels, no decentring); turn them off for a real lens.
 struct StereoCalibrationOptions {
-  int min_views = 8;               ///< fewest views with the board in both images
-  bool fix_aspect_ratio = true;    ///< fx == fy (square pixels) (CALIB_FIX_ASPECT_RATIO)
-  bool zero_tangent_dist = true;   ///< p1 = p2 = 0 (CALIB_ZERO_TANGENT_DIST)
-  bool zero_radial_dist = false;   ///< also k1 = k2 = 0: an ideal pinhole (CALIB_FIX_K1|K2)
-  bool fix_principal_point = false;///< keep (cx, cy) at the image centre
+  int min_views = 8;                 ///< fewest views with the board in both images
+  bool fix_aspect_ratio = true;      ///< fx == fy (square pixels) (CALIB_FIX_ASPECT_RATIO)
+  bool zero_tangent_dist = true;     ///< p1 = p2 = 0 (CALIB_ZERO_TANGENT_DIST)
+  bool zero_radial_dist = false;     ///< also k1 = k2 = 0: an ideal pinhole (CALIB_FIX_K1|K2)
+  bool fix_principal_point = false;  ///< keep (cx, cy) at the image centre
   /// InvalidInput if min_views < 3.
   Status Check() const;
 };
 
 /// A calibrated, rectified stereo pair, optionally with the table frame.
 struct StereoCalibration {
-  std::string camera1, camera2;  ///< camera names (CameraImage::camera)
-  CameraIntrinsics cam1, cam2;   ///< per-camera intrinsics (same image size)
+  std::string camera1, camera2;                        ///< camera names (CameraImage::camera)
+  CameraIntrinsics cam1, cam2;                         ///< per-camera intrinsics (same image size)
   Eigen::Matrix3d R_21 = Eigen::Matrix3d::Identity();  ///< p_C2 = R_21 p_C1 + t_21
   Eigen::Vector3d t_21_m = Eigen::Vector3d::Zero();    ///< C1 origin in C2, m
   /// Rectifying rotations (cv::stereoRectify): p_R1 = R1 p_C1, p_R2 = R2 p_C2,
@@ -86,21 +86,21 @@ struct StereoCalibration {
   Eigen::Matrix<double, 3, 4> P2 = Eigen::Matrix<double, 3, 4>::Zero();
   /// Reprojection matrix (paper eq. 5): [x y z w] = Q [u1' v1' d 1], m*w.
   Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
-  double rms_px = 0;   ///< stereoCalibrate RMS reprojection error over both cameras, px
-  double rms1_px = 0;  ///< calibrateCamera RMS of camera 1, px
-  double rms2_px = 0;  ///< calibrateCamera RMS of camera 2, px
-  int num_views = 0;   ///< views used (board found in both images)
+  double rms_px = 0;               ///< stereoCalibrate RMS reprojection error over both cameras, px
+  double rms1_px = 0;              ///< calibrateCamera RMS of camera 1, px
+  double rms2_px = 0;              ///< calibrateCamera RMS of camera 2, px
+  int num_views = 0;               ///< views used (board found in both images)
   std::vector<int> skipped_views;  ///< indices of views skipped (board not found in both)
   /// Indices of views whose camera-2 corner order was turned by 180 degrees
   /// to match camera 1's physical corners (see CalibrateStereo).
   std::vector<int> reordered_views;
-  bool has_table = false;          ///< X_C1T and table_rms_px are set
-  Pose X_C1T = Pose::Identity();   ///< table frame in camera 1, from PnP
-  double table_rms_px = 0;         ///< PnP RMS reprojection error of the table view, px
+  bool has_table = false;         ///< X_C1T and table_rms_px are set
+  Pose X_C1T = Pose::Identity();  ///< table frame in camera 1, from PnP
+  double table_rms_px = 0;        ///< PnP RMS reprojection error of the table view, px
 };
 
 /// Fills R1, R2, P1, P2 and Q of `calib` from cam1, cam2, R_21 and t_21_m
-/// with cv::stereoRectify (CALIB_ZERO_DISPARITY, alpha 0, same image size).
+/// with cv::stereoRectify (CALIB_ZERO_DISPARITY, alpha 1: every source pixel stays in view, so the rectified focal length stays near the cameras' own and pixel tolerances keep their meaning; with alpha 0 the verged pair of the pick-and-place scene was zoomed 50x; same image size).
 /// Errors: InvalidInput if the cameras' image sizes differ or are not
 /// positive, or the inputs are not finite; Internal if OpenCV fails.
 Status ComputeRectification(StereoCalibration* calib);

@@ -118,8 +118,7 @@ bool AllFinite(const StereoCalibration& c) {
          c.cam2.dist.allFinite() && c.R_21.allFinite() && c.t_21_m.allFinite() &&
          c.R1.allFinite() && c.R2.allFinite() && c.P1.allFinite() && c.P2.allFinite() &&
          c.Q.allFinite() && std::isfinite(c.rms_px) && std::isfinite(c.rms1_px) &&
-         std::isfinite(c.rms2_px) && c.X_C1T.matrix().allFinite() &&
-         std::isfinite(c.table_rms_px);
+         std::isfinite(c.rms2_px) && c.X_C1T.matrix().allFinite() && std::isfinite(c.table_rms_px);
 }
 
 void WriteIntrinsics(cv::FileStorage& fs, const std::string& prefix, const CameraIntrinsics& in) {
@@ -136,8 +135,8 @@ Status SaveStereoCalibration(const std::string& path, const StereoCalibration& c
     return InvalidInput("SaveStereoCalibration: " + path + ": calibration has non-finite values");
   std::string text;
   try {
-    cv::FileStorage fs(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
-                                    cv::FileStorage::FORMAT_YAML);
+    cv::FileStorage fs(
+        ".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     fs << "format" << kFormat;
     fs << "camera1" << c.camera1 << "camera2" << c.camera2;
     WriteIntrinsics(fs, "cam1", c.cam1);

@@ -76,8 +76,8 @@ Result<std::vector<cv::Point2f>> DetectCorners(const robot::CameraImage& image,
       gray, pattern, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
   if (!found || static_cast<int>(corners.size()) != spec.cols * spec.rows) {
     std::ostringstream os;
-    os << "chessboard with " << spec.cols << "x" << spec.rows << " inner corners not found in image of camera '"
-       << image.camera << "'";
+    os << "chessboard with " << spec.cols << "x" << spec.rows
+       << " inner corners not found in image of camera '" << image.camera << "'";
     return NotFound(os.str());
   }
   // Sub-pixel window: about a third of the smallest corner spacing, so the
@@ -101,7 +101,8 @@ Result<std::vector<cv::Point2f>> DetectCorners(const robot::CameraImage& image,
 std::vector<cv::Point3f> ObjectPointsCv(const ChessboardSpec& spec) {
   std::vector<cv::Point3f> out;
   for (const Eigen::Vector3d& p : ChessboardObjectPoints(spec))
-    out.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+    out.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                     static_cast<float>(p.z()));
   return out;
 }
 

@@ -123,19 +123,14 @@ ColorBlob Describe(const std::vector<cv::Point>& contour, const cv::Mat& rgb, bo
   blob.major_axis_angle_rad = angle;
   const double mean = 0.5 * (a + c);
   const double half_diff = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
-  const double lmax = mean + half_diff + 1.0 / 12, lmin = std::max(mean - half_diff, 0.0) + 1.0 / 12;
+  const double lmax = mean + half_diff + 1.0 / 12,
+               lmin = std::max(mean - half_diff, 0.0) + 1.0 / 12;
   blob.elongation = std::sqrt(lmax / lmin);
   blob.contour_px.reserve(contour.size());
   for (const cv::Point& p : contour) blob.contour_px.emplace_back(p.x, p.y);
   return blob;
 }
 
-/// Mask -> opening -> closing -> largest contour, with the morphology after
-/// the first erosion confined to the region around the surviving pixels. The
-/// result is identical to full-image morphologyEx(OPEN) then (CLOSE): outside
-/// the bounding box of the eroded mask grown by r_open + 2 r_close + 1 every
-/// intermediate image is zero, and both use OpenCV's default morphology
-/// border (erode: outside = 255, dilate: outside = 0).
 /// Full-image buffers reused from call to call on the same thread, so the
 /// hot path does not fault in fresh pages for every frame (about 2 MB per
 /// thread at 640x480).
@@ -148,6 +143,12 @@ Workspace& ThreadWorkspace() {
   return ws;
 }
 
+/// Mask -> opening -> closing -> largest contour, with the morphology after
+/// the first erosion confined to the region around the surviving pixels. The
+/// result is identical to full-image morphologyEx(OPEN) then (CLOSE): outside
+/// the bounding box of the eroded mask grown by r_open + 2 r_close + 1 every
+/// intermediate image is zero, and both use OpenCV's default morphology
+/// border (erode: outside = 255, dilate: outside = 0).
 Result<ColorBlob> BlobFromPlanes(const cv::Mat planes[3], const cv::Mat& rgb,
                                  const ColorBlobOptions& o, Workspace* ws) {
   cv::Mat& mask = ws->mask;

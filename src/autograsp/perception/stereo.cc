@@ -46,8 +46,7 @@ Eigen::Vector2d RectifyPixel(const StereoCalibration& calib, int camera,
 }
 
 Result<Eigen::Vector3d> TriangulateRectified(const StereoCalibration& calib,
-                                             const Eigen::Vector2d& px1,
-                                             const Eigen::Vector2d& px2,
+                                             const Eigen::Vector2d& px1, const Eigen::Vector2d& px2,
                                              const TriangulationOptions& options) {
   AG_RETURN_IF_ERROR(options.Check());
   if (!px1.allFinite() || !px2.allFinite()) {
@@ -83,9 +82,9 @@ Result<Eigen::Vector3d> TriangulateRectified(const StereoCalibration& calib,
   const Eigen::Vector3d p_R1 = h.head<3>() / h.w();
   const Eigen::Vector3d p_C1 = calib.R1.transpose() * p_R1;
   if (!(p_R1.z() >= options.min_depth_m) || !(p_C1.z() > 0)) {
-    os << "TriangulateRectified: point (" << p_C1.transpose()
-       << ") m is behind or closer than " << options.min_depth_m
-       << " m to camera 1 (disparity " << disparity_px << " px has the wrong sign?)";
+    os << "TriangulateRectified: point (" << p_C1.transpose() << ") m is behind or closer than "
+       << options.min_depth_m << " m to camera 1 (disparity " << disparity_px
+       << " px has the wrong sign?)";
     return NoSolution(os.str());
   }
   return p_C1;

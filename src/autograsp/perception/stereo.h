@@ -34,8 +34,7 @@ struct TriangulationOptions {
 /// A point rectified into one camera of the rectified pair.
 /// `camera` is 1 or 2 (else UsageError). Pixel in, pixel out, px. No check
 /// of the input: non-finite in gives non-finite out.
-Eigen::Vector2d RectifyPixel(const StereoCalibration& calib, int camera,
-                             const Eigen::Vector2d& px);
+Eigen::Vector2d RectifyPixel(const StereoCalibration& calib, int camera, const Eigen::Vector2d& px);
 
 /// Position p_C1 (m, camera-1 optical frame) of the point seen at raw pixel
 /// px1 in camera 1 and px2 in camera 2: both are rectified, then eq. 5,
@@ -47,8 +46,7 @@ Eigen::Vector2d RectifyPixel(const StereoCalibration& calib, int camera,
 /// mismatch), |disparity| is below min_disparity_px, or the point is behind
 /// or closer than min_depth_m to camera 1.
 Result<Eigen::Vector3d> TriangulateRectified(const StereoCalibration& calib,
-                                             const Eigen::Vector2d& px1,
-                                             const Eigen::Vector2d& px2,
+                                             const Eigen::Vector2d& px1, const Eigen::Vector2d& px2,
                                              const TriangulationOptions& options = {});
 
 /// p_T = X_C1T^-1 p_C1: a camera-1 point (m) in the table frame (m).

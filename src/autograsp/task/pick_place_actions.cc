@@ -130,10 +130,10 @@ class Perceive : public Action {
         return NotFound(items[i].name + " (" + items[i].color + ") not found in " +
                         img2.camera + ": " + blobs2[i].status().message());
       }
-      perception::TriangulationOptions tri;
-      tri.max_epipolar_error_px = 1e9;
+      // The two mask centroids are not quite images of one 3D point (see the box
+      // fit below), so the epipolar check allows a few pixels.
       Result<Vec3> p_C1 = perception::TriangulateRectified(*ctx.calibration, blobs1[i]->centroid_px,
-                                                           blobs2[i]->centroid_px, tri);
+                                                           blobs2[i]->centroid_px);
       if (!p_C1.ok()) {
         return Failed("triangulating " + items[i].name + ": " + p_C1.status().message());
       }

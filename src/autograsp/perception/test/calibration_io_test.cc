@@ -23,9 +23,7 @@ std::string ReadAll(const std::string& path) {
   return ss.str();
 }
 
-void WriteAll(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+void WriteAll(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 StereoCalibration Sample() {
   const testing::StereoRig rig;

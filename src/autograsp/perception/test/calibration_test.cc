@@ -28,7 +28,8 @@ class StereoCalibrationTest : public ::testing::Test {
     views1_ = new std::vector<robot::CameraImage>;
     views2_ = new std::vector<robot::CameraImage>;
     for (const Pose& X_C1P : *poses_) {
-      views1_->push_back(RenderBoard(rig_->K1, rig_->width, rig_->height, X_C1P, rig_->spec, "cam1"));
+      views1_->push_back(
+          RenderBoard(rig_->K1, rig_->width, rig_->height, X_C1P, rig_->spec, "cam1"));
       views2_->push_back(RenderBoard(rig_->K2, rig_->width, rig_->height, rig_->X_C2C1() * X_C1P,
                                      rig_->spec, "cam2"));
     }
@@ -96,10 +97,10 @@ TEST_F(StereoCalibrationTest, TriangulatesWithTheRecoveredCalibration) {
   ASSERT_NE(calib_, nullptr);
   const Pose X_C2C1 = rig_->X_C2C1();
   double worst = 0;
-  for (const Vec3& p_C1 : {Vec3(0.1, 0.05, 0.8), Vec3(0.2, -0.1, 1.0), Vec3(0.0, 0.1, 1.1),
-                           Vec3(0.25, 0.0, 0.9)}) {
-    const Result<Eigen::Vector3d> p = TriangulateRectified(
-        *calib_, Project(rig_->K1, p_C1), Project(rig_->K2, X_C2C1 * p_C1));
+  for (const Vec3& p_C1 :
+       {Vec3(0.1, 0.05, 0.8), Vec3(0.2, -0.1, 1.0), Vec3(0.0, 0.1, 1.1), Vec3(0.25, 0.0, 0.9)}) {
+    const Result<Eigen::Vector3d> p =
+        TriangulateRectified(*calib_, Project(rig_->K1, p_C1), Project(rig_->K2, X_C2C1 * p_C1));
     ASSERT_TRUE(p.ok()) << p.status().ToString();
     worst = std::max(worst, (*p - p_C1).norm());
   }
@@ -134,7 +135,8 @@ TEST(StereoCalibrationOrderTest, CamerasThatDisagreeOnTheFirstCorner) {
   std::vector<robot::CameraImage> v1, v2;
   for (const Pose& X_C1P : rig.BoardPoses(10, 5)) {
     v1.push_back(RenderBoard(rig.K1, rig.width, rig.height, X_C1P, rig.spec, "cam1"));
-    v2.push_back(RenderBoard(rig.K2, rig.width, rig.height, rig.X_C2C1() * X_C1P, rig.spec, "cam2"));
+    v2.push_back(
+        RenderBoard(rig.K2, rig.width, rig.height, rig.X_C2C1() * X_C1P, rig.spec, "cam2"));
   }
   const Result<StereoCalibration> c = CalibrateStereo(v1, v2, rig.spec);
   ASSERT_TRUE(c.ok()) << c.status().ToString();
@@ -166,8 +168,7 @@ TEST_F(StereoCalibrationTest, CornersAreAccurateAndInCanonicalOrder) {
   EXPECT_EQ(board[1], Eigen::Vector3d(spec.square_m, 0, 0));
   EXPECT_EQ(board[spec.cols], Eigen::Vector3d(0, spec.square_m, 0));
   for (int v = 0; v < 3; ++v) {
-    const Result<std::vector<Eigen::Vector2d>> corners =
-        FindChessboardCorners((*views1_)[v], spec);
+    const Result<std::vector<Eigen::Vector2d>> corners = FindChessboardCorners((*views1_)[v], spec);
     ASSERT_TRUE(corners.ok());
     double sq = 0;
     for (size_t i = 0; i < board.size(); ++i)
@@ -176,9 +177,8 @@ TEST_F(StereoCalibrationTest, CornersAreAccurateAndInCanonicalOrder) {
   }
   // A board turned upside down in the image: the first corner reported is
   // still the top-left one (the physically last corner).
-  const Pose X_C1P = (*poses_)[0] *
-                     MakePose(RotZ(M_PI), Vec3((spec.cols - 1) * spec.square_m,
-                                               (spec.rows - 1) * spec.square_m, 0));
+  const Pose X_C1P = (*poses_)[0] * MakePose(RotZ(M_PI), Vec3((spec.cols - 1) * spec.square_m,
+                                                              (spec.rows - 1) * spec.square_m, 0));
   const robot::CameraImage flipped =
       RenderBoard(rig_->K1, rig_->width, rig_->height, X_C1P, spec, "cam1");
   const Result<std::vector<Eigen::Vector2d>> c0 = FindChessboardCorners((*views1_)[0], spec);
@@ -233,8 +233,8 @@ TEST(BoardPoseTest, PnpRecoversAKnownPose) {
   }
   CameraIntrinsics wrong = in;
   wrong.width = 800;
-  const robot::CameraImage im = RenderBoard(rig.K1, rig.width, rig.height,
-                                            rig.BoardPoses(1, 8)[0], rig.spec);
+  const robot::CameraImage im =
+      RenderBoard(rig.K1, rig.width, rig.height, rig.BoardPoses(1, 8)[0], rig.spec);
   EXPECT_EQ(EstimateBoardPose(im, wrong, rig.spec).status().code(), StatusCode::kInvalidInput);
 }
 

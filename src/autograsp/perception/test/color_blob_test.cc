@@ -36,8 +36,7 @@ TEST(ColorBlobTest, RotatedRectangleCentroidAndAxis) {
     const Result<ColorBlob> blob = FindLargestColorBlob(im, Opts(DefaultRedRange()));
     ASSERT_TRUE(blob.ok()) << blob.status().ToString();
     EXPECT_LT((blob->centroid_px - c).norm(), 0.1) << "angle " << angle_deg;
-    EXPECT_LT(PeriodicAngleDistance(blob->major_axis_angle_rad, angle_deg * kDeg, M_PI),
-              0.5 * kDeg)
+    EXPECT_LT(PeriodicAngleDistance(blob->major_axis_angle_rad, angle_deg * kDeg, M_PI), 0.5 * kDeg)
         << "angle " << angle_deg << " got " << blob->major_axis_angle_rad / kDeg;
     EXPECT_GE(blob->major_axis_angle_rad, 0);
     EXPECT_LT(blob->major_axis_angle_rad, M_PI);

@@ -26,7 +26,8 @@ struct StereoRig {
     std::uniform_real_distribution<double> tilt(-0.7, 0.7), roll(-0.2, 0.2), depth(0.6, 1.1),
         lateral(-0.12, 0.12);
     std::vector<Pose> out;
-    const Vec3 centre_P((spec.cols - 1) * spec.square_m / 2, (spec.rows - 1) * spec.square_m / 2, 0);
+    const Vec3 centre_P((spec.cols - 1) * spec.square_m / 2, (spec.rows - 1) * spec.square_m / 2,
+                        0);
     while (static_cast<int>(out.size()) < n) {
       const Mat3 R = RotX(tilt(rng)) * RotY(tilt(rng)) * RotZ(roll(rng));
       const Vec3 centre_C1(0.15 + lateral(rng), lateral(rng), depth(rng));

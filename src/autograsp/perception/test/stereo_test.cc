@@ -123,8 +123,7 @@ TEST(StereoTest, RejectsInconsistentMatches) {
             StatusCode::kInvalidInput);
   TriangulationOptions bad;
   bad.min_depth_m = -1;
-  EXPECT_EQ(TriangulateRectified(calib, px1, px2, bad).status().code(),
-            StatusCode::kInvalidInput);
+  EXPECT_EQ(TriangulateRectified(calib, px1, px2, bad).status().code(), StatusCode::kInvalidInput);
 }
 
 TEST(StereoTest, RectificationNeedsMatchingSizes) {

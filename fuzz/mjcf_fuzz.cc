@@ -1,0 +1,14 @@
+// The robot description parser (our own MJCF subset reader), and an arm
+// chain built from whatever it accepts.
+#include <cstdint>
+#include <string>
+
+#include "autograsp/robot/arm_kinematics.h"
+#include "autograsp/robot/robot_model.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string xml(reinterpret_cast<const char*>(data), size);
+  auto model = autograsp::robot::RobotModel::ParseMjcfString(xml, "/nonexistent", "fuzz.xml");
+  if (model.ok()) (void)autograsp::robot::ArmKinematics::Create(*model, "base", "r_grip");
+  return 0;
+}
