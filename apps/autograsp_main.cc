@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
   std::string record_dir, calibration = "data/calibration/stereo.yml";
   double noise = 0;
   bool lighting = false;
+  double drop = 0;
+  run_pp->add_option("--drop-frames", drop, "probability that a camera frame is lost (fault injection)");
   run_pp->add_flag("--lighting", lighting, "randomize the lights' intensity from the seed");
   run_pp->add_option("--seed", run_seed, "trial seed (item placement, noise)");
   run_pp->add_option("--record", record_dir, "save pictures and the trial's JSON here");
@@ -73,6 +75,7 @@ int main(int argc, char** argv) {
   ev_pp->add_option("--seed", ev_seed, "suite seed (trial i uses seed + 1 + i)");
   ev_pp->add_option("--out", out_dir, "output directory")->required();
   ev_pp->add_option("--noise", noise, "camera pixel noise sigma, intensity units");
+  ev_pp->add_option("--drop-frames", drop, "probability that a camera frame is lost (fault injection)");
   ev_pp->add_flag("--lighting", lighting, "randomize the lights' intensity from each trial's seed");
 
   CLI11_PARSE(app, argc, argv);
@@ -101,6 +104,7 @@ int main(int argc, char** argv) {
     to.calibration_file = calibration;
     to.pixel_noise_sigma = noise;
     to.randomize_lighting = lighting;
+    to.frame_drop_probability = drop;
     to.keep_diagnostics = !record_dir.empty();
     auto progress = [](const ag::task::ActionRecord& a) {
       std::printf("  %-16s %-8s compute %8.2f ms  sim %6.2f-%6.2f s  %s\n", a.name.c_str(),
@@ -141,6 +145,7 @@ int main(int argc, char** argv) {
     so.trial.root_dir = root;
     so.trial.pixel_noise_sigma = noise;
     so.trial.randomize_lighting = lighting;
+    so.trial.frame_drop_probability = drop;
     const bool tty = isatty(fileno(stderr));
     int done = 0, ok = 0;
     auto r = ag::eval::RunPickPlaceSuite(so, [&](const ag::eval::TrialRecord& t) {

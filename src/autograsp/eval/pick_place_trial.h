@@ -21,6 +21,7 @@ struct PickPlaceTrialOptions {
   std::string calibration_file = "data/calibration/stereo.yml";
   double pixel_noise_sigma = 0;   ///< camera noise, intensity units (0 = off)
   bool randomize_lighting = false;
+  double frame_drop_probability = 0;  ///< injected lost camera frames, [0, 1]
   bool keep_diagnostics = false;  ///< keep images and paths (for --record)
   double max_tilt_deg = 10;       ///< "upright": object z within this of vertical
   Status Check() const;

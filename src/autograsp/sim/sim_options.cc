@@ -22,6 +22,10 @@ Status SimOptions::Check() const {
     return InvalidInput("SimOptions.light_intensity_jitter: expected in [0, 1), got " +
                         std::to_string(light_intensity_jitter));
   }
+  if (!(frame_drop_probability >= 0 && frame_drop_probability <= 1)) {
+    return InvalidInput("SimOptions.frame_drop_probability: expected in [0, 1], got " +
+                        std::to_string(frame_drop_probability));
+  }
   return Status::Ok();
 }
 

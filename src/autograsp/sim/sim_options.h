@@ -22,6 +22,9 @@ struct SimOptions {
   CameraNoiseOptions noise;
   bool randomize_lighting = false;      ///< jitter every light's intensity once, at creation
   double light_intensity_jitter = 0.3;  ///< relative: intensity *= 1 + U(-j, j); in [0, 1)
+  /// Fault injection: each Capture() fails with kSensorFailure (a lost frame)
+  /// with this probability, drawn from a stream seeded by `seed`; in [0, 1].
+  double frame_drop_probability = 0;
 
   /// Ok, or kInvalidInput naming the bad field.
   Status Check() const;

@@ -11,6 +11,10 @@ namespace autograsp::sim {
 Result<robot::CameraImage> SimWorld::Capture(const std::string& camera, bool with_depth) {
   Impl& w = *impl_;
   const int index = w.CameraIndex(camera);
+  if (w.options.frame_drop_probability > 0 && w.fault_rng.Uniform() < w.options.frame_drop_probability) {
+    return SensorFailure("camera " + camera + ": frame lost (injected fault, t = " +
+                         std::to_string(w.d->time) + " s)");
+  }
   const int width = w.scene.image_width, height = w.scene.image_height;
   w.EnsureForward();
   const size_t npix = static_cast<size_t>(width) * height;

@@ -210,6 +210,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   const uint64_t placement_seed = master.NextSeed();
   Rng light_rng(master.NextSeed());
   w.noise_rng = Rng(master.NextSeed());
+  w.fault_rng = Rng(master.NextSeed());
   w.placements = SampleItemPlacements(s, placement_seed);
 
   if (options.randomize_lighting) {

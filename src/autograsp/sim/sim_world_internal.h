@@ -55,6 +55,7 @@ struct SimWorld::Impl {
   bool forward_dirty = true;                   ///< derived quantities lag qpos (after mj_step)
 
   Rng noise_rng{0};
+  Rng fault_rng{0};  ///< injected sensor faults (frame drops)
   std::unique_ptr<internal::OffscreenRenderer> renderer;
   RenderStats stats;
   std::vector<unsigned char> rgb_buffer;

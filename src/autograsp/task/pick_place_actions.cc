@@ -22,6 +22,9 @@ namespace {
 
 using ActionPtr = std::unique_ptr<Action>;
 
+/// Captures tried before a lost frame fails an action.
+constexpr int kCaptureAttempts = 3;
+
 /// Reads a number port or returns its error from the enclosing factory.
 #define AG_PORT(var, ports, name, fallback, lo, hi)              \
   double var = 0;                                                \
@@ -207,7 +210,10 @@ class InspectObject : public Action {
         },
         settle_s_ + 1.0, "inspect settle"));
     Result<robot::CameraImage> img = ctx.robot().Capture(ctx.settings().hand_camera, false);
-    if (!img.ok()) img = ctx.robot().Capture(ctx.settings().hand_camera, false);
+    for (int retry = 1; retry < kCaptureAttempts && !img.ok(); ++retry) {
+      ctx.diagnostics.events.push_back("InspectObject: lost frame: " + img.status().ToString());
+      img = ctx.robot().Capture(ctx.settings().hand_camera, false);
+    }
     if (!img.ok()) return img.status();
     ThreadCpuTimer timer;
     Result<double> angle = ctx.orientation_estimator().EstimateAngle(*img);

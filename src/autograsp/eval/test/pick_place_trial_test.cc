@@ -120,5 +120,23 @@ TEST(PickPlaceTrialTest, BadInputsAreClearErrors) {
   EXPECT_NE(r->record.failure_reason.find("/nonexistent/stereo.yml"), std::string::npos);
 }
 
+TEST(PickPlaceTrialTest, LostCameraFramesAreRetriedOrReported) {
+  // Every frame lost: the trial fails at Perceive with a sensor failure that
+  // names the camera, and nothing crashes.
+  PickPlaceTrialOptions o = Options();
+  o.frame_drop_probability = 1.0;
+  auto r = RunPickPlaceTrial(0, 7, o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_FALSE(r->record.success);
+  EXPECT_NE(r->record.failure_reason.find("Perceive: sensor_failure"), std::string::npos)
+      << r->record.failure_reason;
+  EXPECT_NE(r->record.failure_reason.find("frame lost"), std::string::npos);
+  // Some frames lost: Perceive retries and the task still succeeds.
+  o.frame_drop_probability = 0.3;
+  r = RunPickPlaceTrial(0, 7, o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_TRUE(r->record.success) << r->record.failure_reason;
+}
+
 }  // namespace
 }  // namespace autograsp::eval
