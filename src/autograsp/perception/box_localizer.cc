@@ -55,6 +55,7 @@ Eigen::Vector2d AxisFeature(const Eigen::Vector3d& m) {
 struct Model {
   const StereoCalibration& calib;
   Mat3 R_C1T;
+  Vec3 p_C1T;  ///< table origin in camera 1
   Vec3 half;
   Mat3 R_21;
   Vec3 t_21;
@@ -81,17 +82,26 @@ bool Predict(const Model& m, const Vec3& p_C1, double yaw, BlobObservation* o1, 
   return true;
 }
 
-Eigen::Matrix<double, 8, 1> Residual(const Model& m, const Vec3& p, double yaw,
-                                     const BlobObservation& z1, const BlobObservation& z2,
-                                     double w, bool* ok) {
+using Residuals = Eigen::Matrix<double, 9, 1>;
+
+/// [camera 1 centroid (2), camera 2 centroid (2), camera 1 axis (2), camera 2
+/// axis (2), support plane (1)], each camera's rows scaled by its weight.
+Residuals Residual(const Model& m, const Vec3& p, double yaw, const BlobObservation& z1,
+                   const BlobObservation& z2, const BoxLocalizerOptions& o, bool* ok) {
   BlobObservation o1, o2;
-  Eigen::Matrix<double, 8, 1> r = Eigen::Matrix<double, 8, 1>::Zero();
+  Residuals r = Residuals::Zero();
   *ok = Predict(m, p, yaw, &o1, &o2);
   if (!*ok) return r;
-  r.segment<2>(0) = o1.centroid_px - z1.centroid_px;
-  r.segment<2>(2) = o2.centroid_px - z2.centroid_px;
-  r.segment<2>(4) = w * (AxisFeature(o1.normalized_moments_px2) - AxisFeature(z1.normalized_moments_px2));
-  r.segment<2>(6) = w * (AxisFeature(o2.normalized_moments_px2) - AxisFeature(z2.normalized_moments_px2));
+  const double w = o.orientation_weight_px;
+  r.segment<2>(0) = o.camera1_weight * (o1.centroid_px - z1.centroid_px);
+  r.segment<2>(2) = o.camera2_weight * (o2.centroid_px - z2.centroid_px);
+  r.segment<2>(4) = o.camera1_weight * w *
+                    (AxisFeature(o1.normalized_moments_px2) - AxisFeature(z1.normalized_moments_px2));
+  r.segment<2>(6) = o.camera2_weight * w *
+                    (AxisFeature(o2.normalized_moments_px2) - AxisFeature(z2.normalized_moments_px2));
+  // Height of the centre above the table plane should be half the box's.
+  r[8] = o.support_plane_weight_px_per_m *
+         (m.R_C1T.col(2).dot(p - m.p_C1T) - m.half.z());
   return r;
 }
 
@@ -129,6 +139,16 @@ BlobObservation PolygonObservation(const std::vector<Eigen::Vector2d>& poly) {
 Status BoxLocalizerOptions::Check() const {
   if (max_iterations < 1 || max_iterations > 1000) return InvalidInput("box localizer: max_iterations in [1, 1000]");
   if (!(orientation_weight_px >= 0)) return InvalidInput("box localizer: orientation_weight_px >= 0");
+  if (!(camera1_weight >= 0 && camera1_weight <= 1) || !(camera2_weight >= 0 && camera2_weight <= 1)) {
+    return InvalidInput("box localizer: camera weights must be in [0, 1]");
+  }
+  if (!(support_plane_weight_px_per_m >= 0)) {
+    return InvalidInput("box localizer: support_plane_weight_px_per_m >= 0");
+  }
+  if ((camera1_weight == 0 || camera2_weight == 0) && support_plane_weight_px_per_m == 0) {
+    return InvalidInput(
+        "box localizer: with one camera the depth is unobservable: set support_plane_weight_px_per_m");
+  }
   if (!(yaw_step_deg > 0 && yaw_step_deg <= 90)) return InvalidInput("box localizer: yaw_step_deg in (0, 90]");
   return Status::Ok();
 }
@@ -144,14 +164,14 @@ Result<BoxFit> RefineBoxCentre(const StereoCalibration& calib, const Vec3& size_
   if (!p_C1_guess.allFinite() || !obs1.centroid_px.allFinite() || !obs2.centroid_px.allFinite()) {
     return InvalidInput("box localizer: non-finite guess or observation");
   }
-  const Model m{calib, calib.X_C1T.linear(), size_m / 2, calib.R_21, calib.t_21_m};
-  const double w = options.orientation_weight_px;
+  const Model m{calib, calib.X_C1T.linear(), calib.X_C1T.translation(), size_m / 2, calib.R_21,
+                calib.t_21_m};
   // Coarse yaw search at the guess (a box's silhouette is pi-periodic in yaw).
   double best_yaw = 0, best_cost = std::numeric_limits<double>::infinity();
   bool ok = false;
   for (double deg = 0; deg < 180; deg += options.yaw_step_deg) {
     const double yaw = deg * M_PI / 180;
-    const auto r = Residual(m, p_C1_guess, yaw, obs1, obs2, w, &ok);
+    const auto r = Residual(m, p_C1_guess, yaw, obs1, obs2, options, &ok);
     if (ok && r.squaredNorm() < best_cost) {
       best_cost = r.squaredNorm();
       best_yaw = yaw;
@@ -161,14 +181,14 @@ Result<BoxFit> RefineBoxCentre(const StereoCalibration& calib, const Vec3& size_
   // Levenberg-Marquardt over (x, y, z, yaw).
   Eigen::Vector4d x(p_C1_guess.x(), p_C1_guess.y(), p_C1_guess.z(), best_yaw);
   auto eval = [&](const Eigen::Vector4d& v, bool* good) {
-    return Residual(m, v.head<3>(), v[3], obs1, obs2, w, good);
+    return Residual(m, v.head<3>(), v[3], obs1, obs2, options, good);
   };
-  Eigen::Matrix<double, 8, 1> r = eval(x, &ok);
+  Residuals r = eval(x, &ok);
   double cost = r.squaredNorm();
   double lambda = 1e-3;
   int it = 0;
   for (; it < options.max_iterations; ++it) {
-    Eigen::Matrix<double, 8, 4> J;
+    Eigen::Matrix<double, 9, 4> J;
     const double steps[4] = {1e-5, 1e-5, 1e-5, 1e-4};
     bool good = true;
     for (int k = 0; k < 4; ++k) {
@@ -207,7 +227,8 @@ Result<BoxFit> RefineBoxCentre(const StereoCalibration& calib, const Vec3& size_
   BoxFit fit;
   fit.p_C1 = x.head<3>();
   fit.yaw_rad = std::fmod(std::fmod(x[3], M_PI) + M_PI, M_PI);
-  fit.rms_px = std::sqrt(r.head<4>().squaredNorm() / 4);
+  const double used = 2 * ((options.camera1_weight > 0) + (options.camera2_weight > 0));
+  fit.rms_px = used > 0 ? std::sqrt(r.head<4>().squaredNorm() / used) : 0.0;
   fit.iterations = it;
   return fit;
 }

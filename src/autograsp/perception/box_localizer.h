@@ -34,6 +34,13 @@ struct BoxLocalizerOptions {
   int max_iterations = 15;
   double orientation_weight_px = 20;  ///< residual px per unit of anisotropy-weighted axis error
   double yaw_step_deg = 15;           ///< coarse yaw search step before refinement
+  /// Weight of each camera's residuals in [0, 1]; 0 drops a camera whose blob
+  /// is partly hidden by another item.
+  double camera1_weight = 1, camera2_weight = 1;
+  /// Residual px per metre of the centre's height above the table plane
+  /// differing from half the box's height (the box rests on the table); 0 =
+  /// off. Needed when a camera is dropped.
+  double support_plane_weight_px_per_m = 0;
   Status Check() const;
 };
 

@@ -248,3 +248,26 @@ Result<ColorBlob> FindLargestColorBlob(const robot::CameraImage& image,
 }
 
 }  // namespace autograsp::perception
+
+namespace autograsp::perception {
+
+bool BlobsTouch(const ColorBlob& a, const ColorBlob& b, double max_gap_px) {
+  const int g = static_cast<int>(std::ceil(max_gap_px));
+  const Eigen::Vector4i& p = a.bbox_px;
+  const Eigen::Vector4i& q = b.bbox_px;
+  if (p[0] - g > q[0] + q[2] || q[0] - g > p[0] + p[2] || p[1] - g > q[1] + q[3] ||
+      q[1] - g > p[1] + p[3]) {
+    return false;
+  }
+  const double g2 = max_gap_px * max_gap_px;
+  for (const auto& u : a.contour_px) {
+    if (u.x() < q[0] - g || u.x() > q[0] + q[2] + g || u.y() < q[1] - g || u.y() > q[1] + q[3] + g)
+      continue;
+    for (const auto& v : b.contour_px) {
+      if ((u - v).cast<double>().squaredNorm() <= g2) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace autograsp::perception

@@ -92,3 +92,11 @@ std::vector<Result<ColorBlob>> FindLargestColorBlobs(const robot::CameraImage& i
                                                      const std::vector<ColorBlobOptions>& options);
 
 }  // namespace autograsp::perception
+
+namespace autograsp::perception {
+
+/// True if the outlines of `a` and `b` come within `max_gap_px` of each other
+/// (the blobs touch in the image: one may hide part of the other).
+bool BlobsTouch(const ColorBlob& a, const ColorBlob& b, double max_gap_px = 2.0);
+
+}  // namespace autograsp::perception

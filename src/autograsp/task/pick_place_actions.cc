@@ -124,6 +124,7 @@ class Perceive : public Action {
         ctx.arm().FramePose(ctx.robot().ReadArmState().q, ctx.settings().camera1_frame);
     const Pose X_TB = ctx.world.X_BT->inverse();
     std::map<std::string, world::PerceivedItem> found;
+    std::vector<Vec3> guesses;
     for (size_t i = 0; i < items.size(); ++i) {
       if (!blobs1[i].ok()) {
         return NotFound(items[i].name + " (" + items[i].color + ") not found in " +
@@ -140,18 +141,49 @@ class Perceive : public Action {
       if (!p_C1.ok()) {
         return Failed("triangulating " + items[i].name + ": " + p_C1.status().message());
       }
-      // The mask centroids are not images of one 3D point (each camera sees
-      // other faces; perspective): fit the item's known box to both blobs.
-      auto observe = [](const perception::ColorBlob& b) {
-        std::vector<Eigen::Vector2d> outline;
-        outline.reserve(b.contour_px.size());
-        for (const auto& c : b.contour_px) outline.emplace_back(c.x(), c.y());
-        perception::BlobObservation o = perception::PolygonObservation(outline);
-        o.centroid_px = b.centroid_px;
-        return o;
-      };
+      guesses.push_back(*p_C1);
+    }
+    // An item whose blob touches a nearer item's blob in a camera is partly
+    // hidden there: that camera is left out of its fit, which then leans on
+    // the table plane (the item rests on it) for depth.
+    const Mat3& R_21 = ctx.calibration->R_21;
+    const Vec3& t_21 = ctx.calibration->t_21_m;
+    std::vector<std::array<bool, 2>> hidden(items.size(), {false, false});
+    for (size_t i = 0; i < items.size(); ++i) {
+      for (size_t j = i + 1; j < items.size(); ++j) {
+        for (int cam = 0; cam < 2; ++cam) {
+          const auto& bi = cam == 0 ? *blobs1[i] : *blobs2[i];
+          const auto& bj = cam == 0 ? *blobs1[j] : *blobs2[j];
+          if (!perception::BlobsTouch(bi, bj)) continue;
+          const double zi = cam == 0 ? guesses[i].z() : (R_21 * guesses[i] + t_21).z();
+          const double zj = cam == 0 ? guesses[j].z() : (R_21 * guesses[j] + t_21).z();
+          hidden[zi > zj ? i : j][cam] = true;
+        }
+      }
+    }
+    // The mask centroids are not images of one 3D point (each camera sees
+    // other faces; perspective): fit the item's known box to both blobs.
+    auto observe = [](const perception::ColorBlob& b) {
+      std::vector<Eigen::Vector2d> outline;
+      outline.reserve(b.contour_px.size());
+      for (const auto& c : b.contour_px) outline.emplace_back(c.x(), c.y());
+      perception::BlobObservation o = perception::PolygonObservation(outline);
+      o.centroid_px = b.centroid_px;
+      return o;
+    };
+    for (size_t i = 0; i < items.size(); ++i) {
+      perception::BoxLocalizerOptions fit_options;
+      if (hidden[i][0] != hidden[i][1]) {
+        fit_options.camera1_weight = hidden[i][0] ? 0.0 : 1.0;
+        fit_options.camera2_weight = hidden[i][1] ? 0.0 : 1.0;
+        fit_options.support_plane_weight_px_per_m = 2000;
+        ctx.diagnostics.events.push_back("Perceive: " + items[i].name + " partly hidden in " +
+                                         (hidden[i][0] ? img1.camera : img2.camera) +
+                                         "; fitted from the other camera and the table plane");
+      }
       Result<perception::BoxFit> fit = perception::RefineBoxCentre(
-          *ctx.calibration, items[i].size_m, *p_C1, observe(*blobs1[i]), observe(*blobs2[i]));
+          *ctx.calibration, items[i].size_m, guesses[i], observe(*blobs1[i]), observe(*blobs2[i]),
+          fit_options);
       if (!fit.ok()) return Failed("locating " + items[i].name + ": " + fit.status().message());
       world::PerceivedItem item;
       item.spec = items[i];

@@ -86,6 +86,34 @@ TEST(BoxLocalizerTest, RecoversTheCentreThatTriangulatedCentroidsMiss) {
   EXPECT_GT(naive_mm, 3.0) << "the triangulated centroid should be biased";
   EXPECT_LT(fit_mm, 0.5) << "naive " << naive_mm << " mm";
   EXPECT_LT(fit->rms_px, 0.2);
+
+  // Camera 2 dropped (as for a partly hidden blob): one camera and the table
+  // plane still locate the box; without the plane the options are rejected.
+  BoxLocalizerOptions one;
+  one.camera2_weight = 0;
+  EXPECT_EQ(RefineBoxCentre(cal, size, *guess, Observe(*b1), Observe(*b2), one).status().code(),
+            StatusCode::kInvalidInput);
+  one.support_plane_weight_px_per_m = 2000;
+  BlobObservation garbage = Observe(*b2);
+  garbage.centroid_px += Eigen::Vector2d(25, -10);  // what a hidden blob would report
+  auto mono = RefineBoxCentre(cal, size, *guess, Observe(*b1), garbage, one);
+  ASSERT_TRUE(mono.ok()) << mono.status().ToString();
+  EXPECT_LT((mono->p_C1 - p_C1).norm() * 1e3, 1.0);
+}
+
+TEST(BoxLocalizerTest, BlobsTouch) {
+  ColorBlob a, b;
+  for (int y = 0; y <= 10; ++y) {
+    a.contour_px.emplace_back(10, y);
+    b.contour_px.emplace_back(12, y);
+  }
+  a.bbox_px << 0, 0, 11, 11;
+  b.bbox_px << 12, 0, 11, 11;
+  EXPECT_TRUE(BlobsTouch(a, b, 2.0));
+  EXPECT_FALSE(BlobsTouch(a, b, 1.5));
+  for (auto& c : b.contour_px) c.x() += 20;
+  b.bbox_px[0] += 20;
+  EXPECT_FALSE(BlobsTouch(a, b, 2.0));
 }
 
 TEST(BoxLocalizerTest, RejectsBadInput) {
