@@ -170,7 +170,23 @@ Status SaveStereoCalibration(const std::string& path, const StereoCalibration& c
   return Status::Ok();
 }
 
+namespace {
+Result<StereoCalibration> LoadStereoCalibrationUnguarded(const std::string& path);
+}  // namespace
+
 Result<StereoCalibration> LoadStereoCalibration(const std::string& path) {
+  // OpenCV's FileNode accessors assert (throw cv::Exception) on a file whose
+  // top level or fields have the wrong shape, e.g. a sequence where a map is
+  // expected (found by calibration_yaml_fuzz): that is bad input, not a crash.
+  try {
+    return LoadStereoCalibrationUnguarded(path);
+  } catch (const cv::Exception& e) {
+    return InvalidInput("LoadStereoCalibration: " + path + ": malformed file: " + e.what());
+  }
+}
+
+namespace {
+Result<StereoCalibration> LoadStereoCalibrationUnguarded(const std::string& path) {
   if (!std::ifstream(path).good())
     return InvalidInput("LoadStereoCalibration: " + path + ": file missing or unreadable");
   cv::FileStorage fs;
@@ -216,5 +232,6 @@ Result<StereoCalibration> LoadStereoCalibration(const std::string& path) {
   AG_RETURN_IF_ERROR(r.Real("table_rms_px", &c.table_rms_px));
   return c;
 }
+}  // namespace
 
 }  // namespace autograsp::perception

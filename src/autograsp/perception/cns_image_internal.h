@@ -21,6 +21,9 @@ struct CnsRows {
   const int32_t* hq[3];
 };
 
+/// round(127 c) clamped to [-127, 127].
+int8_t CnsQuantize(float c);
+
 void CnsHorizontalScalar(const uint8_t* src, int w, int16_t* h, int16_t* hd, int32_t* hq);
 void CnsVerticalFloatScalar(const CnsRows& rows, int w, float reg, float* cx, float* cy);
 /// Writes interleaved (x, y) int8 for pixels [1, w-2] to out (pixel 0 of the row).

@@ -180,3 +180,19 @@ TEST(CalibrationIoTest, MissingOrGarbageFileIsInvalidInput) {
 
 }  // namespace
 }  // namespace autograsp::perception
+
+namespace autograsp::perception {
+namespace {
+
+TEST(CalibrationIoTest, WrongShapedYamlIsAnErrorNotACrash) {
+  // Found by fuzz/calibration_yaml_fuzz: a top-level sequence made OpenCV throw.
+  const std::string path = ::testing::TempDir() + "/sequence_calibration.yml";
+  std::ofstream(path) << "%YAML:1.0\n---\n- 1\n- 2\n";
+  Result<StereoCalibration> r = LoadStereoCalibration(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(r.status().message().find(path), std::string::npos) << r.status().message();
+}
+
+}  // namespace
+}  // namespace autograsp::perception
