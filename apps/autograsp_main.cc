@@ -54,15 +54,19 @@ int main(int argc, char** argv) {
   run->require_subcommand(1);
   uint64_t run_seed = 7;
   std::string record_dir, calibration = "data/calibration/stereo.yml";
+  // World conditions shared by run and eval (all seeded).
   double noise = 0;
   bool lighting = false;
   double drop = 0;
-  run_pp->add_option("--drop-frames", drop, "probability that a camera frame is lost (fault injection)");
-  run_pp->add_flag("--lighting", lighting, "randomize the lights' intensity from the seed");
+  auto add_world_options = [&](CLI::App* cmd) {
+    cmd->add_option("--noise", noise, "camera pixel noise sigma, intensity units");
+    cmd->add_flag("--lighting", lighting, "randomize the lights' intensity from the trial seed");
+    cmd->add_option("--drop-frames", drop, "probability that a camera frame is lost (fault injection)");
+  };
   run_pp->add_option("--seed", run_seed, "trial seed (item placement, noise)");
   run_pp->add_option("--record", record_dir, "save pictures and the trial's JSON here");
   run_pp->add_option("--calibration", calibration, "stereo calibration file");
-  run_pp->add_option("--noise", noise, "camera pixel noise sigma, intensity units");
+  add_world_options(run_pp);
 
   // eval pick-place
   CLI::App* ev = app.add_subcommand("eval", "run a scored suite of trials");
@@ -74,9 +78,7 @@ int main(int argc, char** argv) {
   ev_pp->add_option("--trials", trials, "number of trials");
   ev_pp->add_option("--seed", ev_seed, "suite seed (trial i uses seed + 1 + i)");
   ev_pp->add_option("--out", out_dir, "output directory")->required();
-  ev_pp->add_option("--noise", noise, "camera pixel noise sigma, intensity units");
-  ev_pp->add_option("--drop-frames", drop, "probability that a camera frame is lost (fault injection)");
-  ev_pp->add_flag("--lighting", lighting, "randomize the lights' intensity from each trial's seed");
+  add_world_options(ev_pp);
 
   CLI11_PARSE(app, argc, argv);
   // Stage timings are one core's CPU time: keep OpenCV on this thread.

@@ -123,6 +123,12 @@
       </body>
     </body>
   </worldbody>
+  <equality>
+    <!-- The parallel jaws are one mechanism (as on Baxter's electric gripper): the
+         fingers move together, so the held object cannot drift along the closing axis. -->
+    <joint name="r_finger_coupling" joint1="r_finger_left_joint" joint2="r_finger_right_joint"
+           polycoef="0 1 0 0 0" solref="0.005 1"/>
+  </equality>
   <actuator>
     <!-- Right arm: joint torque motors, N m. -->
     <motor name="r_s0_motor" joint="r_s0" ctrlrange="-50 50"/>

@@ -2,7 +2,7 @@
      table with a red object, a blue obstacle and a green target pad, plus a chessboard
      for stereo calibration. World frame W = robot base frame B (the robot's "base"
      body sits at the origin); z up, x forward (away from the robot), y to its left.
-     Item poses written here are placeholders: the sim samples them per seed from the
+     Item poses written here are only initial values: the sim samples them per seed from the
      regions in pick_place.json. Colours are pure and saturated (specular 0 so that
      highlights do not wash them out); the table and floor are neutral.
      Every world geom sets rgba explicitly (equal to its material's): the robot file's

@@ -468,14 +468,20 @@ class Place : public Action {
     Result<world::PerceivedItem> pad = Item(ctx, "pad");
     if (!object.ok()) return object.status();
     if (!pad.ok()) return pad.status();
-    const Pose X_BG = MeasuredGripPose(ctx);
-    const double object_z = (X_BG * ctx.grasp->p_GO_G).z();
-    const double target_z = pad->p_B.z() + pad->spec.height_m() / 2 + object->spec.height_m() / 2 + gap_m_;
-    Pose goal = X_BG;
-    goal.translation().z() += target_z - object_z;
+    // From where the carry-over was planned to end (the controller's target),
+    // not the measured pose, so tracking error is not baked into the goal:
+    // the object's centre goes over the pad's centre, its bottom gap_m above it.
+    const Pose X_BG_planned = ctx.arm().ForwardKinematics(ctx.q_target);
+    const Vec3 p_BO = X_BG_planned * ctx.grasp->p_GO_G;
+    const Vec3 p_BO_goal(pad->p_B.x(), pad->p_B.y(),
+                         pad->p_B.z() + pad->spec.height_m() / 2 + object->spec.height_m() / 2 + gap_m_);
+    Pose goal = X_BG_planned;
+    goal.translation() += p_BO_goal - p_BO;
     Result<planning::JointTrajectory> traj = PlanLine(ctx, "place", goal, limits_);
     if (!traj.ok()) return traj.status();
-    return ExecuteTrajectory(ctx, *traj, "place", {}, HoldingWatchdog(ctx, "place"));
+    TrackingEnd end;
+    end.tolerance_rad = 0.003;  // set down where planned: about 2 mm at the tool
+    return ExecuteTrajectory(ctx, *traj, "place", end, HoldingWatchdog(ctx, "place"));
   }
 
  private:

@@ -15,7 +15,7 @@ constexpr double kPeriod = 0.002;
 /// force pushes it, stopping at `stop_width` (object or end stop); the
 /// measured force is the command once the fingers press on something, and the
 /// command minus a viscous loss while moving.
-struct FakeGripper {
+struct GripperPlant {
   double width = 0.10, rate = 0, t = 0;
   double object_width = 0;  ///< 0: nothing between the fingers
   double closed = 0.01, open = 0.10, speed = 0.08;
@@ -43,7 +43,7 @@ struct FakeGripper {
 };
 
 /// Runs `cycles` control cycles; returns the first cycle the state became `s` (-1: never).
-int RunUntil(GripperController& g, FakeGripper& f, GraspState s, int cycles) {
+int RunUntil(GripperController& g, GripperPlant& f, GraspState s, int cycles) {
   for (int k = 0; k < cycles; ++k) {
     const double cmd = g.Update(f.State());
     if (g.state() == s) return k;
@@ -54,7 +54,7 @@ int RunUntil(GripperController& g, FakeGripper& f, GraspState s, int cycles) {
 
 TEST(GripperControllerTest, ClosingOnAnObjectEndsHolding) {
   GripperController g = GripperController::Create().value();
-  FakeGripper f;
+  GripperPlant f;
   f.object_width = 0.035;
   g.Close(20);
   const int k = RunUntil(g, f, GraspState::kHolding, 2000);
@@ -71,7 +71,7 @@ TEST(GripperControllerTest, ClosingOnAnObjectEndsHolding) {
 
 TEST(GripperControllerTest, ClosingOnNothingEndsEmpty) {
   GripperController g = GripperController::Create().value();
-  FakeGripper f;
+  GripperPlant f;
   g.Close(20);
   ASSERT_GE(RunUntil(g, f, GraspState::kEmpty, 2000), 0);
   EXPECT_NEAR(f.width, 0.01, 1e-9);
@@ -79,7 +79,7 @@ TEST(GripperControllerTest, ClosingOnNothingEndsEmpty) {
 
 TEST(GripperControllerTest, MovingWhileTheFingersTravel) {
   GripperController g = GripperController::Create().value();
-  FakeGripper f;
+  GripperPlant f;
   f.object_width = 0.035;
   g.Close(20);
   for (int k = 0; k < 100; ++k) {  // 0.2 s: still travelling (0.08 m/s from 0.10 m)
@@ -91,7 +91,7 @@ TEST(GripperControllerTest, MovingWhileTheFingersTravel) {
 
 TEST(GripperControllerTest, ObjectSlippingOutEndsEmpty) {
   GripperController g = GripperController::Create().value();
-  FakeGripper f;
+  GripperPlant f;
   f.object_width = 0.035;
   g.Close(20);
   ASSERT_GE(RunUntil(g, f, GraspState::kHolding, 2000), 0);
@@ -104,7 +104,7 @@ TEST(GripperControllerTest, ObjectSlippingOutEndsEmpty) {
 
 TEST(GripperControllerTest, OpenDrivesToOpenThenHolds) {
   GripperController g = GripperController::Create().value();
-  FakeGripper f;
+  GripperPlant f;
   f.width = 0.035;
   g.Open();
   const double first = g.Update(f.State());
@@ -117,7 +117,7 @@ TEST(GripperControllerTest, OpenDrivesToOpenThenHolds) {
 
 TEST(GripperControllerTest, ForceRampsAndIsClipped) {
   GripperController g = GripperController::Create().value();
-  FakeGripper f;
+  GripperPlant f;
   f.object_width = 0.05;
   g.Close(100);  // above the 40 N actuator limit
   EXPECT_DOUBLE_EQ(g.target_force_N(), 40);
@@ -134,7 +134,7 @@ TEST(GripperControllerTest, ForceRampsAndIsClipped) {
   EXPECT_THROW(g.Close(std::nan("")), UsageError);
 }
 
-TEST(GripperControllerTest, RepeatedStampsAndRateSpikesDoNotFakeAStop) {
+TEST(GripperControllerTest, RepeatedStampsAndRateSpikesDoNotLookLikeAStop) {
   GripperController g = GripperController::Create().value();
   g.Close(10);
   robot::GripperState s;
