@@ -23,10 +23,6 @@ int Fail(const ag::Status& s) {
   return 1;
 }
 
-std::string SceneOf(const std::string& root, const std::string& scene) {
-  return scene[0] == '/' ? scene : root + "/" + scene;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -87,8 +83,8 @@ int main(int argc, char** argv) {
   if (*cal_stereo) {
     ag::eval::CalibrationSessionOptions co;
     co.num_views = cal_views;
-    const std::string out = cal_out[0] == '/' ? cal_out : root + "/" + cal_out;
-    auto r = ag::eval::CalibrateAndSave(SceneOf(root, scene), cal_seed, co, out);
+    const std::string out = ag::eval::ResolvePath(root, cal_out);
+    auto r = ag::eval::CalibrateAndSave(ag::eval::ResolvePath(root, scene), cal_seed, co, out);
     if (!r.ok()) return Fail(r.status());
     std::printf("calibration: %d views used (%zu skipped), stereo RMS %.3f px (cam1 %.3f, cam2 %.3f)\n",
                 r->calibration.num_views, r->calibration.skipped_views.size(), r->calibration.rms_px,

@@ -46,7 +46,7 @@ Result<SuiteReport> RunPickPlaceSuite(const PickPlaceSuiteOptions& o,
   if (ec) return InvalidInput(o.out_dir + ": cannot create output directory: " + ec.message());
   const std::string cal_path =
       std::filesystem::absolute(std::filesystem::path(o.out_dir) / "calibration.yml").string();
-  const std::string scene = o.trial.scene[0] == '/' ? o.trial.scene : o.trial.root_dir + "/" + o.trial.scene;
+  const std::string scene = ResolvePath(o.trial.root_dir, o.trial.scene);
   Result<CalibrationSessionResult> cal = CalibrateAndSave(scene, o.seed, o.calibration, cal_path, o.trial.pixel_noise_sigma);
   if (!cal.ok()) return cal.status();
 

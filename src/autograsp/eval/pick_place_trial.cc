@@ -24,14 +24,10 @@ std::map<std::string, std::string> PickPlaceMetricUnits() {
           {"baseline_error_mm", "mm"},     {"object_position_error_mm", "mm"}};
 }
 
-namespace {
-
-std::string Join(const std::string& root, const std::string& p) {
+std::string ResolvePath(const std::string& root, const std::string& p) {
   if (p.empty() || p[0] == '/') return p;
   return root + "/" + p;
 }
-
-}  // namespace
 
 Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
                                                const PickPlaceTrialOptions& o,
@@ -39,7 +35,7 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   AG_RETURN_IF_ERROR(o.Check());
   WallTimer wall;
   sim::SimOptions so;
-  so.scene_path = Join(o.root_dir, o.scene);
+  so.scene_path = ResolvePath(o.root_dir, o.scene);
   so.seed = seed;
   so.noise.pixel_sigma = o.pixel_noise_sigma;
   so.randomize_lighting = o.randomize_lighting;
@@ -55,7 +51,7 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   task::TaskContext ctx(sim, settings);
   AG_RETURN_IF_ERROR(ctx.Initialize());
 
-  Result<task::TaskTree> tree = task::ParseTaskFile(Join(o.root_dir, o.task));
+  Result<task::TaskTree> tree = task::ParseTaskFile(ResolvePath(o.root_dir, o.task));
   if (!tree.ok()) return tree.status();
   task::ActionRegistry registry;
   task::RegisterPickPlaceActions(registry);

@@ -43,6 +43,9 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
                                                const PickPlaceTrialOptions& options,
                                                const ProgressFn& progress = {});
 
+/// `path` if absolute, else `root`/`path`.
+std::string ResolvePath(const std::string& root, const std::string& path);
+
 /// Units of the pick-and-place metrics.
 std::map<std::string, std::string> PickPlaceMetricUnits();
 

@@ -68,8 +68,7 @@ Status TaskContext::Initialize() {
   Result<control::GripperController> gripper = control::GripperController::Create();
   if (!gripper.ok()) return gripper.status();
   gripper_ = std::make_unique<control::GripperController>(std::move(gripper).value());
-  q_home = robot_.ReadArmState().q;
-  q_target = q_home;
+  q_target = robot_.ReadArmState().q;  // hold where the arm starts
   return Status::Ok();
 }
 

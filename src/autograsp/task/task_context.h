@@ -97,8 +97,6 @@ class TaskContext {
   world::WorldModel world;
   std::unique_ptr<perception::StereoCalibration> calibration;
   std::optional<GraspPlan> grasp;
-  /// Joint configuration the arm started in (its home), rad.
-  Eigen::VectorXd q_home;
   /// Stage timings (compute only), ms, e.g. "perceive".
   std::map<std::string, std::vector<double>> timings_ms;
   Diagnostics diagnostics;
