@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "autograsp/perception/cns_image_internal.h"
@@ -39,14 +41,17 @@ template <typename Emit>
 void RunFast(const GrayImage& image, bool avx2, Emit emit) {
   const int w = image.width;
   std::vector<int16_t> h(3 * static_cast<size_t>(w)), hd(3 * static_cast<size_t>(w));
-  std::vector<int32_t> hq(3 * static_cast<size_t>(w));
+  // hq rows have 16 extra entries (the AVX2 kernels' last-block slot).
+  const size_t hq_w = static_cast<size_t>(w) + 16;
+  std::vector<int32_t> hq(3 * hq_w);
   auto horizontal = [&](int row) {
     const size_t slot = static_cast<size_t>(row % 3) * w;
+    const size_t hq_slot = static_cast<size_t>(row % 3) * hq_w;
     const uint8_t* src = image.pixels.data() + static_cast<size_t>(row) * w;
     if (avx2) {
-      internal::CnsHorizontalAvx2(src, w, &h[slot], &hd[slot], &hq[slot]);
+      internal::CnsHorizontalAvx2(src, w, &h[slot], &hd[slot], &hq[hq_slot]);
     } else {
-      internal::CnsHorizontalScalar(src, w, &h[slot], &hd[slot], &hq[slot]);
+      internal::CnsHorizontalScalar(src, w, &h[slot], &hd[slot], &hq[hq_slot]);
     }
   };
   horizontal(0);
@@ -58,7 +63,7 @@ void RunFast(const GrayImage& image, bool avx2, Emit emit) {
       const size_t slot = static_cast<size_t>((y - 1 + k) % 3) * w;
       rows.h[k] = &h[slot];
       rows.hd[k] = &hd[slot];
-      rows.hq[k] = &hq[slot];
+      rows.hq[k] = &hq[static_cast<size_t>((y - 1 + k) % 3) * hq_w];
     }
     emit(y, rows);
   }
@@ -93,8 +98,11 @@ inline void VerticalPixel(const CnsRows& r, int x, float reg, float* cx, float* 
 }  // namespace
 
 int8_t CnsQuantize(float c) {
-  const long q = std::lrint(c * static_cast<float>(CnsImage::kCnsScale));
-  return static_cast<int8_t>(std::clamp<long>(q, -CnsImage::kCnsScale, CnsImage::kCnsScale));
+  // Round half away from zero (no libm call; the AVX2 path rounds half to even,
+  // which differs only for values exactly halfway between two levels).
+  const float s = c * static_cast<float>(CnsImage::kCnsScale);
+  const int q = static_cast<int>(s + std::copysign(0.5f, s));
+  return static_cast<int8_t>(std::clamp(q, -CnsImage::kCnsScale, CnsImage::kCnsScale));
 }
 
 void CnsVerticalFloatScalar(const CnsRows& rows, int w, float reg, float* cx, float* cy) {
@@ -146,20 +154,41 @@ Result<GrayImage> GrayFromRgb(const robot::CameraImage& image) {
   return g;
 }
 
-Result<CnsImage> ComputeCnsImage(const GrayImage& image, const CnsOptions& options) {
+Status ComputeCnsImageInto(const GrayImage& image, const CnsOptions& options, CnsImage* out) {
+  if (out == nullptr) throw std::invalid_argument("ComputeCnsImageInto: out must not be null");
   AG_RETURN_IF_ERROR(CheckImage(image));
   AG_RETURN_IF_ERROR(options.Check());
+  const int w = image.width, h = image.height;
+  if (out->width != w || out->height != h || out->stride != 2 * (w + 2 * CnsImage::kPad) ||
+      out->data.size() != static_cast<size_t>(h + 2 * CnsImage::kPad) * out->stride) {
+    *out = EmptyCns(w, h);
+  } else {
+    // Everything the interior pass does not write: padding rows, rows 0 and
+    // h-1, and the padding plus columns 0 and w-1 of the other rows.
+    const size_t band = static_cast<size_t>(CnsImage::kPad + 1) * out->stride;
+    std::memset(out->data.data(), 0, band);
+    std::memset(out->at(-CnsImage::kPad, h - 1), 0, band);
+    for (int v = 1; v + 1 < h; ++v) {
+      std::memset(out->at(-CnsImage::kPad, v), 0, 2 * (CnsImage::kPad + 1));
+      std::memset(out->at(w - 1, v), 0, 2 * (CnsImage::kPad + 1));
+    }
+  }
   const bool avx2 = options.use_simd && CnsHaveAvx2();
   const float reg = static_cast<float>(options.regularizer);
-  CnsImage out = EmptyCns(image.width, image.height);
   RunFast(image, avx2, [&](int y, const internal::CnsRows& rows) {
-    int8_t* dst = out.at(0, y);
+    int8_t* dst = out->at(0, y);
     if (avx2) {
-      internal::CnsVerticalInt8Avx2(rows, image.width, reg, dst);
+      internal::CnsVerticalInt8Avx2(rows, w, reg, dst);
     } else {
-      internal::CnsVerticalInt8Scalar(rows, image.width, reg, dst);
+      internal::CnsVerticalInt8Scalar(rows, w, reg, dst);
     }
   });
+  return Status::Ok();
+}
+
+Result<CnsImage> ComputeCnsImage(const GrayImage& image, const CnsOptions& options) {
+  CnsImage out;
+  AG_RETURN_IF_ERROR(ComputeCnsImageInto(image, options, &out));
   return out;
 }
 
@@ -194,8 +223,7 @@ Result<CnsFloatImage> ComputeCnsImageFloat(const GrayImage& image, const CnsOpti
   return out;
 }
 
-Result<CnsFloatImage> ComputeCnsImageReference(const GrayImage& image,
-                                               const CnsOptions& options) {
+Result<CnsFloatImage> ComputeCnsImageReference(const GrayImage& image, const CnsOptions& options) {
   AG_RETURN_IF_ERROR(CheckImage(image));
   AG_RETURN_IF_ERROR(options.Check());
   static const double kSx[3][3] = {{1, 0, -1}, {2, 0, -2}, {1, 0, -1}};

@@ -80,10 +80,18 @@ struct CnsFloatImage {
 /// The CNS image of `image`, fast path: separated filters X*(1 2 1)*(-1 0 1)^T,
 /// X*(-1 0 1)*(1 2 1)^T, X*(1 2 1)*(1 2 1)^T (and the same for X^2) with
 /// 16-bit intermediates (32-bit for the X^2 sums), float only for the
-/// reciprocal square root; AVX2 when available and options.use_simd.
+/// reciprocal square root; AVX2 when available and options.use_simd. The
+/// AVX2 int8 output uses rsqrt without a Newton step (relative error <=
+/// 3.7e-4, about 0.05 int8 levels); the int8 image equals QuantizeCns of the
+/// reference within one level.
 /// Errors: InvalidInput if width or height < 3, pixels.size() != width*height,
 /// or options fail Check().
 Result<CnsImage> ComputeCnsImage(const GrayImage& image, const CnsOptions& options = {});
+
+/// As ComputeCnsImage, writing into *out (not null) and reusing its buffer
+/// when its width, height and data size already match (no allocation per
+/// frame); the border and padding are re-zeroed. On error *out is unchanged.
+Status ComputeCnsImageInto(const GrayImage& image, const CnsOptions& options, CnsImage* out);
 
 /// ComputeCnsImage of GrayFromRgb(image). Errors: as both.
 Result<CnsImage> ComputeCnsImageFromRgb(const robot::CameraImage& image,

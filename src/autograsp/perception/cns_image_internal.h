@@ -14,7 +14,7 @@
 
 namespace autograsp::perception::internal {
 
-/// Three rows of horizontal-pass results.
+/// Three rows of horizontal-pass results (hq rows hold w + 16 entries).
 struct CnsRows {
   const int16_t* h[3];
   const int16_t* hd[3];
