@@ -1,5 +1,6 @@
 #include "autograsp/perception/mesh_model.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -70,6 +71,7 @@ Result<TriangleMesh> Build(std::vector<Eigen::Vector3d> vertices,
   // Edge list: (v_lo, v_hi, face, opposite) half-edges sorted by vertex pair.
   struct HalfEdge {
     int32_t lo, hi, face, opposite;
+    bool forward;
   };
   std::vector<HalfEdge> half;
   half.reserve(3 * triangles.size());
@@ -77,7 +79,7 @@ Result<TriangleMesh> Build(std::vector<Eigen::Vector3d> vertices,
     const auto& tri = triangles[t];
     for (int k = 0; k < 3; ++k) {
       const int32_t a = tri[k], b = tri[(k + 1) % 3], o = tri[(k + 2) % 3];
-      half.push_back({std::min(a, b), std::max(a, b), static_cast<int32_t>(t), o});
+      half.push_back({std::min(a, b), std::max(a, b), static_cast<int32_t>(t), o, a < b});
     }
   }
   std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
@@ -95,9 +97,11 @@ Result<TriangleMesh> Build(std::vector<Eigen::Vector3d> vertices,
     e.v = {half[i].lo, half[i].hi};
     e.face[0] = half[i].face;
     e.opposite[0] = half[i].opposite;
+    e.forward[0] = half[i].forward;
     if (j - i == 2) {
       e.face[1] = half[i + 1].face;
       e.opposite[1] = half[i + 1].opposite;
+      e.forward[1] = half[i + 1].forward;
     } else {
       ++m.num_boundary_edges;
     }
@@ -142,8 +146,8 @@ Result<TriangleMesh> BuildTriangleMesh(std::vector<Eigen::Vector3d> vertices,
                                        std::vector<int32_t> labels,
                                        std::vector<std::string> label_names,
                                        const std::string& source) {
-  return Build(std::move(vertices), std::move(triangles), std::move(labels),
-               std::move(label_names), source, nullptr);
+  return Build(std::move(vertices), std::move(triangles), std::move(labels), std::move(label_names),
+               source, nullptr);
 }
 
 Result<TriangleMesh> ParseObjMesh(const std::string& text, const std::string& source) {
@@ -213,8 +217,8 @@ Result<TriangleMesh> ParseObjMesh(const std::string& text, const std::string& so
     }
   }
   if (triangles.empty()) return InvalidInput(source + ": no faces");
-  return Build(std::move(vertices), std::move(triangles), std::move(labels),
-               std::move(label_names), source, &face_lines);
+  return Build(std::move(vertices), std::move(triangles), std::move(labels), std::move(label_names),
+               source, &face_lines);
 }
 
 Result<TriangleMesh> LoadObjMesh(const std::string& path) {

@@ -21,19 +21,22 @@ struct MeshEdge {
   std::array<int32_t, 2> face{{-1, -1}};
   /// For each adjacent face, its vertex that is not on this edge (-1 if none).
   std::array<int32_t, 2> opposite{{-1, -1}};
+  /// For each adjacent face, whether its CCW vertex order runs v[0] -> v[1]
+  /// (for a consistently oriented closed mesh, forward[1] == !forward[0]).
+  std::array<bool, 2> forward{{false, false}};
 };
 
 /// A triangle mesh: a const, shareable model (build once, e.g. by LoadObjMesh).
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices;           ///< p_OV, m
-  std::vector<std::array<int32_t, 3>> triangles;   ///< vertex indices, CCW seen from outside
-  std::vector<int32_t> labels;                     ///< per triangle, index into label_names
-  std::vector<std::string> label_names;            ///< e.g. {"body", "rim", "handle"}
-  std::vector<Eigen::Vector3d> face_normals;       ///< unit outward normal n_O per triangle
+  std::vector<Eigen::Vector3d> vertices;          ///< p_OV, m
+  std::vector<std::array<int32_t, 3>> triangles;  ///< vertex indices, CCW seen from outside
+  std::vector<int32_t> labels;                    ///< per triangle, index into label_names
+  std::vector<std::string> label_names;           ///< e.g. {"body", "rim", "handle"}
+  std::vector<Eigen::Vector3d> face_normals;      ///< unit outward normal n_O per triangle
   /// Plane offset per triangle: n . p_OV for any of its vertices, m.
   std::vector<double> face_offsets;
-  std::vector<MeshEdge> edges;                     ///< every edge once
-  int num_boundary_edges = 0;                      ///< edges with one face (open surface)
+  std::vector<MeshEdge> edges;  ///< every edge once
+  int num_boundary_edges = 0;   ///< edges with one face (open surface)
 
   /// Index of a label name, or -1.
   int LabelIndex(const std::string& name) const;

@@ -1,0 +1,76 @@
+#pragma once
+/// Mesh contour rasterization (paper 000, Sec. II-A): a triangle mesh, a
+/// camera calibration and a hypothetical object pose give the 2D contour the
+/// contour response (eq. 1-5) is evaluated on: one point per contour edge
+/// (its projected midpoint, as the paper does, or points spaced along it)
+/// with the image direction normal to the projected edge.
+///
+/// Contour edges are chosen as in mesh_edge_lut.h (silhouette, label and
+/// boundary edges; back-face based only, no global occlusion / hidden-line
+/// removal, as in the paper), through the precomputed EdgeLut.
+/// Frames: O object, C camera (optical: z forward, x right, y down); pixels
+/// (u, v), u right, v down, px.
+#include <Eigen/Core>
+#include <vector>
+
+#include "autograsp/common/status.h"
+#include "autograsp/math/pose.h"
+#include "autograsp/perception/calibration.h"
+#include "autograsp/perception/mesh_edge_lut.h"
+#include "autograsp/perception/mesh_model.h"
+
+namespace autograsp::perception {
+
+/// One point of a rasterized contour (sub-pixel; cns_response.h's
+/// ContourPoint is the integer-pixel input of the response: round px).
+struct MeshContourPoint {
+  Eigen::Vector2d px = Eigen::Vector2d::Zero();  ///< image position (u, v), px
+  /// Direction of the contour normal in the image, rad in (-pi, pi]: 0 = +u,
+  /// increasing towards +v (atan2(n_v, n_u)). Silhouette and boundary edges:
+  /// pointing away from the object (away from the front-facing adjacent
+  /// face); label edges: towards the face with the larger label index.
+  double normal_angle_rad = 0;
+};
+
+/// Choices for RasterizeContour.
+struct RasterOptions {
+  /// 0: one point per contour edge at the midpoint of its projected
+  /// endpoints (the paper). > 0: ceil(length / spacing) points evenly spaced
+  /// along each projected edge (at fractions (k + 1/2) / count), px.
+  double point_spacing_px = 0;
+  /// Apply the calibration's distortion (k1, k2, p1, p2, k3) when projecting
+  /// the endpoints. Off by default: the paper projects with the pinhole only.
+  bool apply_distortion = false;
+  /// Add label edges (faces of different labels, both front-facing).
+  bool label_edges = true;
+  /// Skip points outside [0, width) x [0, height) (the paper skips midpoints
+  /// outside the image); needs the intrinsics' width and height > 0.
+  bool skip_outside_image = true;
+  /// Edges with an endpoint at depth z_C below this are skipped, m, > 0.
+  double min_depth_m = 1e-3;
+  /// InvalidInput if a field is out of range (spacing < 0 or not finite,
+  /// min_depth_m <= 0).
+  Status Check() const;
+};
+
+/// Rasterizes the contour of `mesh` at pose X_CO (object in camera) seen by
+/// a camera with `intrinsics`: contour edges from `lut` (candidates for the
+/// camera centre p_OC = X_CO^-1 * 0, each tested exactly; all edges if the
+/// camera is nearer than the table covers), projected, one or more points
+/// per edge in edge order. The result equals RasterizeContourBruteForce.
+/// Errors: InvalidInput if `options` fail Check(), X_CO is not finite, K's
+/// fx or fy is not positive, skip_outside_image is set without an image size,
+/// or `lut` was built for another mesh.
+Result<std::vector<MeshContourPoint>> RasterizeContour(const TriangleMesh& mesh, const EdgeLut& lut,
+                                                       const CameraIntrinsics& intrinsics,
+                                                       const Pose& X_CO,
+                                                       const RasterOptions& options = {});
+
+/// The same, testing every edge of the mesh (the paper's "go through all
+/// edges"; the baseline for the table). Errors as RasterizeContour.
+Result<std::vector<MeshContourPoint>> RasterizeContourBruteForce(const TriangleMesh& mesh,
+                                                                 const CameraIntrinsics& intrinsics,
+                                                                 const Pose& X_CO,
+                                                                 const RasterOptions& options = {});
+
+}  // namespace autograsp::perception
