@@ -27,38 +27,69 @@ void Draw(cv::Mat& bgr, const std::vector<task::ImageDetection>& dets) {
   }
 }
 
-/// Plots two views of the paths: top (x right... y up in B) and side (x, z).
-cv::Mat PlotPaths(const std::vector<Vec3>& planned, const std::vector<Vec3>& executed) {
-  const int W = 1000, H = 500;
+/// Plots the planned and executed grasp-frame paths over the perceived items,
+/// seen from behind the robot: top view (robot's right to the right, forward
+/// up) and side view (robot's right to the right, up). Equal scale, 10 cm grid.
+cv::Mat PlotPaths(const std::vector<Vec3>& planned, const std::vector<Vec3>& executed,
+                  const std::vector<world::PerceivedItem>& items) {
+  const int W = 1000, H = 520, panel_w = W / 2, top = 40, bottom = 40;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
   std::vector<Vec3> all = planned;
   all.insert(all.end(), executed.begin(), executed.end());
+  for (const auto& it : items) {
+    all.push_back(it.p_B + it.spec.size_m / 2);
+    all.push_back(it.p_B - it.spec.size_m / 2);
+  }
   if (all.empty()) return img;
   Vec3 lo = all[0], hi = all[0];
   for (const auto& p : all) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  const Vec3 pad = Vec3::Constant(0.02);
-  lo -= pad;
-  hi += pad;
+  lo -= Vec3::Constant(0.03);
+  hi += Vec3::Constant(0.03);
   const double span = std::max({hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z()});
-  auto panel = [&](int x0, int axis_u, int axis_v, const std::string& title) {
-    const double s = (W / 2 - 40) / span;
-    auto to_px = [&](const Vec3& p) {
-      return cv::Point(x0 + 20 + static_cast<int>((p[axis_u] - lo[axis_u]) * s),
-                       H - 30 - static_cast<int>((p[axis_v] - lo[axis_v]) * s));
+  const double s = std::min((panel_w - 40) / span, (H - top - bottom) / span);
+  // Horizontal axis: -y (robot's right); vertical: x (top view) or z (side view).
+  auto panel = [&](int x0, int axis_v, const std::string& title) {
+    auto to_px = [&](double minus_y, double v) {
+      return cv::Point(x0 + 20 + static_cast<int>((minus_y + hi.y()) * s),
+                       H - bottom - static_cast<int>((v - lo[axis_v]) * s));
     };
+    auto pt = [&](const Vec3& p) { return to_px(-p.y(), p[axis_v]); };
+    for (double g = std::ceil(-hi.y() * 10) / 10; g <= -lo.y(); g += 0.1) {
+      cv::line(img, to_px(g, lo[axis_v]), to_px(g, lo[axis_v] + span), {235, 235, 235}, 1);
+    }
+    for (double g = std::ceil(lo[axis_v] * 10) / 10; g <= lo[axis_v] + span; g += 0.1) {
+      cv::line(img, to_px(-hi.y(), g), to_px(-hi.y() + span, g), {235, 235, 235}, 1);
+    }
+    for (const auto& it : items) {
+      const Vec3 a = it.p_B - it.spec.size_m / 2, b = it.p_B + it.spec.size_m / 2;
+      const cv::Scalar color = it.spec.color == "red"    ? cv::Scalar(60, 60, 230)
+                               : it.spec.color == "blue" ? cv::Scalar(230, 90, 60)
+                                                         : cv::Scalar(60, 200, 60);
+      if (axis_v == 2) {
+        // Side view: the item's height is exact whatever its yaw.
+        cv::rectangle(img, to_px(-a.y(), a[axis_v]), to_px(-b.y(), b[axis_v]), color, 1);
+      } else {
+        // Top view: the centre, and a circle as large as the footprint's half diagonal.
+        const int r = static_cast<int>(it.spec.size_m.head<2>().norm() / 2 * s);
+        cv::circle(img, pt(it.p_B), r, color, 1);
+        cv::drawMarker(img, pt(it.p_B), color, cv::MARKER_CROSS, 8, 1);
+      }
+      cv::putText(img, it.spec.name, to_px(-b.y(), b[axis_v]) + cv::Point(3, -3),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.4, color, 1);
+    }
     for (size_t i = 1; i < planned.size(); ++i)
-      cv::line(img, to_px(planned[i - 1]), to_px(planned[i]), {200, 120, 0}, 2);
+      cv::line(img, pt(planned[i - 1]), pt(planned[i]), {200, 120, 0}, 2);
     for (size_t i = 1; i < executed.size(); ++i)
-      cv::line(img, to_px(executed[i - 1]), to_px(executed[i]), {0, 0, 220}, 1);
-    cv::putText(img, title, {x0 + 20, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
+      cv::line(img, pt(executed[i - 1]), pt(executed[i]), {0, 0, 220}, 1);
+    cv::putText(img, title, {x0 + 20, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
   };
-  panel(0, 1, 0, "top view: B y (right = +y) vs B x");
-  panel(W / 2, 0, 2, "side view: B x vs B z (up)");
-  cv::putText(img, "planned (blue), executed (red); grid-free, equal scale", {20, H - 8},
-              cv::FONT_HERSHEY_SIMPLEX, 0.45, {60, 60, 60}, 1);
+  panel(0, 0, "top: right = robot's right (-y), up = forward (x)");
+  panel(panel_w, 2, "side, from behind: right = -y, up = z");
+  cv::putText(img, "grasp frame G: planned (blue), executed (red); items as perceived; grid 10 cm",
+              {20, H - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {60, 60, 60}, 1);
   return img;
 }
 
@@ -85,7 +116,7 @@ Result<std::string> RecordTrial(const std::string& dir, const PickPlaceTrialResu
     written += hand_path + "\n";
   }
   const std::string path_png = dir + "/path.png";
-  if (!cv::imwrite(path_png, PlotPaths(d.planned_path_B, d.executed_path_B))) {
+  if (!cv::imwrite(path_png, PlotPaths(d.planned_path_B, d.executed_path_B, d.perceived))) {
     return Internal(path_png + ": write failed");
   }
   written += path_png + "\n";

@@ -195,6 +195,8 @@ class Perceive : public Action {
     ctx.timings_ms["perceive"].push_back(timer.ElapsedMs());
     for (auto& [name, item] : found) ctx.world.items[name] = item;
     if (ctx.settings().keep_diagnostics) {
+      ctx.diagnostics.perceived.clear();
+      for (const auto& [name, item] : found) ctx.diagnostics.perceived.push_back(item);
       ctx.diagnostics.detections1.clear();
       ctx.diagnostics.detections2.clear();
       for (size_t i = 0; i < items.size(); ++i) {

@@ -62,6 +62,7 @@ struct Diagnostics {
   std::vector<ImageDetection> detections1, detections2, hand_detections;
   std::vector<Vec3> planned_path_B;   ///< planned grasp-frame positions, m
   std::vector<Vec3> executed_path_B;  ///< measured grasp-frame positions (FK of encoders), m
+  std::vector<world::PerceivedItem> perceived;  ///< the items as Perceive found them
   std::vector<std::string> events;    ///< human-readable notes (fallbacks taken etc.)
 };
 
