@@ -175,12 +175,13 @@ Result<StereoCalibration> LoadStereoCalibrationUnguarded(const std::string& path
 }  // namespace
 
 Result<StereoCalibration> LoadStereoCalibration(const std::string& path) {
-  // OpenCV's FileNode accessors assert (throw cv::Exception) on a file whose
-  // top level or fields have the wrong shape, e.g. a sequence where a map is
-  // expected (found by calibration_yaml_fuzz): that is bad input, not a crash.
+  // OpenCV's FileStorage throws on some malformed files: cv::Exception when a
+  // node has the wrong shape (a sequence where a map is expected), and even
+  // std::length_error from its parser on a few bytes of garbage (both found by
+  // fuzz/calibration_yaml_fuzz). That is bad input, not a crash.
   try {
     return LoadStereoCalibrationUnguarded(path);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {
     return InvalidInput("LoadStereoCalibration: " + path + ": malformed file: " + e.what());
   }
 }

@@ -192,6 +192,14 @@ TEST(CalibrationIoTest, WrongShapedYamlIsAnErrorNotACrash) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
   EXPECT_NE(r.status().message().find(path), std::string::npos) << r.status().message();
+
+  // Also found by the fuzzer: OpenCV's parser threw std::length_error on a
+  // mangled calibration file (kept in the fuzz corpus).
+  const std::string garbage_path =
+      std::string(AUTOGRASP_SOURCE_DIR) + "/fuzz/corpus/calibration_yaml_fuzz/length_error_crash";
+  r = LoadStereoCalibration(garbage_path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
 }
 
 }  // namespace
