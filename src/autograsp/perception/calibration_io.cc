@@ -37,6 +37,17 @@ class Reader {
   Status Mat(const std::string& field, Eigen::Matrix<double, R, C>* out) const {
     cv::FileNode node;
     AG_RETURN_IF_ERROR(Node(field, &node));
+    // Check the declared size before OpenCV allocates it: a mangled file can
+    // declare gigabytes (found by calibration_yaml_fuzz).
+    if (!node.isMap() || !node["rows"].isInt() || !node["cols"].isInt()) {
+      return Error(field, "is not an opencv-matrix");
+    }
+    const int rows = static_cast<int>(node["rows"]), cols = static_cast<int>(node["cols"]);
+    if (rows != R || cols != C) {
+      std::ostringstream os;
+      os << "has size " << rows << "x" << cols << "; expected " << R << "x" << C;
+      return Error(field, os.str());
+    }
     cv::Mat m;
     try {
       node >> m;
