@@ -30,7 +30,8 @@ bench: deps
 # libFuzzer harnesses (clang), each run for FUZZ_SECONDS on its seed corpus.
 FUZZ_SECONDS ?= 30
 FUZZERS = task_xml_fuzz mjcf_fuzz object_library_fuzz calibration_yaml_fuzz scene_config_fuzz
-fuzz: deps
+fuzz:
+	./scripts/install-deps --fuzz
 	CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DAUTOGRASP_BUILD_FUZZ=ON -DAUTOGRASP_BUILD_TESTS=OFF
 	cmake --build build-fuzz -j $(JOBS) --target $(FUZZERS)
