@@ -2,6 +2,7 @@
 //   autograsp calibrate stereo --seed S --out FILE
 //   autograsp run pick-place --seed S [--record DIR] [--calibration FILE]
 //   autograsp eval pick-place --trials N --seed S --out DIR
+//   autograsp eval mug-convergence --seed S --out DIR [--trials-per-cell N]
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 #include <iostream>
 
 #include "autograsp/common/log.h"
+#include "autograsp/eval/mug_convergence.h"
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/trial_recorder.h"
@@ -75,6 +77,16 @@ int main(int argc, char** argv) {
   ev_pp->add_option("--seed", ev_seed, "suite seed (trial i uses seed + 1 + i)");
   ev_pp->add_option("--out", out_dir, "output directory")->required();
   add_world_options(ev_pp);
+
+  // eval mug-convergence (paper 000, Fig. 9)
+  CLI::App* ev_mc = ev->add_subcommand("mug-convergence",
+                                       "paper 000 Fig. 9: local search convergence vs start offset");
+  uint64_t mc_seed = 1;
+  int mc_per_cell = 20;
+  std::string mc_out;
+  ev_mc->add_option("--seed", mc_seed, "seed of the true poses and perturbations");
+  ev_mc->add_option("--out", mc_out, "output directory")->required();
+  ev_mc->add_option("--trials-per-cell", mc_per_cell, "tries per (angle, offset) cell");
 
   CLI11_PARSE(app, argc, argv);
   // Stage timings are one core's CPU time: keep OpenCV on this thread.
@@ -158,6 +170,27 @@ int main(int argc, char** argv) {
     if (!r.ok()) return Fail(r.status());
     std::printf("%s\n", ag::eval::SummaryJson(*r).c_str());
     std::printf("wrote %s/summary.json and %s/trials.jsonl\n", out_dir.c_str(), out_dir.c_str());
+    return 0;
+  }
+
+  if (*ev_mc) {
+    ag::eval::MugConvergenceOptions mo;
+    mo.seed = mc_seed;
+    mo.root_dir = root;
+    mo.trials_per_cell = mc_per_cell;
+    const bool tty = isatty(fileno(stderr));
+    auto r = ag::eval::RunMugConvergence(mo, [&](int done, int total) {
+      if (tty && (done % 50 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
+    });
+    if (!r.ok()) return Fail(r.status());
+    const ag::Status w = ag::eval::WriteMugConvergence(mc_out, *r, mo.cup_diameter_m);
+    if (!w.ok()) return Fail(w);
+    std::printf("%s\n", ag::eval::SummaryJson(r->report).c_str());
+    std::printf("convergence at %.3f diameters (angles <= %.0f deg): %.3f\n",
+                r->summary_offset_diameter, mo.summary_max_angle_deg,
+                r->convergence_at_half_diameter);
+    std::printf("wrote %s/convergence.csv, convergence.png, summary.json, trials.jsonl\n",
+                mc_out.c_str());
     return 0;
   }
   return 0;

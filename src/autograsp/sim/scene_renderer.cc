@@ -1,0 +1,122 @@
+// SceneRenderer: any MJCF, free-body poses, OSMesa rendering to optical-convention images.
+#include "autograsp/sim/scene_renderer.h"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "autograsp/sim/offscreen_renderer_internal.h"
+
+namespace autograsp::sim {
+
+struct SceneRenderer::Impl {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  std::unique_ptr<internal::OffscreenRenderer> renderer;
+  std::vector<unsigned char> rgb_buffer;
+  bool forward_done = false;
+  ~Impl() {
+    renderer.reset();
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+  void EnsureForward() {
+    if (!forward_done) mj_forward(m, d);
+    forward_done = true;
+  }
+};
+
+Result<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(const std::string& mjcf_path,
+                                                             int width, int height) {
+  if (width <= 0 || height <= 0) {
+    return InvalidInput("SceneRenderer: image size must be positive, got " + std::to_string(width) +
+                        "x" + std::to_string(height));
+  }
+  char error[1024] = {0};
+  mjModel* m = mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof(error));
+  if (!m) return InvalidInput("SceneRenderer: cannot load " + mjcf_path + ": " + error);
+  std::unique_ptr<SceneRenderer> r(new SceneRenderer());
+  r->impl_ = std::make_unique<Impl>();
+  r->impl_->m = m;
+  r->impl_->d = mj_makeData(m);
+  if (width > m->vis.global.offwidth || height > m->vis.global.offheight) {
+    return InvalidInput("SceneRenderer: image " + std::to_string(width) + "x" +
+                        std::to_string(height) + " exceeds the offscreen buffer of " + mjcf_path);
+  }
+  r->width_ = width;
+  r->height_ = height;
+  return r;
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+Status SceneRenderer::SetFreeBodyPose(const std::string& body, const Pose& X_WB) {
+  Impl& w = *impl_;
+  const int b = mj_name2id(w.m, mjOBJ_BODY, body.c_str());
+  if (b < 0) return NotFound("SceneRenderer: no body named '" + body + "'");
+  if (w.m->body_jntnum[b] < 1 || w.m->jnt_type[w.m->body_jntadr[b]] != mjJNT_FREE) {
+    return InvalidInput("SceneRenderer: body '" + body + "' has no free joint");
+  }
+  if (!IsFinite(X_WB)) return InvalidInput("SceneRenderer: pose of '" + body + "' is not finite");
+  const int adr = w.m->jnt_qposadr[w.m->body_jntadr[b]];
+  const Vec3 p = X_WB.translation();
+  const auto q = QuatToWxyz(Quat(X_WB.linear()));
+  for (int i = 0; i < 3; ++i) w.d->qpos[adr + i] = p[i];
+  for (int i = 0; i < 4; ++i) w.d->qpos[adr + 3 + i] = q[i];
+  w.forward_done = false;
+  return Status::Ok();
+}
+
+Result<robot::CameraImage> SceneRenderer::Render(const std::string& camera) {
+  Impl& w = *impl_;
+  const int c = mj_name2id(w.m, mjOBJ_CAMERA, camera.c_str());
+  if (c < 0) return NotFound("SceneRenderer: no camera named '" + camera + "'");
+  w.EnsureForward();
+  if (!w.renderer) {
+    auto r = internal::OffscreenRenderer::Create(w.m, width_, height_);
+    if (!r.ok()) return r.status();
+    w.renderer = std::move(r).value();
+  }
+  const size_t row_bytes = static_cast<size_t>(width_) * 3;
+  w.rgb_buffer.resize(row_bytes * height_);
+  AG_RETURN_IF_ERROR(w.renderer->Render(w.m, w.d, c, w.rgb_buffer.data(), nullptr));
+  robot::CameraImage img;
+  img.camera = camera;
+  img.width = width_;
+  img.height = height_;
+  img.rgb.resize(row_bytes * height_);
+  // OpenGL rows are bottom-up; CameraImage rows are top-down.
+  for (int r = 0; r < height_; ++r) {
+    std::memcpy(img.rgb.data() + r * row_bytes,
+                w.rgb_buffer.data() + static_cast<size_t>(height_ - 1 - r) * row_bytes, row_bytes);
+  }
+  return img;
+}
+
+Result<CameraTruth> SceneRenderer::Camera(const std::string& camera) const {
+  Impl& w = *impl_;
+  const int c = mj_name2id(w.m, mjOBJ_CAMERA, camera.c_str());
+  if (c < 0) return NotFound("SceneRenderer: no camera named '" + camera + "'");
+  w.EnsureForward();
+  CameraTruth t;
+  t.name = camera;
+  Mat3 R_W_mj;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R_W_mj(i, j) = w.d->cam_xmat[9 * c + 3 * i + j];
+  // MuJoCo's camera looks along -z with y up; the optical frame negates y and z.
+  const Mat3 R_mj_C = Vec3(1, -1, -1).asDiagonal();
+  t.X_WC = MakePose(R_W_mj * R_mj_C,
+                    Vec3(w.d->cam_xpos[3 * c], w.d->cam_xpos[3 * c + 1], w.d->cam_xpos[3 * c + 2]));
+  t.width = width_;
+  t.height = height_;
+  const double fovy_rad = w.m->cam_fovy[c] * M_PI / 180.0;  // MJCF fovy is always in degrees
+  t.fy = 0.5 * t.height / std::tan(0.5 * fovy_rad);
+  t.fx = t.fy;
+  t.cx = 0.5 * t.width - 0.5;
+  t.cy = 0.5 * t.height - 0.5;
+  return t;
+}
+
+}  // namespace autograsp::sim
