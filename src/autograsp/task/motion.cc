@@ -90,6 +90,23 @@ Status ExecuteTrajectory(TaskContext& ctx, const planning::JointTrajectory& traj
   }
 }
 
+Status MoveLine(TaskContext& ctx, const std::string& name, const Pose& X_BG_goal,
+                const MotionLimits& limits, const TrackingEnd& end, const Watchdog& watchdog) {
+  Result<planning::JointTrajectory> traj = PlanLine(ctx, name, X_BG_goal, limits);
+  if (!traj.ok()) return traj.status();
+  return ExecuteTrajectory(ctx, *traj, name, end, watchdog);
+}
+
+Status HoldFor(TaskContext& ctx, double duration_s, const std::string& what) {
+  const double t_end = ctx.robot().time_s() + duration_s;
+  return HoldUntil(
+      ctx, [&]() -> std::optional<Status> {
+        if (ctx.robot().time_s() >= t_end) return Status::Ok();
+        return std::nullopt;
+      },
+      duration_s + 1.0, what);
+}
+
 Status HoldUntil(TaskContext& ctx, const std::function<std::optional<Status>()>& done,
                  double timeout_s, const std::string& what) {
   if (ctx.q_target.size() == 0) ctx.q_target = ctx.robot().ReadArmState().q;

@@ -54,6 +54,14 @@ Status ExecuteTrajectory(TaskContext& ctx, const planning::JointTrajectory& traj
                          const std::string& what, const TrackingEnd& end = {},
                          const Watchdog& watchdog = {});
 
+/// PlanLine, then ExecuteTrajectory: the primitive most actions are made of.
+Status MoveLine(TaskContext& ctx, const std::string& name, const Pose& X_BG_goal,
+                const MotionLimits& limits, const TrackingEnd& end = {},
+                const Watchdog& watchdog = {});
+
+/// Holds the arm at its last target for `duration_s` of robot time (settling).
+Status HoldFor(TaskContext& ctx, double duration_s, const std::string& what);
+
 /// Holds the arm at its last target while `done` is polled every cycle:
 /// it returns a Status to end the hold (ok or failure) or nullopt to go on.
 /// kTimeout naming `what` after timeout_s.

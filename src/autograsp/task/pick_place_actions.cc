@@ -233,16 +233,8 @@ class InspectObject : public Action {
     // Camera looking straight down (z_C = -z_B), image x along B's -y (as the arm reaches).
     const Mat3 R_BC = (Mat3() << 0, -1, 0, -1, 0, 0, 0, 0, -1).finished();
     const Pose X_BC = MakePose(R_BC, item->p_B + Vec3(0, 0, height_m_ + item->spec.height_m() / 2));
-    Result<planning::JointTrajectory> traj = PlanLine(ctx, "inspect", X_BC * X_CG, limits_);
-    if (!traj.ok()) return Failed("inspect pose: " + traj.status().message());
-    AG_RETURN_IF_ERROR(ExecuteTrajectory(ctx, *traj, "inspect"));
-    const double t_end = ctx.robot().time_s() + settle_s_;
-    AG_RETURN_IF_ERROR(HoldUntil(
-        ctx, [&]() -> std::optional<Status> {
-          if (ctx.robot().time_s() >= t_end) return Status::Ok();
-          return std::nullopt;
-        },
-        settle_s_ + 1.0, "inspect settle"));
+    AG_RETURN_IF_ERROR(MoveLine(ctx, "inspect", X_BC * X_CG, limits_));
+    AG_RETURN_IF_ERROR(HoldFor(ctx, settle_s_, "inspect settle"));
     Result<robot::CameraImage> img = ctx.robot().Capture(ctx.settings().hand_camera, false);
     for (int retry = 1; retry < kCaptureAttempts && !img.ok(); ++retry) {
       ctx.diagnostics.events.push_back("InspectObject: lost frame: " + img.status().ToString());
@@ -333,12 +325,8 @@ class Approach : public Action {
   Status Run(TaskContext& ctx) override {
     if (!ctx.grasp) return Failed("no grasp planned (ComputeGrasp must run first)");
     ctx.gripper().Open();
-    Result<planning::JointTrajectory> to_pre = PlanLine(ctx, "approach", ctx.grasp->X_BG_pregrasp, fast_);
-    if (!to_pre.ok()) return to_pre.status();
-    AG_RETURN_IF_ERROR(ExecuteTrajectory(ctx, *to_pre, "approach"));
-    Result<planning::JointTrajectory> down = PlanLine(ctx, "descend", ctx.grasp->X_BG_grasp, slow_);
-    if (!down.ok()) return down.status();
-    return ExecuteTrajectory(ctx, *down, "descend");
+    AG_RETURN_IF_ERROR(MoveLine(ctx, "approach", ctx.grasp->X_BG_pregrasp, fast_));
+    return MoveLine(ctx, "descend", ctx.grasp->X_BG_grasp, slow_);
   }
 
  private:
@@ -397,9 +385,7 @@ class Lift : public Action {
     if (ctx.grasp) goal.linear() = ctx.grasp->X_BG_grasp.linear();
     goal.translation() = ctx.grasp ? ctx.grasp->X_BG_grasp.translation() : goal.translation();
     goal.translation().z() += height_m_;
-    Result<planning::JointTrajectory> traj = PlanLine(ctx, "lift", goal, limits_);
-    if (!traj.ok()) return traj.status();
-    return ExecuteTrajectory(ctx, *traj, "lift", {}, HoldingWatchdog(ctx, "lift"));
+    return MoveLine(ctx, "lift", goal, limits_, {}, HoldingWatchdog(ctx, "lift"));
   }
 
  private:
@@ -479,11 +465,9 @@ class Place : public Action {
                          pad->p_B.z() + pad->spec.height_m() / 2 + object->spec.height_m() / 2 + gap_m_);
     Pose goal = X_BG_planned;
     goal.translation() += p_BO_goal - p_BO;
-    Result<planning::JointTrajectory> traj = PlanLine(ctx, "place", goal, limits_);
-    if (!traj.ok()) return traj.status();
     TrackingEnd end;
     end.tolerance_rad = 0.003;  // set down where planned: about 2 mm at the tool
-    return ExecuteTrajectory(ctx, *traj, "place", end, HoldingWatchdog(ctx, "place"));
+    return MoveLine(ctx, "place", goal, limits_, end, HoldingWatchdog(ctx, "place"));
   }
 
  private:
@@ -518,16 +502,8 @@ class Retreat : public Action {
   Status Run(TaskContext& ctx) override {
     Pose goal = MeasuredGripPose(ctx);
     goal.translation().z() += height_m_;
-    Result<planning::JointTrajectory> traj = PlanLine(ctx, "retreat", goal, limits_);
-    if (!traj.ok()) return traj.status();
-    AG_RETURN_IF_ERROR(ExecuteTrajectory(ctx, *traj, "retreat"));
-    const double t_end = ctx.robot().time_s() + settle_s_;
-    return HoldUntil(
-        ctx, [&]() -> std::optional<Status> {
-          if (ctx.robot().time_s() >= t_end) return Status::Ok();
-          return std::nullopt;
-        },
-        settle_s_ + 1.0, "retreat settle");
+    AG_RETURN_IF_ERROR(MoveLine(ctx, "retreat", goal, limits_));
+    return HoldFor(ctx, settle_s_, "retreat settle");
   }
 
  private:

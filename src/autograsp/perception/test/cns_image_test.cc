@@ -9,20 +9,13 @@
 
 #include "autograsp/perception/test/synthetic_images.h"
 
+#include "autograsp/perception/test/gray_images.h"
+
 namespace autograsp::perception {
 namespace {
 
 GrayImage Make(int w, int h, const std::function<int(int, int)>& f) {
-  GrayImage g;
-  g.width = w;
-  g.height = h;
-  g.pixels.resize(static_cast<size_t>(w) * h);
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      g.pixels[static_cast<size_t>(v) * w + u] = static_cast<uint8_t>(std::clamp(f(u, v), 0, 255));
-    }
-  }
-  return g;
+  return testing::MakeGray(w, h, f);
 }
 
 GrayImage RandomImage(int w, int h, uint32_t seed) {
