@@ -1,3 +1,4 @@
+#include "autograsp/perception/test/mug_fixture.h"
 #include "autograsp/perception/cns_local_search.h"
 
 #include <gtest/gtest.h>
@@ -16,21 +17,9 @@ namespace pc = autograsp::perception;
 
 namespace {
 
-const std::string kRoot = AUTOGRASP_SOURCE_DIR;
 
-const pc::TriangleMesh& Mug() {
-  static const pc::TriangleMesh m = [] {
-    auto r = pc::LoadObjMesh(kRoot + "/models/objects/mug.obj");
-    if (!r.ok()) throw std::runtime_error(r.status().ToString());
-    return r.value();
-  }();
-  return m;
-}
-
-const pc::EdgeLut& MugLut() {
-  static const pc::EdgeLut lut = pc::EdgeLut::Build(Mug()).value();
-  return lut;
-}
+using autograsp::perception::testing::Mug;
+using autograsp::perception::testing::MugLut;
 
 pc::CameraIntrinsics Camera() {
   pc::CameraIntrinsics c;
