@@ -12,10 +12,10 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "autograsp/perception/box_localizer.h"
 #include "autograsp/perception/calibration.h"
 #include "autograsp/perception/color_blob.h"
 #include "autograsp/perception/stereo.h"
+#include "autograsp/perception/stereo_box_locator.h"
 #include "autograsp/perception/threads.h"
 #include "autograsp/sim/sim_world.h"
 #include "autograsp/world/object_library.h"
@@ -29,6 +29,7 @@ struct Fixture {
   ag::perception::StereoCalibration cal;
   ag::world::ObjectLibrary lib;
   std::vector<ag::perception::ColorBlobOptions> options;
+  std::vector<ag::perception::StereoBoxItem> items;
 };
 
 const Fixture& Get() {
@@ -47,25 +48,25 @@ const Fixture& Get() {
     f.lib = ag::world::LoadObjectLibrary(root + "/models/objects/pick_place_items.json").value();
     for (const auto& it : f.lib.items) {
       ag::perception::ColorBlobOptions o;
-      o.range = it.color == "red"     ? ag::perception::DefaultRedRange()
-                : it.color == "green" ? ag::perception::DefaultGreenRange()
-                                      : ag::perception::DefaultBlueRange();
+      o.range = ag::perception::DefaultRangeForColor(it.color).value();
       f.options.push_back(o);
+      f.items.push_back({it.name, o.range, it.size_m});
     }
     return f;
   }();
   return f;
 }
 
-ag::perception::BlobObservation Observe(const ag::perception::ColorBlob& b) {
-  std::vector<Eigen::Vector2d> outline;
-  for (const auto& c : b.contour_px) outline.emplace_back(c.x(), c.y());
-  ag::perception::BlobObservation o = ag::perception::PolygonObservation(outline);
-  o.centroid_px = b.centroid_px;
-  return o;
+/// The Perceive action's stage: blobs, eq. 5, occlusion check, box fit.
+void BM_Perceive(benchmark::State& state) {
+  const Fixture& f = Get();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ag::perception::LocateStereoBoxes(f.cal, f.img1, f.img2, f.items));
+  }
 }
 
-void RunPerceive(benchmark::State& state, bool box_fit) {
+/// The paper's output: blobs and the triangulated centroids, no box fit.
+void BM_PerceiveNoBoxFit(benchmark::State& state) {
   const Fixture& f = Get();
   ag::perception::TriangulationOptions tri;
   tri.max_epipolar_error_px = 1e9;
@@ -73,19 +74,11 @@ void RunPerceive(benchmark::State& state, bool box_fit) {
     auto b1 = ag::perception::FindLargestColorBlobs(f.img1, f.options);
     auto b2 = ag::perception::FindLargestColorBlobs(f.img2, f.options);
     for (size_t i = 0; i < f.options.size(); ++i) {
-      auto p = ag::perception::TriangulateRectified(f.cal, b1[i]->centroid_px, b2[i]->centroid_px, tri);
-      if (box_fit) {
-        auto fit = ag::perception::RefineBoxCentre(f.cal, f.lib.items[i].size_m, *p, Observe(*b1[i]),
-                                                   Observe(*b2[i]));
-        benchmark::DoNotOptimize(fit);
-      }
-      benchmark::DoNotOptimize(p);
+      benchmark::DoNotOptimize(
+          ag::perception::TriangulateRectified(f.cal, b1[i]->centroid_px, b2[i]->centroid_px, tri));
     }
   }
 }
-
-void BM_Perceive(benchmark::State& state) { RunPerceive(state, true); }
-void BM_PerceiveNoBoxFit(benchmark::State& state) { RunPerceive(state, false); }
 
 void BM_PerceiveFullImageBaseline(benchmark::State& state) {
   const Fixture& f = Get();

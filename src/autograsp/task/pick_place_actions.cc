@@ -4,11 +4,10 @@
 
 #include "autograsp/common/timer.h"
 #include "autograsp/control/gripper_controller.h"
-#include "autograsp/perception/box_localizer.h"
 #include "autograsp/perception/calibration.h"
 #include "autograsp/perception/color_blob.h"
 #include "autograsp/perception/orientation_estimator.h"
-#include "autograsp/perception/stereo.h"
+#include "autograsp/perception/stereo_box_locator.h"
 #include "autograsp/planning/cartesian_path.h"
 #include "autograsp/planning/joint_trajectory.h"
 #include "autograsp/planning/lift_over_spline.h"
@@ -33,13 +32,6 @@ constexpr int kCaptureAttempts = 3;
     if (!r_.ok()) return r_.status();                            \
     var = *r_;                                                   \
   }
-
-Result<perception::HsvRange> RangeForColor(const std::string& color) {
-  if (color == "red") return perception::DefaultRedRange();
-  if (color == "green") return perception::DefaultGreenRange();
-  if (color == "blue") return perception::DefaultBlueRange();
-  return InvalidInput("no HSV range for colour '" + color + "' (known: red, green, blue)");
-}
 
 Result<world::PerceivedItem> Item(TaskContext& ctx, const std::string& name) {
   auto it = ctx.world.items.find(name);
@@ -109,101 +101,47 @@ class Perceive : public Action {
  private:
   Status Locate(TaskContext& ctx, const robot::CameraImage& img1, const robot::CameraImage& img2) {
     ThreadCpuTimer timer;
-    const auto& items = ctx.library().items;
-    std::vector<perception::ColorBlobOptions> options;
-    for (const auto& spec : items) {
-      Result<perception::HsvRange> range = RangeForColor(spec.color);
+    const auto& specs = ctx.library().items;
+    std::vector<perception::StereoBoxItem> items;
+    for (const auto& spec : specs) {
+      Result<perception::HsvRange> range = perception::DefaultRangeForColor(spec.color);
       if (!range.ok()) return range.status();
-      perception::ColorBlobOptions o;
-      o.range = *range;
-      options.push_back(o);
+      items.push_back({spec.name, *range, spec.size_m});
     }
-    const auto blobs1 = perception::FindLargestColorBlobs(img1, options);
-    const auto blobs2 = perception::FindLargestColorBlobs(img2, options);
+    Result<std::vector<perception::StereoBoxLocation>> located =
+        perception::LocateStereoBoxes(*ctx.calibration, img1, img2, items);
+    if (!located.ok()) return located.status();
     const Pose X_BC1 =
         ctx.arm().FramePose(ctx.robot().ReadArmState().q, ctx.settings().camera1_frame);
     const Pose X_TB = ctx.world.X_BT->inverse();
-    std::map<std::string, world::PerceivedItem> found;
-    std::vector<Vec3> guesses;
-    for (size_t i = 0; i < items.size(); ++i) {
-      if (!blobs1[i].ok()) {
-        return NotFound(items[i].name + " (" + items[i].color + ") not found in " +
-                        img1.camera + ": " + blobs1[i].status().message());
-      }
-      if (!blobs2[i].ok()) {
-        return NotFound(items[i].name + " (" + items[i].color + ") not found in " +
-                        img2.camera + ": " + blobs2[i].status().message());
-      }
-      // The two mask centroids are not quite images of one 3D point (see the box
-      // fit below), so the epipolar check allows a few pixels.
-      Result<Vec3> p_C1 = perception::TriangulateRectified(*ctx.calibration, blobs1[i]->centroid_px,
-                                                           blobs2[i]->centroid_px);
-      if (!p_C1.ok()) {
-        return Failed("triangulating " + items[i].name + ": " + p_C1.status().message());
-      }
-      guesses.push_back(*p_C1);
-    }
-    // An item whose blob touches a nearer item's blob in a camera is partly
-    // hidden there: that camera is left out of its fit, which then leans on
-    // the table plane (the item rests on it) for depth.
-    const Mat3& R_21 = ctx.calibration->R_21;
-    const Vec3& t_21 = ctx.calibration->t_21_m;
-    std::vector<std::array<bool, 2>> hidden(items.size(), {false, false});
-    for (size_t i = 0; i < items.size(); ++i) {
-      for (size_t j = i + 1; j < items.size(); ++j) {
-        for (int cam = 0; cam < 2; ++cam) {
-          const auto& bi = cam == 0 ? *blobs1[i] : *blobs2[i];
-          const auto& bj = cam == 0 ? *blobs1[j] : *blobs2[j];
-          if (!perception::BlobsTouch(bi, bj)) continue;
-          const double zi = cam == 0 ? guesses[i].z() : (R_21 * guesses[i] + t_21).z();
-          const double zj = cam == 0 ? guesses[j].z() : (R_21 * guesses[j] + t_21).z();
-          hidden[zi > zj ? i : j][cam] = true;
-        }
-      }
-    }
-    // The mask centroids are not images of one 3D point (each camera sees
-    // other faces; perspective): fit the item's known box to both blobs.
-    auto observe = [](const perception::ColorBlob& b) {
-      std::vector<Eigen::Vector2d> outline;
-      outline.reserve(b.contour_px.size());
-      for (const auto& c : b.contour_px) outline.emplace_back(c.x(), c.y());
-      perception::BlobObservation o = perception::PolygonObservation(outline);
-      o.centroid_px = b.centroid_px;
-      return o;
-    };
-    for (size_t i = 0; i < items.size(); ++i) {
-      perception::BoxLocalizerOptions fit_options;
-      if (hidden[i][0] != hidden[i][1]) {
-        fit_options.camera1_weight = hidden[i][0] ? 0.0 : 1.0;
-        fit_options.camera2_weight = hidden[i][1] ? 0.0 : 1.0;
-        fit_options.support_plane_weight_px_per_m = 2000;
-        ctx.diagnostics.events.push_back("Perceive: " + items[i].name + " partly hidden in " +
-                                         (hidden[i][0] ? img1.camera : img2.camera) +
-                                         "; fitted from the other camera and the table plane");
-      }
-      Result<perception::BoxFit> fit = perception::RefineBoxCentre(
-          *ctx.calibration, items[i].size_m, guesses[i], observe(*blobs1[i]), observe(*blobs2[i]),
-          fit_options);
-      if (!fit.ok()) return Failed("locating " + items[i].name + ": " + fit.status().message());
+    std::vector<world::PerceivedItem> found;
+    for (size_t i = 0; i < specs.size(); ++i) {
       world::PerceivedItem item;
-      item.spec = items[i];
-      item.p_B = X_BC1 * fit->p_C1;
+      item.spec = specs[i];
+      item.p_B = X_BC1 * (*located)[i].p_C1;
       item.p_T = X_TB * item.p_B;
       item.stamp_s = img1.stamp_s;
-      found[items[i].name] = item;
+      found.push_back(item);
     }
     ctx.timings_ms["perceive"].push_back(timer.ElapsedMs());
-    for (auto& [name, item] : found) ctx.world.items[name] = item;
+    for (size_t i = 0; i < specs.size(); ++i) {
+      ctx.world.items[specs[i].name] = found[i];
+      const auto& hidden = (*located)[i].hidden;
+      if (hidden[0] != hidden[1]) {
+        ctx.diagnostics.events.push_back("Perceive: " + specs[i].name + " partly hidden in " +
+                                         (hidden[0] ? img1.camera : img2.camera) +
+                                         "; fitted from the other camera and the table plane");
+      }
+    }
     if (ctx.settings().keep_diagnostics) {
-      ctx.diagnostics.perceived.clear();
-      for (const auto& [name, item] : found) ctx.diagnostics.perceived.push_back(item);
+      ctx.diagnostics.perceived = found;
       ctx.diagnostics.detections1.clear();
       ctx.diagnostics.detections2.clear();
-      for (size_t i = 0; i < items.size(); ++i) {
+      for (size_t i = 0; i < specs.size(); ++i) {
         for (int cam = 0; cam < 2; ++cam) {
-          const perception::ColorBlob& b = cam == 0 ? *blobs1[i] : *blobs2[i];
+          const perception::ColorBlob& b = cam == 0 ? (*located)[i].blob1 : (*located)[i].blob2;
           ImageDetection d;
-          d.item = items[i].name;
+          d.item = specs[i].name;
           d.u = b.centroid_px.x();
           d.v = b.centroid_px.y();
           for (const auto& c : b.contour_px) d.contour.emplace_back(c.x(), c.y());

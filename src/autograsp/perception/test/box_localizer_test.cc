@@ -5,6 +5,7 @@
 #include "autograsp/perception/box_localizer.h"
 #include "autograsp/perception/color_blob.h"
 #include "autograsp/perception/stereo.h"
+#include "autograsp/perception/stereo_box_locator.h"
 #include "autograsp/perception/test/stereo_rig.h"
 
 namespace autograsp::perception {
@@ -39,13 +40,7 @@ robot::CameraImage RenderBox(const Eigen::Matrix3d& K, const Pose& X_CO, const V
   return img;
 }
 
-BlobObservation Observe(const ColorBlob& b) {
-  std::vector<Eigen::Vector2d> outline;
-  for (const auto& c : b.contour_px) outline.emplace_back(c.x(), c.y());
-  BlobObservation o = PolygonObservation(outline);
-  o.centroid_px = b.centroid_px;
-  return o;
-}
+BlobObservation Observe(const ColorBlob& b) { return ObserveBlob(b); }
 
 TEST(BoxLocalizerTest, PolygonMomentsOfARectangle) {
   // A 4 x 2 rectangle centred at (3, 5): mu20/A = 16/12, mu02/A = 4/12, mu11 = 0.
