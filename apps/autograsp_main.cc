@@ -3,6 +3,7 @@
 //   autograsp run pick-place --seed S [--record DIR] [--calibration FILE]
 //   autograsp eval pick-place --trials N --seed S --out DIR
 //   autograsp eval mug-convergence --seed S --out DIR [--trials-per-cell N]
+//   autograsp eval mug-detect --images N --seed S --out DIR [--save-images]
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 
 #include "autograsp/common/log.h"
 #include "autograsp/eval/mug_convergence.h"
+#include "autograsp/eval/mug_detect.h"
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/trial_recorder.h"
@@ -87,6 +89,21 @@ int main(int argc, char** argv) {
   ev_mc->add_option("--seed", mc_seed, "seed of the true poses and perturbations");
   ev_mc->add_option("--out", mc_out, "output directory")->required();
   ev_mc->add_option("--trials-per-cell", mc_per_cell, "tries per (angle, offset) cell");
+
+  // eval mug-detect (paper 000, Sec. V-A)
+  CLI::App* ev_md = ev->add_subcommand(
+      "mug-detect", "paper 000 Sec. V-A: stereo contour mug detection on cluttered tables");
+  ag::eval::MugDetectOptions md;
+  std::string md_out;
+  bool md_images = false;
+  ev_md->add_option("--images", md.images, "rendered stereo pairs");
+  ev_md->add_option("--seed", md.seed, "seed of the scenes, lighting and noise");
+  ev_md->add_option("--out", md_out, "output directory")->required();
+  ev_md->add_option("--noise", md.scene.pixel_noise_sigma, "camera pixel noise sigma, intensity levels");
+  ev_md->add_option("--blur", md.scene.optics_blur_sigma_px, "lens blur sigma, px");
+  ev_md->add_option("--occlusion", md.scene.occlusion_probability, "probability of an occluder");
+  ev_md->add_option("--threshold", md.threshold, "detection threshold (response)");
+  ev_md->add_flag("--save-images", md_images, "write annotated left images to OUT/images");
 
   CLI11_PARSE(app, argc, argv);
   // Stage timings are one core's CPU time: keep OpenCV on this thread.
@@ -191,6 +208,26 @@ int main(int argc, char** argv) {
                 r->convergence_at_half_diameter);
     std::printf("wrote %s/convergence.csv, convergence.png, summary.json, trials.jsonl\n",
                 mc_out.c_str());
+    return 0;
+  }
+
+  if (*ev_md) {
+    md.root_dir = root;
+    if (md_images) md.image_dir = md_out + "/images";
+    const bool tty = isatty(fileno(stderr));
+    auto r = ag::eval::RunMugDetect(md, [&](int done, int total) {
+      if (tty && (done % 10 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
+    });
+    if (!r.ok()) return Fail(r.status());
+    const ag::Status w = ag::eval::WriteMugDetect(md_out, *r);
+    if (!w.ok()) return Fail(w);
+    std::printf("%s\n", ag::eval::SummaryJson(r->report).c_str());
+    std::printf("threshold %.2f: precision %.3f, recall %.3f; average precision %.3f (%d of %d "
+                "images with the mug)\n",
+                md.threshold, r->precision_at_threshold, r->recall_at_threshold,
+                r->average_precision, r->images_with_mug, md.images);
+    std::printf("wrote %s/pr_curve.csv, pr_curve.png, summary.json, trials.jsonl\n",
+                md_out.c_str());
     return 0;
   }
   return 0;

@@ -172,9 +172,12 @@ def main():
         % (R_OUT, HEIGHT, WALL), gen])
     # For MuJoCo scenes (models/scenes/mug_stereo.xml): the same triangles in one piece.
     mug.write_stl(os.path.join(out, "mug.stl"), "mug, metres, frame O at the bottom centre, z up")
-    npn = make_pencil().write(os.path.join(out, "pencil.obj"), [
+    pencil = make_pencil()
+    npn = pencil.write(os.path.join(out, "pencil.obj"), [
         "pencil: hexagonal prism, circumradius %.4f m, %.3f m long with a %.3f m cone tip; "
         "groups body/tip" % (P_RADIUS, P_BODY + P_TIP, P_TIP), gen])
+    pencil.write_stl(os.path.join(out, "pencil.stl"),
+                     "pencil, metres, frame O at the bottom centre, z up")
     print("mug.obj: %d triangles, pencil.obj: %d triangles" % (nm, npn))
 
 

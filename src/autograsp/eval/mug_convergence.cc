@@ -12,6 +12,7 @@
 
 #include "autograsp/common/rng.h"
 #include "autograsp/common/timer.h"
+#include "autograsp/eval/camera_truth.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/perception/cns_image.h"
 #include "autograsp/perception/mesh_edge_lut.h"
@@ -33,14 +34,6 @@ Vec3 RandomUnit(Rng* rng) {
     const Vec3 v(rng->Normal(), rng->Normal(), rng->Normal());
     if (v.norm() > 1e-9) return v.normalized();
   }
-}
-
-perception::CameraIntrinsics IntrinsicsOf(const sim::CameraTruth& t) {
-  perception::CameraIntrinsics K;
-  K.K << t.fx, 0, t.cx, 0, t.fy, t.cy, 0, 0, 1;
-  K.width = t.width;
-  K.height = t.height;
-  return K;
 }
 
 std::string Num(double v, int digits = 3) {
@@ -113,7 +106,7 @@ Result<MugConvergenceResult> RunMugConvergence(const MugConvergenceOptions& opti
   if (!cam_l.ok()) return cam_l.status();
   auto cam_r = scene.Camera(options.right_camera);
   if (!cam_r.ok()) return cam_r.status();
-  const perception::CameraIntrinsics K_l = IntrinsicsOf(*cam_l), K_r = IntrinsicsOf(*cam_r);
+  const perception::CameraIntrinsics K_l = IntrinsicsFromTruth(*cam_l), K_r = IntrinsicsFromTruth(*cam_r);
   const Pose X_LR = cam_l->X_WC.inverse() * cam_r->X_WC;
   const Vec3 c_O(0, 0, 0.5 * options.mug_height_m);
 

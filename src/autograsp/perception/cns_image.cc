@@ -269,4 +269,26 @@ CnsImage QuantizeCns(const CnsFloatImage& image) {
   return out;
 }
 
+CnsImage HalveCnsImage(const CnsImage& cns) {
+  CnsImage out;
+  out.width = cns.width / 2;
+  out.height = cns.height / 2;
+  out.stride = 2 * (out.width + 2 * CnsImage::kPad);
+  out.data.assign(static_cast<size_t>(out.height + 2 * CnsImage::kPad) * out.stride, 0);
+  if (out.width <= 0 || out.height <= 0) return out;
+  for (int v = 1; v < out.height - 1; ++v) {
+    const int8_t* a = cns.at(0, 2 * v);
+    const int8_t* b = cns.at(0, 2 * v + 1);
+    int8_t* o = out.at(0, v);
+    for (int u = 1; u < out.width - 1; ++u) {
+      for (int k = 0; k < 2; ++k) {
+        const int sum = a[4 * u + k] + a[4 * u + 2 + k] + b[4 * u + k] + b[4 * u + 2 + k];
+        // Round half away from zero: |sum| <= 508, so the mean stays in [-127, 127].
+        o[2 * u + k] = static_cast<int8_t>(sum >= 0 ? (sum + 2) / 4 : -((-sum + 2) / 4));
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace autograsp::perception

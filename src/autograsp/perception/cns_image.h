@@ -97,6 +97,12 @@ Status ComputeCnsImageInto(const GrayImage& image, const CnsOptions& options, Cn
 Result<CnsImage> ComputeCnsImageFromRgb(const robot::CameraImage& image,
                                         const CnsOptions& options = {});
 
+/// A CNS image at half resolution for coarse search: each pixel (u, v) is the
+/// mean (rounded) of the 2x2 block (2u..2u+1, 2v..2v+1) of `cns`; width and
+/// height are halved (rounded down). Borders stay zero. An empty image gives
+/// an empty image.
+CnsImage HalveCnsImage(const CnsImage& cns);
+
 /// The fast path of ComputeCnsImage before int8 quantization (for checking it
 /// against the reference; within 1e-3 of it). Errors: as ComputeCnsImage.
 Result<CnsFloatImage> ComputeCnsImageFloat(const GrayImage& image, const CnsOptions& options = {});

@@ -9,6 +9,7 @@
 
 #include "autograsp/common/timer.h"
 #include "autograsp/perception/cns_response.h"
+#include "autograsp/perception/cns_search_internal.h"
 
 namespace autograsp::perception {
 namespace {
@@ -30,16 +31,7 @@ struct Search {
   // The contour of X_LO in view `c`; empty if no point is inside the image.
   Result<Contour> ContourIn(int c, const Pose& X_LO) const {
     const View& v = views[c];
-    auto pts = RasterizeContour(*mesh, *lut, *v.K, v.X_CL * X_LO, raster);
-    if (!pts.ok()) return pts.status();
-    std::vector<ContourPoint> cp;
-    cp.reserve(pts->size());
-    for (const auto& p : *pts) {
-      cp.push_back({static_cast<int>(std::lround(p.px.x())),
-                    static_cast<int>(std::lround(p.px.y())), p.normal_angle_rad});
-    }
-    if (cp.empty()) return Contour{};
-    return MakeContour(cp);
+    return internal::ResponseContour(*mesh, *lut, *v.K, v.X_CL * X_LO, raster);
   }
 
   Result<double> Score(const Pose& X_LO) {
@@ -115,17 +107,7 @@ int ArgMax(const std::vector<double>& b) {
   return static_cast<int>(std::max_element(b.begin(), b.end()) - b.begin());
 }
 
-// Rotates X_LO about the left camera centre so that the projection of the
-// object centre c_O moves by (du, dv) px.
-Pose ShiftInImage(const Pose& X_LO, const Vec3& c_O, const CameraIntrinsics& K, double du,
-                  double dv) {
-  const Vec3 c_L = X_LO * c_O;
-  const double fx = K.K(0, 0), fy = K.K(1, 1);
-  const Vec3 d0 = c_L / c_L.z();
-  const Vec3 d1(d0.x() + du / fx, d0.y() + dv / fy, 1.0);
-  const Quat q = Quat::FromTwoVectors(d0, d1);
-  return Pose(q.toRotationMatrix()) * X_LO;
-}
+using internal::ShiftInImage;
 
 enum Dof { kDepth = 0, kRotX = 1, kRotY = 2, kRotZ = 3 };
 
@@ -244,15 +226,9 @@ Result<LocalSearchResult> RefinePose(const TriangleMesh& mesh, const EdgeLut& lu
                         options.use_simd);
 
   // Object centre (bounding-box centre, frame O) and radius about it.
-  Vec3 lo = mesh.vertices[0], hi = mesh.vertices[0];
-  for (const auto& v : mesh.vertices) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  const Vec3 c_O = 0.5 * (lo + hi);
+  Vec3 c_O;
   double radius = 0;
-  for (const auto& v : mesh.vertices) radius = std::max(radius, (v - c_O).norm());
-  radius = std::max(radius, 1e-6);
+  internal::CentreAndRadius(mesh, &c_O, &radius);
   const double depth = (X_LO_initial * c_O).z();
   if (!(depth > 0)) {
     return InvalidInput(

@@ -1,7 +1,10 @@
 #include "autograsp/perception/mesh_contour.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace autograsp::perception {
 namespace {
@@ -97,18 +100,23 @@ inline void EmitEdge(const Eigen::Vector3d& a_O, const Eigen::Vector3d& b_O, boo
       mx * (nrm.x() * cam.K(1, 1) - cam.K(0, 1) * nrm.y()) + my * nrm.y() * cam.K(0, 0);
   nrm *= ((nrm_side > 0) != want_positive) ? -1.0 : 1.0;
   const double angle = FastAtan2(nrm.y(), nrm.x());
+  const double nrm_len = nrm.norm();
+  const Eigen::Vector2d unit = nrm_len > 0 ? Eigen::Vector2d(nrm / nrm_len) : Eigen::Vector2d::UnitX();
   const auto inside = [&cam](const Eigen::Vector2d& p) {
     return p.x() >= 0 && p.y() >= 0 && p.x() < cam.width && p.y() < cam.height;
   };
+  // Depth at image fraction t: 1/z is linear in t (perspective-correct).
+  const auto depth_at = [&](double t) { return a.z() * b.z() / ((1 - t) * b.z() + t * a.z()); };
   if (opt.point_spacing_px <= 0) {  // the paper: the midpoint only
     const Eigen::Vector2d p = 0.5 * (pa + pb);
-    if (!opt.skip_outside_image || inside(p)) out->push_back({p, angle});
+    if (!opt.skip_outside_image || inside(p)) out->push_back({p, angle, unit, depth_at(0.5)});
     return;
   }
   const int count = std::max(1, static_cast<int>(std::ceil(dir.norm() / opt.point_spacing_px)));
   for (int k = 0; k < count; ++k) {
-    const Eigen::Vector2d p = pa + dir * ((k + 0.5) / count);
-    if (!opt.skip_outside_image || inside(p)) out->push_back({p, angle});
+    const double t = (k + 0.5) / count;
+    const Eigen::Vector2d p = pa + dir * t;
+    if (!opt.skip_outside_image || inside(p)) out->push_back({p, angle, unit, depth_at(t)});
   }
 }
 
@@ -117,6 +125,76 @@ constexpr int32_t kFront0 = 1 << 30, kFront1 = 1 << 29, kIndexMask = kFront1 - 1
 // Contour test (as IsContourEdge) from facing values, then EmitEdge.
 inline bool IsContour(bool f0, bool f1, bool boundary, bool labels_differ, bool label_edges) {
   return boundary || f0 != f1 || (label_edges && f0 && labels_differ);
+}
+
+// The z-buffer fill (inputs checked by the callers).
+void FillDepthBuffer(const TriangleMesh& mesh, const CameraIntrinsics& cam, const Pose& X_CO,
+                     double min_depth_m, DepthBuffer* buf) {
+  const int u0 = buf->u0, v0 = buf->v0, u1 = buf->u0 + buf->width - 1,
+            v1 = buf->v0 + buf->height - 1;
+  buf->depth_m.assign(static_cast<size_t>(buf->width) * buf->height,
+                      std::numeric_limits<float>::infinity());
+  const Eigen::Matrix3d R_CO = X_CO.linear();
+  const Eigen::Vector3d p_CO = X_CO.translation();
+  const Eigen::Vector3d p_OC = -(R_CO.transpose() * p_CO);
+  const double fx = cam.K(0, 0), fy = cam.K(1, 1), cx = cam.K(0, 2), cy = cam.K(1, 2);
+  const size_t nv = mesh.vertices.size();
+  std::vector<Eigen::Vector3d> q(nv);  // (u, v, 1/z) per vertex; too near: 1/z = 0
+  for (size_t i = 0; i < nv; ++i) {
+    const Eigen::Vector3d c = R_CO * mesh.vertices[i] + p_CO;
+    if (c.z() < min_depth_m) {
+      q[i] = Eigen::Vector3d::Zero();
+      continue;
+    }
+    const double iz = 1.0 / c.z();
+    q[i] = Eigen::Vector3d(fx * c.x() * iz + cx, fy * c.y() * iz + cy, iz);
+  }
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (!IsFrontFacing(mesh, static_cast<int32_t>(t), p_OC)) continue;
+    const auto& tri = mesh.triangles[t];
+    const Eigen::Vector3d &A = q[tri[0]], &B = q[tri[1]], &C = q[tri[2]];
+    if (A.z() == 0 || B.z() == 0 || C.z() == 0) continue;
+    const double area = (B.x() - A.x()) * (C.y() - A.y()) - (B.y() - A.y()) * (C.x() - A.x());
+    if (std::abs(area) < 1e-12) continue;
+    const int bu0 = std::max(u0, static_cast<int>(std::ceil(std::min({A.x(), B.x(), C.x()}))));
+    const int bu1 = std::min(u1, static_cast<int>(std::floor(std::max({A.x(), B.x(), C.x()}))));
+    const int bv0 = std::max(v0, static_cast<int>(std::ceil(std::min({A.y(), B.y(), C.y()}))));
+    const int bv1 = std::min(v1, static_cast<int>(std::floor(std::max({A.y(), B.y(), C.y()}))));
+    const double inv_area = 1.0 / area;
+    for (int v = bv0; v <= bv1; ++v) {
+      for (int u = bu0; u <= bu1; ++u) {
+        // Barycentric weights of pixel centre (u, v); 1/z is linear in the image.
+        const double wa = ((B.x() - u) * (C.y() - v) - (B.y() - v) * (C.x() - u)) * inv_area;
+        const double wb = ((C.x() - u) * (A.y() - v) - (C.y() - v) * (A.x() - u)) * inv_area;
+        const double wc = 1 - wa - wb;
+        if (wa < 0 || wb < 0 || wc < 0) continue;
+        const float z = static_cast<float>(1.0 / (wa * A.z() + wb * B.z() + wc * C.z()));
+        float& cell = buf->depth_m[static_cast<size_t>(v - v0) * buf->width + (u - u0)];
+        cell = std::min(cell, z);
+      }
+    }
+  }
+}
+
+// The z-buffer over the points' bounding box, then RemoveHiddenPoints.
+void RemoveSelfHidden(const TriangleMesh& mesh, const CameraIntrinsics& cam, const Pose& X_CO,
+                      double tolerance_m, double min_depth_m,
+                      std::vector<MeshContourPoint>* points) {
+  if (points->empty()) return;
+  int u0 = INT32_MAX, v0 = INT32_MAX, u1 = INT32_MIN, v1 = INT32_MIN;
+  for (const auto& p : *points) {
+    const int u = static_cast<int>(std::lround(p.px.x()));
+    const int v = static_cast<int>(std::lround(p.px.y()));
+    u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
+  }
+  DepthBuffer buf;
+  buf.u0 = u0;
+  buf.v0 = v0;
+  buf.width = u1 - u0 + 1;
+  buf.height = v1 - v0 + 1;
+  if (static_cast<int64_t>(buf.width) * buf.height > (int64_t{1} << 24)) return;
+  FillDepthBuffer(mesh, cam, X_CO, min_depth_m, &buf);
+  RemoveHiddenPoints(buf, tolerance_m, points);
 }
 
 Result<std::vector<MeshContourPoint>> Rasterize(const TriangleMesh& mesh, const EdgeLut* lut,
@@ -165,6 +243,9 @@ Result<std::vector<MeshContourPoint>> Rasterize(const TriangleMesh& mesh, const 
       }
     }
   }
+  if (options.remove_hidden) {
+    RemoveSelfHidden(mesh, cam, X_CO, options.hidden_tolerance_m, options.min_depth_m, &out);
+  }
   return out;
 }
 
@@ -177,7 +258,49 @@ Status RasterOptions::Check() const {
   if (!(min_depth_m > 0) || !std::isfinite(min_depth_m)) {
     return InvalidInput("RasterOptions.min_depth_m must be a positive finite depth, m");
   }
+  if (!(hidden_tolerance_m > 0) || !std::isfinite(hidden_tolerance_m)) {
+    return InvalidInput("RasterOptions.hidden_tolerance_m must be a positive finite distance, m");
+  }
   return Status::Ok();
+}
+
+float DepthBuffer::At(int u, int v) const {
+  if (u < u0 || v < v0 || u >= u0 + width || v >= v0 + height) {
+    return std::numeric_limits<float>::infinity();
+  }
+  return depth_m[static_cast<size_t>(v - v0) * width + (u - u0)];
+}
+
+Result<DepthBuffer> RenderDepthBuffer(const TriangleMesh& mesh, const CameraIntrinsics& intrinsics,
+                                      const Pose& X_CO, int u0, int v0, int width, int height,
+                                      double min_depth_m) {
+  if (width <= 0 || height <= 0 || static_cast<int64_t>(width) * height > (int64_t{1} << 24)) {
+    return InvalidInput("RenderDepthBuffer: the rectangle must have 1 to 2^24 pixels, got " +
+                        std::to_string(width) + "x" + std::to_string(height));
+  }
+  if (!IsFinite(X_CO)) return InvalidInput("RenderDepthBuffer: X_CO is not finite");
+  if (!(intrinsics.K(0, 0) > 0) || !(intrinsics.K(1, 1) > 0) || !intrinsics.K.allFinite()) {
+    return InvalidInput("RenderDepthBuffer: intrinsics need finite K with fx, fy > 0");
+  }
+  if (!(min_depth_m > 0)) return InvalidInput("RenderDepthBuffer: min_depth_m must be > 0");
+  DepthBuffer buf;
+  buf.u0 = u0;
+  buf.v0 = v0;
+  buf.width = width;
+  buf.height = height;
+  FillDepthBuffer(mesh, intrinsics, X_CO, min_depth_m, &buf);
+  return buf;
+}
+
+void RemoveHiddenPoints(const DepthBuffer& buffer, double tolerance_m,
+                        std::vector<MeshContourPoint>* points) {
+  auto keep = points->begin();
+  for (const auto& p : *points) {
+    const float z = buffer.At(static_cast<int>(std::lround(p.px.x())),
+                              static_cast<int>(std::lround(p.px.y())));
+    if (!(z < p.depth_m - tolerance_m)) *keep++ = p;
+  }
+  points->erase(keep, points->end());
 }
 
 Result<std::vector<MeshContourPoint>> RasterizeContour(const TriangleMesh& mesh, const EdgeLut& lut,

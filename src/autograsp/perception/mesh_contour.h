@@ -30,6 +30,10 @@ struct MeshContourPoint {
   /// pointing away from the object (away from the front-facing adjacent
   /// face); label edges: towards the face with the larger label index.
   double normal_angle_rad = 0;
+  /// The same direction as a unit vector (cos, sin of normal_angle_rad).
+  Eigen::Vector2d normal = Eigen::Vector2d::UnitX();
+  /// Depth z_C of the point on its 3D edge, m (perspective-correct).
+  double depth_m = 0;
 };
 
 /// Choices for RasterizeContour.
@@ -48,10 +52,42 @@ struct RasterOptions {
   bool skip_outside_image = true;
   /// Edges with an endpoint at depth z_C below this are skipped, m, > 0.
   double min_depth_m = 1e-3;
+  /// Hidden-line removal (global self-occlusion; the paper leaves it out):
+  /// points behind a front-facing triangle of the mesh itself, by more than
+  /// hidden_tolerance_m at their pixel of a z-buffer of the mesh, are dropped.
+  /// Costs a z-buffer rasterization of the mesh per call (about 0.1 ms for
+  /// the mug), so it is meant for scoring a final pose, not for searching.
+  bool remove_hidden = false;
+  double hidden_tolerance_m = 0.003;  ///< m, > 0
   /// InvalidInput if a field is out of range (spacing < 0 or not finite,
-  /// min_depth_m <= 0).
+  /// min_depth_m <= 0, hidden_tolerance_m <= 0).
   Status Check() const;
 };
+
+/// A z-buffer of a mesh seen by a camera over a rectangle of pixels: the
+/// nearest depth z_C (m) of the mesh's front-facing triangles at each pixel
+/// centre (pinhole projection, no distortion); +infinity where none is.
+struct DepthBuffer {
+  int u0 = 0, v0 = 0;          ///< top-left pixel of the rectangle, px
+  int width = 0, height = 0;   ///< size of the rectangle, px
+  std::vector<float> depth_m;  ///< width * height depths, row-major, m
+  /// Depth at pixel (u, v), +infinity outside the rectangle.
+  float At(int u, int v) const;
+};
+
+/// Renders the z-buffer of `mesh` at X_CO over [u0, u0 + width) x [v0, v0 +
+/// height) (vertices nearer than min_depth_m drop their triangles). Errors:
+/// InvalidInput if the rectangle is empty or above 2^24 pixels, X_CO is not
+/// finite or fx, fy <= 0.
+Result<DepthBuffer> RenderDepthBuffer(const TriangleMesh& mesh, const CameraIntrinsics& intrinsics,
+                                      const Pose& X_CO, int u0, int v0, int width, int height,
+                                      double min_depth_m = 1e-3);
+
+/// Drops the points that lie behind `buffer` by more than tolerance_m at
+/// their nearest pixel (depth_m > buffer + tolerance); points outside the
+/// buffer's rectangle are kept. Order is kept.
+void RemoveHiddenPoints(const DepthBuffer& buffer, double tolerance_m,
+                        std::vector<MeshContourPoint>* points);
 
 /// Rasterizes the contour of `mesh` at pose X_CO (object in camera) seen by
 /// a camera with `intrinsics`: contour edges from `lut` (candidates for the

@@ -141,6 +141,34 @@ int TriangleMesh::LabelIndex(const std::string& name) const {
   return -1;
 }
 
+Result<TriangleMesh> MeshWithoutLabel(const TriangleMesh& mesh, const std::string& label) {
+  const int drop = mesh.LabelIndex(label);
+  if (drop < 0) return NotFound("MeshWithoutLabel: the mesh has no label '" + label + "'");
+  std::vector<int32_t> new_index(mesh.vertices.size(), -1);
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int32_t, 3>> triangles;
+  std::vector<int32_t> labels;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (mesh.labels[t] == drop) continue;
+    std::array<int32_t, 3> tri{};
+    for (int k = 0; k < 3; ++k) {
+      const int32_t v = mesh.triangles[t][k];
+      if (new_index[v] < 0) {
+        new_index[v] = static_cast<int32_t>(vertices.size());
+        vertices.push_back(mesh.vertices[v]);
+      }
+      tri[k] = new_index[v];
+    }
+    triangles.push_back(tri);
+    labels.push_back(mesh.labels[t]);
+  }
+  if (triangles.empty()) {
+    return InvalidInput("MeshWithoutLabel: every triangle is labelled '" + label + "'");
+  }
+  return BuildTriangleMesh(std::move(vertices), std::move(triangles), std::move(labels),
+                           mesh.label_names, "mesh without '" + label + "'");
+}
+
 Result<TriangleMesh> BuildTriangleMesh(std::vector<Eigen::Vector3d> vertices,
                                        std::vector<std::array<int32_t, 3>> triangles,
                                        std::vector<int32_t> labels,

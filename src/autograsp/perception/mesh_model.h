@@ -56,6 +56,13 @@ Result<TriangleMesh> BuildTriangleMesh(std::vector<Eigen::Vector3d> vertices,
                                        std::vector<std::string> label_names,
                                        const std::string& source = "mesh");
 
+/// The mesh without the triangles labelled `label` (e.g. the mug without its
+/// "handle": the rotation-symmetric model of paper 000's global search).
+/// Vertices used by no remaining triangle are dropped; labels keep their
+/// names. Errors: NotFound if no label has that name; InvalidInput if no
+/// triangle would remain, or as BuildTriangleMesh.
+Result<TriangleMesh> MeshWithoutLabel(const TriangleMesh& mesh, const std::string& label);
+
 /// Loads a Wavefront OBJ mesh: `v x y z` (m), `f` with 1-based or negative
 /// (relative) indices in the forms i, i/t, i//n, i/t/n (polygons of more than
 /// three vertices are fan-triangulated), and `g name` / `o name` / `usemtl`

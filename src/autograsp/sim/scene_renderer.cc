@@ -16,6 +16,7 @@ struct SceneRenderer::Impl {
   mjData* d = nullptr;
   std::unique_ptr<internal::OffscreenRenderer> renderer;
   std::vector<unsigned char> rgb_buffer;
+  std::vector<float> depth_buffer;
   bool forward_done = false;
   ~Impl() {
     renderer.reset();
@@ -69,7 +70,66 @@ Status SceneRenderer::SetFreeBodyPose(const std::string& body, const Pose& X_WB)
   return Status::Ok();
 }
 
-Result<robot::CameraImage> SceneRenderer::Render(const std::string& camera) {
+namespace {
+bool InUnit(double v) { return v >= 0 && v <= 1; }
+}  // namespace
+
+Status SceneRenderer::SetGeomRgba(const std::string& geom, const std::array<double, 4>& rgba) {
+  Impl& w = *impl_;
+  const int g = mj_name2id(w.m, mjOBJ_GEOM, geom.c_str());
+  if (g < 0) return NotFound("SceneRenderer: no geom named '" + geom + "'");
+  for (double c : rgba) {
+    if (!InUnit(c)) return InvalidInput("SceneRenderer: rgba of '" + geom + "' must be in [0, 1]");
+  }
+  for (int i = 0; i < 4; ++i) w.m->geom_rgba[4 * g + i] = static_cast<float>(rgba[i]);
+  return Status::Ok();
+}
+
+Status SceneRenderer::SetGeomSize(const std::string& geom, const Vec3& size_m) {
+  Impl& w = *impl_;
+  const int g = mj_name2id(w.m, mjOBJ_GEOM, geom.c_str());
+  if (g < 0) return NotFound("SceneRenderer: no geom named '" + geom + "'");
+  if (w.m->geom_type[g] == mjGEOM_MESH) {
+    return InvalidInput("SceneRenderer: geom '" + geom + "' is a mesh (its size is fixed)");
+  }
+  if (!size_m.allFinite() || !(size_m.minCoeff() > 0)) {
+    return InvalidInput("SceneRenderer: size of '" + geom + "' must be positive and finite");
+  }
+  for (int i = 0; i < 3; ++i) w.m->geom_size[3 * g + i] = size_m[i];
+  return Status::Ok();
+}
+
+Status SceneRenderer::SetLight(int light, double diffuse, const Vec3& dir_W) {
+  Impl& w = *impl_;
+  if (light < 0 || light >= w.m->nlight) {
+    return NotFound("SceneRenderer: no light " + std::to_string(light) + " (the scene has " +
+                    std::to_string(w.m->nlight) + ")");
+  }
+  if (!InUnit(diffuse)) return InvalidInput("SceneRenderer: light diffuse must be in [0, 1]");
+  if (!dir_W.allFinite() || dir_W.norm() < 1e-9) {
+    return InvalidInput("SceneRenderer: light direction must be finite and non-zero");
+  }
+  const Vec3 d = dir_W.normalized();
+  for (int i = 0; i < 3; ++i) {
+    w.m->light_diffuse[3 * light + i] = static_cast<float>(diffuse);
+    w.m->light_dir[3 * light + i] = d[i];
+  }
+  w.forward_done = false;
+  return Status::Ok();
+}
+
+Status SceneRenderer::SetHeadlight(double ambient, double diffuse) {
+  if (!InUnit(ambient) || !InUnit(diffuse)) {
+    return InvalidInput("SceneRenderer: headlight intensities must be in [0, 1]");
+  }
+  for (int i = 0; i < 3; ++i) {
+    impl_->m->vis.headlight.ambient[i] = static_cast<float>(ambient);
+    impl_->m->vis.headlight.diffuse[i] = static_cast<float>(diffuse);
+  }
+  return Status::Ok();
+}
+
+Result<robot::CameraImage> SceneRenderer::Render(const std::string& camera, bool with_depth) {
   Impl& w = *impl_;
   const int c = mj_name2id(w.m, mjOBJ_CAMERA, camera.c_str());
   if (c < 0) return NotFound("SceneRenderer: no camera named '" + camera + "'");
@@ -81,7 +141,9 @@ Result<robot::CameraImage> SceneRenderer::Render(const std::string& camera) {
   }
   const size_t row_bytes = static_cast<size_t>(width_) * 3;
   w.rgb_buffer.resize(row_bytes * height_);
-  AG_RETURN_IF_ERROR(w.renderer->Render(w.m, w.d, c, w.rgb_buffer.data(), nullptr));
+  if (with_depth) w.depth_buffer.resize(static_cast<size_t>(width_) * height_);
+  AG_RETURN_IF_ERROR(
+      w.renderer->Render(w.m, w.d, c, w.rgb_buffer.data(), with_depth ? w.depth_buffer.data() : nullptr));
   robot::CameraImage img;
   img.camera = camera;
   img.width = width_;
@@ -91,6 +153,21 @@ Result<robot::CameraImage> SceneRenderer::Render(const std::string& camera) {
   for (int r = 0; r < height_; ++r) {
     std::memcpy(img.rgb.data() + r * row_bytes,
                 w.rgb_buffer.data() + static_cast<size_t>(height_ - 1 - r) * row_bytes, row_bytes);
+  }
+  if (with_depth) {
+    // Window depth d in [0, 1] to distance along the optical axis:
+    // z = n f / (f - d (f - n)), with MuJoCo's near/far planes n, f.
+    const double n = w.m->vis.map.znear * w.m->stat.extent;
+    const double f = w.m->vis.map.zfar * w.m->stat.extent;
+    img.depth_m.resize(static_cast<size_t>(width_) * height_);
+    for (int r = 0; r < height_; ++r) {
+      const float* src = w.depth_buffer.data() + static_cast<size_t>(height_ - 1 - r) * width_;
+      float* dst = img.depth_m.data() + static_cast<size_t>(r) * width_;
+      for (int c = 0; c < width_; ++c) {
+        const double dw = src[c];
+        dst[c] = dw >= 1.0 ? 0.0f : static_cast<float>(n * f / (f - dw * (f - n)));
+      }
+    }
   }
   return img;
 }

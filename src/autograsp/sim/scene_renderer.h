@@ -6,6 +6,7 @@
 /// Images and camera frames leave in OpenCV's optical convention (z forward,
 /// x right, y down; row 0 at the top). Camera truth is ground truth: EVAL ONLY
 /// (DESIGN.md, the rule of honesty). Metres, radians.
+#include <array>
 #include <memory>
 #include <string>
 
@@ -35,9 +36,26 @@ class SceneRenderer {
   /// InvalidInput if it has no free joint or X_WB is not finite.
   Status SetFreeBodyPose(const std::string& body, const Pose& X_WB);
 
-  /// Renders fixed camera `camera` (RGB only; depth_m left empty), stamped 0.
+  /// Sets the colour of geom `geom` (RGBA, each in [0, 1]) for the next
+  /// Render. Errors: NotFound for an unknown geom; InvalidInput out of range.
+  Status SetGeomRgba(const std::string& geom, const std::array<double, 4>& rgba);
+  /// Sets the MJCF size parameters of primitive geom `geom` (box half-sizes,
+  /// cylinder radius and half-length, sphere radius; unused entries ignored),
+  /// m, for the next Render. Errors: NotFound for an unknown geom;
+  /// InvalidInput for a mesh geom or a size not positive and finite.
+  Status SetGeomSize(const std::string& geom, const Vec3& size_m);
+  /// Sets light `light` (index in MJCF order): diffuse intensity (grey, in
+  /// [0, 1]) and direction in W (normalized here). Errors: NotFound for an
+  /// unknown index; InvalidInput out of range or a zero direction.
+  Status SetLight(int light, double diffuse, const Vec3& dir_W);
+  /// Sets the headlight's ambient and diffuse intensities (grey, in [0, 1]).
+  /// Errors: InvalidInput out of range.
+  Status SetHeadlight(double ambient, double diffuse);
+
+  /// Renders fixed camera `camera`, stamped 0: RGB, and with_depth the depth
+  /// along the optical axis (m; 0 where nothing is within the far plane).
   /// Errors: NotFound for an unknown camera; SensorFailure if rendering fails.
-  Result<robot::CameraImage> Render(const std::string& camera);
+  Result<robot::CameraImage> Render(const std::string& camera, bool with_depth = false);
 
   /// The camera's pose in W (optical frame) and pinhole intrinsics
   /// (fy = (height / 2) / tan(fovy / 2), fx = fy, principal point at the

@@ -1,0 +1,87 @@
+#pragma once
+/// The cluttered-table world of the mug detection experiment (paper 000,
+/// Sec. V-A): models/scenes/mug_clutter.xml rendered as a parallel stereo
+/// pair like Nao's head (640x480). Each seed draws a scene: whether the mug
+/// is there, its upright pose and colour; distractors (boxes, cylinders,
+/// spheres, flat sheets, pencils) of random size, colour and pose, none in
+/// front of the mug but, with occlusion_probability, one short box or
+/// cylinder between the cameras and the mug that hides part of it; the
+/// lights' intensity and direction and the table's colour; then the camera
+/// model: Gaussian lens blur and Gaussian pixel noise. EVAL ONLY: the scene
+/// and camera truth are ground truth.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "autograsp/common/status.h"
+#include "autograsp/math/pose.h"
+#include "autograsp/perception/cns_global_search.h"
+#include "autograsp/robot/sensor_types.h"
+#include "autograsp/sim/ground_truth.h"
+
+namespace autograsp::sim {
+class SceneRenderer;
+}
+
+namespace autograsp::eval {
+
+/// What a cluttered scene may contain, and the camera model.
+struct ClutterSceneOptions {
+  std::string root_dir = AUTOGRASP_SOURCE_DIR;          ///< relative paths start here
+  std::string scene = "models/scenes/mug_clutter.xml";  ///< cameras "left"/"right", body "mug"
+  double mug_probability = 0.8;                         ///< share of scenes with the mug, [0, 1]
+  int min_distractors = 4, max_distractors = 10;        ///< per scene, 0 <= min <= max <= 14
+  double occlusion_probability = 0.3;  ///< an occluder in front of the mug, [0, 1]
+  /// Least difference of luma (BT.601, colours in [0, 1]) between the mug's
+  /// and the table's colour, [0, 0.5]: a grey-level detector cannot see a mug
+  /// the table's brightness. Distractors' colours are not constrained.
+  double min_luma_contrast = 0.12;
+  double pixel_noise_sigma = 2;  ///< Gaussian noise per RGB channel, levels, [0, 50]
+  /// The lens' blur (point spread) as a Gaussian, px, [0, 5]; 0: MuJoCo's
+  /// aliased one-pixel-sharp edges, which no real camera gives.
+  double optics_blur_sigma_px = 0.8;
+  bool vary_lighting = true;   ///< random light intensities and direction
+  double mug_height_m = 0.095;  ///< for the mug centre (0, 0, h/2) in O, m, > 0
+  /// InvalidInput naming the field if one is out of range.
+  Status Check() const;
+};
+
+/// One rendered stereo pair and its truth.
+struct ClutterPair {
+  robot::CameraImage left, right;  ///< what the detector gets (blurred, noisy)
+  bool has_mug = false;
+  bool occluded = false;          ///< the deliberate occluder was placed
+  int distractors = 0;            ///< distractors in the scene (occluder included)
+  Pose X_WO = Pose::Identity();   ///< the mug's pose in W (if has_mug)
+  Pose X_LO = Pose::Identity();   ///< the mug's pose in the left camera (if has_mug)
+  /// Share of the mug's pixels in the left image that nothing hides (if has_mug).
+  double visible_fraction = 0;
+};
+
+/// The world, loaded once; Render draws and renders one scene per seed.
+class MugClutterScene {
+ public:
+  /// Errors: InvalidInput for bad options; those of SceneRenderer::Create;
+  /// NotFound if the scene lacks the cameras or bodies.
+  static Result<std::unique_ptr<MugClutterScene>> Create(const ClutterSceneOptions& options);
+  ~MugClutterScene();
+  /// The scene of `seed` (see the file comment). Errors: SensorFailure if
+  /// rendering fails; Internal if no mug position fits both images.
+  Result<ClutterPair> Render(uint64_t seed);
+  /// The ideal calibration of the two cameras.
+  const perception::StereoRig& rig() const { return rig_; }
+  /// The table normal in the left camera frame (what a robot knows from its
+  /// kinematics, as the paper's "up").
+  const Vec3& up_L() const { return up_L_; }
+  const sim::CameraTruth& left_camera() const { return left_; }
+
+ private:
+  MugClutterScene() = default;
+  ClutterSceneOptions options_;
+  std::unique_ptr<sim::SceneRenderer> renderer_;
+  sim::CameraTruth left_, right_;
+  perception::StereoRig rig_;
+  Vec3 up_L_ = Vec3::UnitZ();
+};
+
+}  // namespace autograsp::eval

@@ -1,0 +1,179 @@
+#pragma once
+/// Global search for a known object in a stereo pair of CNS images (paper
+/// 000 "Grab a Mug", Sec. III-C), the heuristic that gives the local search
+/// (cns_local_search.h) its starting pose.
+///
+/// The object is assumed roughly upright: its z axis along a known "up"
+/// direction in the left camera (the paper takes it from the robot's forward
+/// kinematics). Its asymmetric part (the mug's handle) is removed, so that
+/// one orientation suffices. Then, as the paper does:
+///  1. Coarse: the left image is cut into patches of patch_width_px x
+///     patch_height_px (64 x 48); for each patch the symmetric model is
+///     rasterized at distance_steps points along the ray through the patch's
+///     centre pixel, and for each such contour the stereo responses of all
+///     64 x 48 image shifts that cover the patch are computed (16x16 blocks,
+///     the same shift in both images: exact for a parallel rig). Each
+///     (patch, distance) keeps its best shift: a peak.
+///  2. The best peaks, mutually at least candidate_separation_m apart (3D
+///     object centres), are refined by the local search with the symmetric
+///     model (no rotation about z).
+///  3. Rotation: the full model (with handle) is scored at yaw_hypotheses
+///     rotations about the object's z axis through its centre; the best one
+///     starts
+///  4. the full local search.
+///  5. Verification (not in the paper): the refined pose is scored once more
+///     with hidden-line removal (RasterOptions::remove_hidden): contour
+///     points the mug hides from itself (the handle behind the body, the
+///     inner floor behind the front wall) cannot be seen and would only lower
+///     the response. This score is the detection's confidence; the candidate
+///     with the largest one wins.
+/// Step 1 may be spread over several frames (the paper evaluates one or two
+/// patches a frame): see CnsGlobalSearch::SearchPatches.
+///
+/// Frames: L left camera, R right camera (optical), O object (mesh frame:
+/// bottom centre, z up, for models/objects). Metres, radians, pixels (px).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "autograsp/common/status.h"
+#include "autograsp/math/pose.h"
+#include "autograsp/perception/calibration.h"
+#include "autograsp/perception/cns_image.h"
+#include "autograsp/perception/cns_local_search.h"
+#include "autograsp/perception/mesh_edge_lut.h"
+#include "autograsp/perception/mesh_model.h"
+
+namespace autograsp::perception {
+
+/// A stereo rig as the detector sees it (from a calibration).
+struct StereoRig {
+  CameraIntrinsics left, right;  ///< pinhole K and image size of each camera
+  Pose X_LR = Pose::Identity();  ///< right camera frame in the left camera frame
+};
+
+/// The detector's object model: the full mesh and its rotation-symmetric part,
+/// each with its contour-edge table. Build once; const afterwards.
+struct CnsObjectModel {
+  TriangleMesh full, symmetric;
+  EdgeLut full_lut, symmetric_lut;
+  /// Bounding-box centre of the symmetric part, frame O, m: on its axis of
+  /// symmetry (z_O), the point rotations of the handle are about.
+  Vec3 centre_O = Vec3::Zero();
+  double radius_m = 0;  ///< largest vertex distance of the full mesh from centre_O, m
+  /// From `full`: the symmetric part drops the triangles labelled
+  /// `asymmetric_label` ("" or a label the mesh lacks: an error). Errors:
+  /// as MeshWithoutLabel and EdgeLut::Build.
+  static Result<CnsObjectModel> Build(TriangleMesh full, const std::string& asymmetric_label);
+};
+
+/// Choices for the global search.
+struct GlobalSearchOptions {
+  /// Patch size, px: multiples of 16 in [16, 256] (the paper: 64 x 48).
+  int patch_width_px = 64, patch_height_px = 48;
+  /// Distances of the object centre from the left camera centre along each
+  /// patch's central ray, m: distance_steps values evenly spaced in inverse
+  /// distance over [min_distance_m, max_distance_m] (evenly in image scale).
+  double min_distance_m = 0.25, max_distance_m = 0.65;
+  int distance_steps = 4;  ///< in [1, 64]
+  /// Resolution of step 1: 1 = full (the paper); 2 = contours and CNS
+  /// images at half resolution (HalveCnsImage), 4x fewer shifts and 2x fewer
+  /// points per contour; peaks are then found to 2 px, which the refinement
+  /// absorbs (not in the paper).
+  int coarse_scale = 2;
+  /// Rasterization of the coarse contours, at the coarse resolution.
+  RasterOptions coarse_raster = DefaultCoarseRaster();
+  /// Peaks refined with the symmetric model (after suppression of those
+  /// nearer than candidate_separation_m to a better one), in [1, 64].
+  int max_candidates = 3;
+  /// Of those, the best (by symmetric score) that get steps 3-5, in [1, max_candidates].
+  int max_full_candidates = 2;
+  double candidate_separation_m = 0.04;  ///< m, >= 0
+  /// Peaks below this coarse stereo response are not refined, >= 0.
+  double min_coarse_score = 0.05;
+  /// Handle rotations scored (evenly over 2 pi), in [1, 360].
+  int yaw_hypotheses = 36;
+  /// Refinement with the symmetric model (refine_z_rotation must be false).
+  LocalSearchOptions symmetric_refine = DefaultSymmetricRefine();
+  /// Refinement of the full model.
+  LocalSearchOptions full_refine = DefaultFullRefine();
+  /// Rasterization of the verification score (remove_hidden set by default).
+  RasterOptions verify_raster = DefaultVerifyRaster();
+  bool use_simd = true;  ///< AVX2 response blocks when the CPU has it
+
+  static RasterOptions DefaultCoarseRaster();
+  static LocalSearchOptions DefaultSymmetricRefine();
+  static LocalSearchOptions DefaultFullRefine();
+  static RasterOptions DefaultVerifyRaster();
+  /// InvalidInput naming the field if one is out of range.
+  Status Check() const;
+};
+
+/// One refined candidate.
+struct GlobalSearchCandidate {
+  Pose X_LO = Pose::Identity();  ///< final pose (object in left camera)
+  double coarse_score = 0;       ///< stereo response of the coarse peak
+  double symmetric_score = 0;    ///< after the symmetric refinement
+  double refined_score = 0;      ///< after the full refinement (all contour points)
+  double score = 0;              ///< verification score of X_LO: the detection's confidence
+};
+
+/// What the global search found.
+struct GlobalSearchResult {
+  /// The best candidate (largest score); meaningless if candidates is empty.
+  GlobalSearchCandidate best;
+  std::vector<GlobalSearchCandidate> candidates;  ///< all refined, best first
+  int patches = 0;                                ///< patches searched
+  int coarse_contours = 0;                        ///< (patch, distance) hypotheses scored
+  double coarse_ms = 0;                           ///< step 1, wall time, ms
+  double refine_ms = 0;                           ///< steps 2-5, ms
+  double symmetric_ms = 0, yaw_ms = 0, full_ms = 0;  ///< parts of refine_ms: steps 2, 3, 4-5
+};
+
+/// The global search as a stateful object so that step 1 can be spread over
+/// frames: SearchPatches scores some patches and keeps their peaks; Refine
+/// runs steps 2-4 on the peaks kept so far. Keeps pointers to `model`,
+/// which must outlive it. Not thread-safe.
+class CnsGlobalSearch {
+ public:
+  /// Errors: InvalidInput if options fail Check(), a camera has fx, fy <= 0
+  /// or no image size, the two sizes differ, or X_LR is not finite.
+  static Result<CnsGlobalSearch> Create(const CnsObjectModel* model, const StereoRig& rig,
+                                        const GlobalSearchOptions& options);
+  /// Patches of the left image (row-major; partial patches at the right and
+  /// bottom borders included).
+  int num_patches() const;
+  /// Step 1 for patches [first, first + count) (clipped to num_patches())
+  /// on this pair, with the object's z axis along up_L (unit vector, left
+  /// camera frame; normalized here). Errors: InvalidInput if a CNS image's
+  /// size differs from the rig's or up_L is zero or not finite.
+  Status SearchPatches(const CnsImage& cns_left, const CnsImage& cns_right, const Vec3& up_L,
+                       int first, int count);
+  /// Steps 2-4 on the peaks kept since the last Reset, on this pair.
+  /// Errors: NotFound if no peak reached min_coarse_score; InvalidInput as
+  /// SearchPatches.
+  Result<GlobalSearchResult> Refine(const CnsImage& cns_left, const CnsImage& cns_right);
+  /// Forgets the peaks (a new search).
+  void Reset();
+  int patches_searched() const { return patches_searched_; }
+
+ private:
+  struct Peak {
+    Pose X_LO = Pose::Identity();
+    double score = 0;
+  };
+  CnsGlobalSearch() = default;
+  const CnsObjectModel* model_ = nullptr;
+  StereoRig rig_;
+  GlobalSearchOptions options_;
+  std::vector<Peak> peaks_;
+  int patches_searched_ = 0, coarse_contours_ = 0;
+  double coarse_ms_ = 0;
+};
+
+/// The whole search on one pair: every patch, then Refine.
+Result<GlobalSearchResult> GlobalSearch(const CnsObjectModel& model, const StereoRig& rig,
+                                        const CnsImage& cns_left, const CnsImage& cns_right,
+                                        const Vec3& up_L, const GlobalSearchOptions& options = {});
+
+}  // namespace autograsp::perception
