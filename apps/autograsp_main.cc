@@ -104,6 +104,22 @@ int main(int argc, char** argv) {
   ev_md->add_option("--occlusion", md.scene.occlusion_probability, "probability of an occluder");
   ev_md->add_option("--threshold", md.threshold, "detection threshold (response)");
   ev_md->add_flag("--save-images", md_images, "write annotated left images to OUT/images");
+  ev_md->add_option("--coarse-scale", md.search.coarse_scale, "global search resolution: 1, 2 or 4");
+  ev_md->add_option("--distance-steps", md.search.distance_steps, "hypotheses along each ray");
+  ev_md->add_option("--coarse-spacing", md.search.coarse_raster.point_spacing_px,
+                    "coarse contour point spacing, coarse px");
+  ev_md->add_option("--right-checks", md.search.right_checks, "coarse: right-image checks (0: all)");
+  ev_md->add_option("--drop-sectors", md.search.verify_drop_sectors,
+                    "verification: worst sectors (of 8) left out");
+  ev_md->add_option("--sym-spacing", md.search.symmetric_refine.raster.point_spacing_px,
+                    "symmetric refinement: contour point spacing, px");
+  ev_md->add_option("--sym-restarts", md.search.symmetric_refine.max_restarts,
+                    "symmetric refinement: restarts");
+  ev_md->add_option("--full-spacing", md.search.full_refine.raster.point_spacing_px,
+                    "full refinement: contour point spacing, px");
+  ev_md->add_option("--full-restarts", md.search.full_refine.max_restarts,
+                    "full refinement: restarts");
+  ev_md->add_option("--candidates", md.search.max_candidates, "peaks refined (symmetric model)");
 
   CLI11_PARSE(app, argc, argv);
   // Stage timings are one core's CPU time: keep OpenCV on this thread.

@@ -1,4 +1,4 @@
 find_package(benchmark REQUIRED)
-add_executable(autograsp-bench perceive_bench.cc planning_bench.cc cns_bench.cc mesh_bench.cc)
+add_executable(autograsp-bench perceive_bench.cc planning_bench.cc cns_bench.cc mesh_bench.cc cns_search_bench.cc)
 target_link_libraries(autograsp-bench PRIVATE autograsp::eval ${OpenCV_LIBS} benchmark::benchmark
                       benchmark::benchmark_main)

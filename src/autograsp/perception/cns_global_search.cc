@@ -64,6 +64,10 @@ Result<CnsObjectModel> CnsObjectModel::Build(TriangleMesh full,
   if (!full_lut.ok()) return full_lut.status();
   auto sym_lut = EdgeLut::Build(*sym);
   if (!sym_lut.ok()) return sym_lut.status();
+  auto asym = MeshWithOnlyLabel(full, asymmetric_label);
+  if (!asym.ok()) return asym.status();
+  auto asym_lut = EdgeLut::Build(*asym);
+  if (!asym_lut.ok()) return asym_lut.status();
   CnsObjectModel m;
   double sym_radius = 0;
   internal::CentreAndRadius(*sym, &m.centre_O, &sym_radius);
@@ -72,18 +76,23 @@ Result<CnsObjectModel> CnsObjectModel::Build(TriangleMesh full,
   m.symmetric = std::move(sym).value();
   m.full_lut = std::move(full_lut).value();
   m.symmetric_lut = std::move(sym_lut).value();
+  m.asymmetric = std::move(asym).value();
+  m.asymmetric_lut = std::move(asym_lut).value();
   return m;
 }
 
 RasterOptions GlobalSearchOptions::DefaultCoarseRaster() {
   RasterOptions r;
-  r.point_spacing_px = 4;  // at half resolution: 8 px of the full image
+  r.normal_angles = false;  // only unit normals are read
+  r.point_spacing_px = 2;  // at quarter resolution: 8 px of the full image
+  r.skip_outside_image = false;
   return r;
 }
 
 LocalSearchOptions GlobalSearchOptions::DefaultSymmetricRefine() {
   LocalSearchOptions o;
   o.raster.point_spacing_px = 3;
+  o.raster.normal_angles = false;
   o.refine_z_rotation = false;
   o.initial_window_px = 16;
   o.max_restarts = 1;
@@ -93,12 +102,14 @@ LocalSearchOptions GlobalSearchOptions::DefaultSymmetricRefine() {
 LocalSearchOptions GlobalSearchOptions::DefaultFullRefine() {
   LocalSearchOptions o;
   o.raster.point_spacing_px = 2;
+  o.raster.normal_angles = false;
   o.max_restarts = 2;
   return o;
 }
 
 RasterOptions GlobalSearchOptions::DefaultVerifyRaster() {
   RasterOptions r;
+  r.normal_angles = false;
   r.point_spacing_px = 2;
   r.remove_hidden = true;
   // Points outside the image count, as zeros: a mug mostly outside the image
@@ -114,8 +125,8 @@ Status GlobalSearchOptions::Check() const {
                         std::string("256, got ") + std::to_string(patch_width_px) + " x " +
                         std::to_string(patch_height_px));
   }
-  if (coarse_scale != 1 && coarse_scale != 2) {
-    return InvalidInput("GlobalSearchOptions.coarse_scale must be 1 or 2, got " +
+  if (coarse_scale != 1 && coarse_scale != 2 && coarse_scale != 4) {
+    return InvalidInput("GlobalSearchOptions.coarse_scale must be 1, 2 or 4, got " +
                         std::to_string(coarse_scale));
   }
   if (!(min_distance_m > 0) || !(max_distance_m >= min_distance_m) ||
@@ -142,15 +153,25 @@ Status GlobalSearchOptions::Check() const {
   if (!(min_coarse_score >= 0) || !std::isfinite(min_coarse_score)) {
     return InvalidInput("GlobalSearchOptions.min_coarse_score must be finite and >= 0");
   }
+  if (verify_sectors < 1 || verify_sectors > 64 || verify_drop_sectors < 0 ||
+      verify_drop_sectors >= verify_sectors) {
+    return InvalidInput(
+        "GlobalSearchOptions: need 1 <= verify_sectors <= 64 and 0 <= verify_drop_sectors < "
+        "verify_sectors");
+  }
+  if (!(max_tilt_deg > 0 && max_tilt_deg <= 180)) {
+    return InvalidInput("GlobalSearchOptions.max_tilt_deg must be in (0, 180]");
+  }
+  if (right_checks < 0 || right_checks > 64) {
+    return InvalidInput("GlobalSearchOptions.right_checks must be in [0, 64], got " +
+                        std::to_string(right_checks));
+  }
   if (yaw_hypotheses < 1 || yaw_hypotheses > 360) {
     return InvalidInput("GlobalSearchOptions.yaw_hypotheses must be in [1, 360], got " +
                         std::to_string(yaw_hypotheses));
   }
   AG_RETURN_IF_ERROR(coarse_raster.Check());
   AG_RETURN_IF_ERROR(verify_raster.Check());
-  if (!coarse_raster.skip_outside_image) {
-    return InvalidInput("GlobalSearchOptions.coarse_raster.skip_outside_image must be true");
-  }
   if (symmetric_refine.refine_z_rotation) {
     return InvalidInput(
         "GlobalSearchOptions.symmetric_refine.refine_z_rotation must be false (the symmetric "
@@ -195,6 +216,7 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
     return InvalidInput("CnsGlobalSearch: up_L must be a finite non-zero vector");
   }
   const CnsObjectModel& m = *model_;
+  up_L_ = up_L.normalized();
   const Mat3 R_LO = UprightRotation(up_L);
   const Pose X_RL = rig_.X_LR.inverse();
   const int pw = options_.patch_width_px, ph = options_.patch_height_px;
@@ -203,15 +225,15 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
   const double cx = rig_.left.K(0, 2), cy = rig_.left.K(1, 2);
   // The coarse resolution: images, cameras and the shift window.
   const int scale = options_.coarse_scale;
-  CnsImage half_l, half_r;
+  std::array<CnsImage, 2> scaled;
   std::array<const CnsImage*, 2> cns = {&cns_left, &cns_right};
   std::array<CameraIntrinsics, 2> K = {rig_.left, rig_.right};
-  if (scale == 2) {
-    half_l = HalveCnsImage(cns_left);
-    half_r = HalveCnsImage(cns_right);
-    cns = {&half_l, &half_r};
-    for (auto& k : K) {
+  for (int level = 1; level < scale; level *= 2) {
+    for (int c = 0; c < 2; ++c) {
+      scaled[c] = HalveCnsImage(*cns[c]);
+      cns[c] = &scaled[c];
       // Pixel centres: u_half = (u + 0.5) / 2 - 0.5.
+      CameraIntrinsics& k = K[c];
       k.K(0, 0) *= 0.5;
       k.K(1, 1) *= 0.5;
       k.K(0, 1) *= 0.5;
@@ -223,54 +245,219 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
   }
   const int ww = pw / scale, wh = ph / scale;  // shift window, coarse px
   const int tile = (ww % 16 == 0 && wh % 16 == 0) ? 16 : 8;
+  // Tiles cover the window rounded up to whole tiles; only [0, ww) x [0, wh) counts.
+  const int tw = (ww + tile - 1) / tile * tile, th = (wh + tile - 1) / tile * tile;
   const int end = std::min(num_patches(), first + std::max(0, count));
-  std::vector<double> window(static_cast<size_t>(ww) * wh);
+  std::vector<double> window(static_cast<size_t>(tw) * th);
+  // The contour at the middle distance (in inverse distance) of each ray is
+  // rasterized once per camera; the other distances scale it about the
+  // object centre's image by the ratio of its depths (exact for the centre,
+  // ignoring the small change of perspective across the object's depth).
+  const double inv_ref = 0.5 / options_.min_distance_m + 0.5 / options_.max_distance_m;
+  RasterOptions ref_raster = options_.coarse_raster;
+  ref_raster.skip_outside_image = false;
+  const std::array<Pose, 2> X_CL = {Pose::Identity(), X_RL};
+  std::vector<MeshContourPoint> scaled_points;
+  std::vector<std::pair<double, int>> maxima;  // (left response, shift index)
   for (int p = std::max(0, first); p < end; ++p) {
     // The patch's centre pixel and its ray in the left camera.
     const double u = (p % cols) * pw + 0.5 * pw, v = (p / cols) * ph + 0.5 * ph;
     const Vec3 ray = Vec3((u - cx) / fx, (v - cy) / fy, 1.0).normalized();
+    const Pose X_LO_ref = MakePose(R_LO, ray / inv_ref - R_LO * m.centre_O);
+    std::array<std::vector<MeshContourPoint>, 2> ref;
+    std::array<Vec3, 2> centre_ref;  // object centre in each camera at the reference distance
+    std::array<std::vector<int8_t>, 2> ref_normals;  // Contour's int8 normals of ref
+    for (int c = 0; c < 2; ++c) {
+      auto pts = RasterizeContour(m.symmetric, m.symmetric_lut, K[c], X_CL[c] * X_LO_ref,
+                                  ref_raster);
+      if (!pts.ok()) return pts.status();
+      ref[c] = std::move(pts).value();
+      centre_ref[c] = X_CL[c] * (X_LO_ref * m.centre_O);
+      ref_normals[c].resize(2 * ref[c].size());
+      for (size_t j = 0; j < ref[c].size(); ++j) {
+        const Eigen::Vector2d& nrm = ref[c][j].normal;
+        ref_normals[c][2 * j] = static_cast<int8_t>(internal::RoundToInt(Contour::kNormalScale * nrm.x()));
+        ref_normals[c][2 * j + 1] =
+            static_cast<int8_t>(internal::RoundToInt(Contour::kNormalScale * nrm.y()));
+      }
+    }
     for (int k = 0; k < options_.distance_steps; ++k) {
       const double f = options_.distance_steps == 1 ? 0.5 : k / (options_.distance_steps - 1.0);
       const double inv = (1 - f) / options_.min_distance_m + f / options_.max_distance_m;
       const Vec3 c_L = ray / inv;
       const Pose X_LO = MakePose(R_LO, c_L - R_LO * m.centre_O);
       ++coarse_contours_;
-      std::fill(window.begin(), window.end(), 0.0);
+      // The contour in each camera, scaled from the reference distance.
+      std::array<Contour, 2> contours;
       for (int c = 0; c < 2; ++c) {
-        auto contour = internal::ResponseContour(m.symmetric, m.symmetric_lut, K[c],
-                                                 c == 0 ? X_LO : X_RL * X_LO,
-                                                 options_.coarse_raster);
-        if (!contour.ok()) return contour.status();
-        if (contour->size() == 0) continue;
-        // Shifts -ww/2 + [0, ww) x -wh/2 + [0, wh) in tile x tile blocks.
-        for (int ty = 0; ty < wh; ty += tile) {
-          for (int tx = 0; tx < ww; tx += tile) {
+        const CameraIntrinsics& Kc = K[c];
+        const Vec3 q = X_CL[c] * c_L;  // the object centre in this camera
+        const Vec3& q0 = centre_ref[c];
+        if (!(q.z() > 0) || !(q0.z() > 0)) continue;
+        const Eigen::Vector2d img(Kc.K(0, 0) * q.x() / q.z() + Kc.K(0, 2),
+                                  Kc.K(1, 1) * q.y() / q.z() + Kc.K(1, 2));
+        const Eigen::Vector2d img0(Kc.K(0, 0) * q0.x() / q0.z() + Kc.K(0, 2),
+                                   Kc.K(1, 1) * q0.y() / q0.z() + Kc.K(1, 2));
+        const double ratio = q0.z() / q.z();
+        // Points outside the image stay (as zeros, shifted or not): a
+        // hypothesis hanging out of the image must not score on its few
+        // visible points (unless coarse_raster.skip_outside_image says so).
+        const std::vector<MeshContourPoint>& r = ref[c];
+        Contour& out = contours[c];
+        out.u.resize(r.size());
+        out.v.resize(r.size());
+        out.normal.resize(2 * r.size());
+        size_t n = 0;
+        const bool keep_outside = !options_.coarse_raster.skip_outside_image;
+        for (size_t j = 0; j < r.size(); ++j) {
+          const Eigen::Vector2d px = img + (r[j].px - img0) * ratio;
+          const bool inside =
+              px.x() >= 0 && px.y() >= 0 && px.x() < Kc.width && px.y() < Kc.height;
+          if (!inside && (!keep_outside || !(std::abs(px.x()) < Contour::kMaxCoordinate) ||
+                          !(std::abs(px.y()) < Contour::kMaxCoordinate))) {
+            continue;
+          }
+          out.u[n] = internal::RoundToInt(px.x());
+          out.v[n] = internal::RoundToInt(px.y());
+          out.normal[2 * n] = ref_normals[c][2 * j];
+          out.normal[2 * n + 1] = ref_normals[c][2 * j + 1];
+          ++n;
+        }
+        out.u.resize(n);
+        out.v.resize(n);
+        out.normal.resize(2 * n);
+      }
+      // Every shift in the left image (tile x tile blocks); with
+      // right_checks > 0 the right image only at the left's best local maxima.
+      const int full_cameras = options_.right_checks > 0 ? 1 : 2;
+      std::fill(window.begin(), window.end(), 0.0);
+      for (int c = 0; c < full_cameras; ++c) {
+        if (contours[c].size() == 0) continue;
+        const double weight = full_cameras == 2 ? 0.5 : 1.0;
+        for (int ty = 0; ty < th; ty += tile) {
+          for (int tx = 0; tx < tw; tx += tile) {
             if (tile == 16) {
-              const auto b = ContourResponse16x16(*cns[c], *contour, tx - ww / 2, ty - wh / 2,
+              const auto b = ContourResponse16x16(*cns[c], contours[c], tx - ww / 2, ty - wh / 2,
                                                   options_.use_simd);
               for (int i = 0; i < 256; ++i) {
-                window[static_cast<size_t>(ty + i / 16) * ww + tx + i % 16] += 0.5 * b[i];
+                window[static_cast<size_t>(ty + i / 16) * tw + tx + i % 16] += weight * b[i];
               }
             } else {
-              const auto b = ContourResponse8x8(*cns[c], *contour, tx - ww / 2, ty - wh / 2,
+              const auto b = ContourResponse8x8(*cns[c], contours[c], tx - ww / 2, ty - wh / 2,
                                                 options_.use_simd);
               for (int i = 0; i < 64; ++i) {
-                window[static_cast<size_t>(ty + i / 8) * ww + tx + i % 8] += 0.5 * b[i];
+                window[static_cast<size_t>(ty + i / 8) * tw + tx + i % 8] += weight * b[i];
               }
             }
           }
         }
       }
-      const int best = static_cast<int>(std::max_element(window.begin(), window.end()) -
-                                        window.begin());
-      const double du = scale * (best % ww - ww / 2), dv = scale * (best / ww - wh / 2);
+      int best_x = 0, best_y = 0;
+      double best_score = -1;
+      if (full_cameras == 2) {
+        for (int y = 0; y < wh; ++y) {
+          for (int x = 0; x < ww; ++x) {
+            const double r = window[static_cast<size_t>(y) * tw + x];
+            if (r > best_score) {
+              best_score = r;
+              best_x = x;
+              best_y = y;
+            }
+          }
+        }
+      } else {
+        // The left window's best local maxima (3x3), then their stereo score.
+        maxima.clear();
+        for (int y = 0; y < wh; ++y) {
+          for (int x = 0; x < ww; ++x) {
+            const double r = window[static_cast<size_t>(y) * tw + x];
+            bool is_max = true;
+            for (int dy = -1; dy <= 1 && is_max; ++dy) {
+              for (int dx = -1; dx <= 1; ++dx) {
+                const int xx = x + dx, yy = y + dy;
+                if ((dx || dy) && xx >= 0 && yy >= 0 && xx < ww && yy < wh &&
+                    window[static_cast<size_t>(yy) * tw + xx] > r) {
+                  is_max = false;
+                  break;
+                }
+              }
+            }
+            if (is_max) maxima.push_back({r, y * ww + x});
+          }
+        }
+        const size_t keep = std::min(maxima.size(), static_cast<size_t>(options_.right_checks));
+        std::partial_sort(maxima.begin(), maxima.begin() + keep, maxima.end(),
+                          [](const auto& a, const auto& b) { return a.first > b.first; });
+        for (size_t j = 0; j < keep; ++j) {
+          const int x = maxima[j].second % ww, y = maxima[j].second / ww;
+          const double right = contours[1].size() > 0
+                                   ? ContourResponse(*cns[1], contours[1], x - ww / 2, y - wh / 2)
+                                   : 0.0;
+          const double stereo = 0.5 * (maxima[j].first + right);
+          if (stereo > best_score) {
+            best_score = stereo;
+            best_x = x;
+            best_y = y;
+          }
+        }
+      }
+      const double du = scale * (best_x - ww / 2), dv = scale * (best_y - wh / 2);
       peaks_.push_back(
-          {internal::ShiftInImage(X_LO, m.centre_O, rig_.left, du, dv), window[best]});
+          {internal::ShiftInImage(X_LO, m.centre_O, rig_.left, du, dv), best_score});
     }
     ++patches_searched_;
   }
   coarse_ms_ += timer.ElapsedMs();
   return Status::Ok();
+}
+
+Result<double> CnsGlobalSearch::VerifyScore(const Pose& X_LO, const CnsImage& cns_left,
+                                            const CnsImage& cns_right) const {
+  const CnsObjectModel& m = *model_;
+  const int sectors = options_.verify_sectors, kept = sectors - options_.verify_drop_sectors;
+  const std::array<Pose, 2> X_CL = {Pose::Identity(), rig_.X_LR.inverse()};
+  double score = 0;
+  for (int c = 0; c < 2; ++c) {
+    const CameraIntrinsics& K = c == 0 ? rig_.left : rig_.right;
+    const Pose X_CO = X_CL[c] * X_LO;
+    auto pts = RasterizeContour(m.full, m.full_lut, K, X_CO, options_.verify_raster);
+    if (!pts.ok()) return pts.status();
+    if (pts->empty()) continue;
+    // Points by sector of their direction from the object centre's image.
+    const Vec3 q = X_CO * m.centre_O;
+    if (!(q.z() > 0)) continue;
+    const double cu = K.K(0, 0) * q.x() / q.z() + K.K(0, 2);
+    const double cv = K.K(1, 1) * q.y() / q.z() + K.K(1, 2);
+    std::vector<std::vector<MeshContourPoint>> by_sector(sectors);
+    for (const auto& p : *pts) {
+      const double a = std::atan2(p.px.y() - cv, p.px.x() - cu) + M_PI;  // [0, 2 pi]
+      const int k = std::min(sectors - 1, static_cast<int>(a / (2 * M_PI) * sectors));
+      by_sector[k].push_back(p);
+    }
+    // (mean response, points) per sector; the best `kept` sectors count,
+    // weighted by their points.
+    std::vector<std::pair<double, size_t>> per_sector;
+    for (const auto& sec : by_sector) {
+      if (sec.empty()) continue;
+      auto contour = internal::ToResponseContour(sec);
+      if (!contour.ok()) return contour.status();
+      per_sector.push_back({ContourResponse(c == 0 ? cns_left : cns_right, *contour, 0, 0),
+                            sec.size()});
+    }
+    std::sort(per_sector.begin(), per_sector.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
+    // Sectors without points count as dropped first.
+    const int empty = sectors - static_cast<int>(per_sector.size());
+    const size_t use = static_cast<size_t>(std::max(0, kept - 0 * empty));
+    double sum = 0;
+    size_t n = 0;
+    for (size_t k = 0; k < per_sector.size() && k < use; ++k) {
+      sum += per_sector[k].first * per_sector[k].second;
+      n += per_sector[k].second;
+    }
+    if (n > 0) score += 0.5 * sum / n;
+  }
+  return score;
 }
 
 Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
@@ -345,22 +532,46 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
       if (!buf.ok()) return buf.status();
       body[c] = std::move(buf).value();
     }
+    // The body's contour is the same for every rotation: its response sum
+    // and point count once per camera; only the handle is rasterized per
+    // rotation (the full contour = body + handle: no edge joins them).
+    std::array<double, 2> body_sum{0, 0};
+    std::array<size_t, 2> body_n{0, 0};
+    for (int c = 0; c < 2; ++c) {
+      auto raster = RasterizeContour(m.symmetric, m.symmetric_lut,
+                                     c == 0 ? rig_.left : rig_.right, X_CL[c] * X_sym,
+                                     options_.symmetric_refine.raster);
+      if (!raster.ok()) return raster.status();
+      std::vector<MeshContourPoint> pts = std::move(raster).value();
+      RemoveHiddenPoints(body[c], options_.verify_raster.hidden_tolerance_m, &pts);
+      auto contour = internal::ToResponseContour(pts);
+      if (!contour.ok()) return contour.status();
+      body_n[c] = contour->size();
+      if (body_n[c] > 0) {
+        body_sum[c] = ContourResponse(c == 0 ? cns_left : cns_right, *contour, 0, 0) * body_n[c];
+      }
+    }
     Pose best_yaw = X_sym;
     double best_score = -1;
     for (int k = 0; k < options_.yaw_hypotheses; ++k) {
       const Pose X = RotateAboutZ(X_sym, m.centre_O, 2 * M_PI * k / options_.yaw_hypotheses);
       double score = 0;
       for (int c = 0; c < 2; ++c) {
-        auto raster = RasterizeContour(m.full, m.full_lut, c == 0 ? rig_.left : rig_.right,
-                                       X_CL[c] * X, options_.symmetric_refine.raster);
+        auto raster = RasterizeContour(m.asymmetric, m.asymmetric_lut,
+                                       c == 0 ? rig_.left : rig_.right, X_CL[c] * X,
+                                       options_.symmetric_refine.raster);
         if (!raster.ok()) return raster.status();
         std::vector<MeshContourPoint> pts = std::move(raster).value();
         RemoveHiddenPoints(body[c], options_.verify_raster.hidden_tolerance_m, &pts);
         auto contour = internal::ToResponseContour(pts);
         if (!contour.ok()) return contour.status();
-        if (contour->size() > 0) {
-          score += 0.5 * ContourResponse(c == 0 ? cns_left : cns_right, *contour, 0, 0);
-        }
+        const size_t n = body_n[c] + contour->size();
+        if (n == 0) continue;
+        const double handle_sum =
+            contour->size() > 0
+                ? ContourResponse(c == 0 ? cns_left : cns_right, *contour, 0, 0) * contour->size()
+                : 0.0;
+        score += 0.5 * (body_sum[c] + handle_sum) / n;
       }
       if (score > best_score) {
         best_score = score;
@@ -376,12 +587,22 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
     cand.X_LO = full->X_LO;
     cand.refined_score = full->score;
     // Step 5: verification with hidden-line removal.
-    auto verified = StereoContourScore(m.full, m.full_lut, rig_.left, rig_.right, rig_.X_LR,
-                                       cns_left, cns_right, cand.X_LO, options_.verify_raster);
+    auto verified = VerifyScore(cand.X_LO, cns_left, cns_right);
     if (!verified.ok()) return verified.status();
     cand.score = *verified;
     result.full_ms += stage.ElapsedMs();
+    const double tilt_deg =
+        std::acos(std::clamp(cand.X_LO.linear().col(2).dot(up_L_), -1.0, 1.0)) * 180 / M_PI;
+    const double distance_m = (cand.X_LO * m.centre_O).norm();
+    if (tilt_deg > options_.max_tilt_deg || distance_m < 0.75 * options_.min_distance_m ||
+        distance_m > 1.25 * options_.max_distance_m) {
+      continue;  // implausible: not upright or out of the searched range
+    }
     result.candidates.push_back(cand);
+  }
+  if (result.candidates.empty()) {
+    return NotFound("CnsGlobalSearch: no refined candidate stayed upright within " +
+                    std::to_string(options_.max_tilt_deg) + " deg and in range");
   }
   std::sort(result.candidates.begin(), result.candidates.end(),
             [](const GlobalSearchCandidate& a, const GlobalSearchCandidate& b) {

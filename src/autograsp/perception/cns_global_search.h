@@ -55,8 +55,8 @@ struct StereoRig {
 /// The detector's object model: the full mesh and its rotation-symmetric part,
 /// each with its contour-edge table. Build once; const afterwards.
 struct CnsObjectModel {
-  TriangleMesh full, symmetric;
-  EdgeLut full_lut, symmetric_lut;
+  TriangleMesh full, symmetric, asymmetric;  ///< asymmetric: the removed part alone (the handle)
+  EdgeLut full_lut, symmetric_lut, asymmetric_lut;
   /// Bounding-box centre of the symmetric part, frame O, m: on its axis of
   /// symmetry (z_O), the point rotations of the handle are about.
   Vec3 centre_O = Vec3::Zero();
@@ -75,12 +75,16 @@ struct GlobalSearchOptions {
   /// patch's central ray, m: distance_steps values evenly spaced in inverse
   /// distance over [min_distance_m, max_distance_m] (evenly in image scale).
   double min_distance_m = 0.25, max_distance_m = 0.65;
-  int distance_steps = 4;  ///< in [1, 64]
-  /// Resolution of step 1: 1 = full (the paper); 2 = contours and CNS
-  /// images at half resolution (HalveCnsImage), 4x fewer shifts and 2x fewer
-  /// points per contour; peaks are then found to 2 px, which the refinement
-  /// absorbs (not in the paper).
-  int coarse_scale = 2;
+  int distance_steps = 6;  ///< in [1, 64]
+  /// Resolution of step 1: 1 = full (the paper); 2 or 4 = contours and CNS
+  /// images at 1/2 or 1/4 resolution (HalveCnsImage once or twice): 4x or
+  /// 16x fewer shifts and fewer points per contour; peaks are then found to
+  /// 2 or 4 px, which the refinement absorbs (not in the paper).
+  int coarse_scale = 4;
+  /// 0: every shift is scored in both images (the stereo response). k > 0:
+  /// every shift in the left image, then the right image only at the left
+  /// window's k best local maxima (half the work; not in the paper).
+  int right_checks = 4;
   /// Rasterization of the coarse contours, at the coarse resolution.
   RasterOptions coarse_raster = DefaultCoarseRaster();
   /// Peaks refined with the symmetric model (after suppression of those
@@ -99,6 +103,20 @@ struct GlobalSearchOptions {
   LocalSearchOptions full_refine = DefaultFullRefine();
   /// Rasterization of the verification score (remove_hidden set by default).
   RasterOptions verify_raster = DefaultVerifyRaster();
+  /// Occlusion tolerance of the verification score (not in the paper): the
+  /// contour points of each camera are grouped into verify_sectors sectors of
+  /// direction around the object centre's image, and the point-weighted mean
+  /// response of the best (verify_sectors - verify_drop_sectors) sectors is
+  /// that camera's score, so that an occluder hiding one side costs less.
+  /// verify_drop_sectors = 0: the plain mean over all points.
+  int verify_sectors = 8;
+  int verify_drop_sectors = 2;
+  /// Refined candidates whose z axis is more than this from "up", deg, in
+  /// (0, 180], or whose centre is outside [min_distance_m, max_distance_m]
+  /// (by more than 25 %), are dropped: the search assumes an upright object
+  /// in that range (the refinement can wander off to an implausible pose that
+  /// fits clutter).
+  double max_tilt_deg = 25;
   bool use_simd = true;  ///< AVX2 response blocks when the CPU has it
 
   static RasterOptions DefaultCoarseRaster();
@@ -149,9 +167,9 @@ class CnsGlobalSearch {
   /// size differs from the rig's or up_L is zero or not finite.
   Status SearchPatches(const CnsImage& cns_left, const CnsImage& cns_right, const Vec3& up_L,
                        int first, int count);
-  /// Steps 2-4 on the peaks kept since the last Reset, on this pair.
-  /// Errors: NotFound if no peak reached min_coarse_score; InvalidInput as
-  /// SearchPatches.
+  /// Steps 2-5 on the peaks kept since the last Reset, on this pair.
+  /// Errors: NotFound if no peak reached min_coarse_score or no refined
+  /// candidate stayed plausible (max_tilt_deg); InvalidInput as SearchPatches.
   Result<GlobalSearchResult> Refine(const CnsImage& cns_left, const CnsImage& cns_right);
   /// Forgets the peaks (a new search).
   void Reset();
@@ -163,10 +181,14 @@ class CnsGlobalSearch {
     double score = 0;
   };
   CnsGlobalSearch() = default;
+  // Step 5's score of X_LO (see verify_raster, verify_sectors).
+  Result<double> VerifyScore(const Pose& X_LO, const CnsImage& cns_left,
+                             const CnsImage& cns_right) const;
   const CnsObjectModel* model_ = nullptr;
   StereoRig rig_;
   GlobalSearchOptions options_;
   std::vector<Peak> peaks_;
+  Vec3 up_L_ = Vec3::UnitZ();  // the last SearchPatches' up direction (unit)
   int patches_searched_ = 0, coarse_contours_ = 0;
   double coarse_ms_ = 0;
 };

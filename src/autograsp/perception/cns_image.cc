@@ -280,12 +280,12 @@ CnsImage HalveCnsImage(const CnsImage& cns) {
     const int8_t* a = cns.at(0, 2 * v);
     const int8_t* b = cns.at(0, 2 * v + 1);
     int8_t* o = out.at(0, v);
-    for (int u = 1; u < out.width - 1; ++u) {
-      for (int k = 0; k < 2; ++k) {
-        const int sum = a[4 * u + k] + a[4 * u + 2 + k] + b[4 * u + k] + b[4 * u + 2 + k];
-        // Round half away from zero: |sum| <= 508, so the mean stays in [-127, 127].
-        o[2 * u + k] = static_cast<int8_t>(sum >= 0 ? (sum + 2) / 4 : -((-sum + 2) / 4));
-      }
+    // Component k of output pixel u: the 2x2 block's mean, rounded to
+    // nearest (ties up): |sum| <= 508, so the mean stays in [-127, 127].
+    for (int i = 2; i < 2 * (out.width - 1); ++i) {
+      const int u = i >> 1, k = i & 1;
+      const int sum = a[4 * u + k] + a[4 * u + 2 + k] + b[4 * u + k] + b[4 * u + 2 + k];
+      o[i] = static_cast<int8_t>((sum + 2) >> 2);
     }
   }
   return out;

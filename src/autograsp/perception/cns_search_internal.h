@@ -13,6 +13,13 @@
 
 namespace autograsp::perception::internal {
 
+// Nearest integer of x (ties up), without a libm call (no SSE4.1 roundsd here).
+inline int32_t RoundToInt(double x) {
+  const double y = x + 0.5;
+  const int32_t i = static_cast<int32_t>(y);  // truncates towards zero
+  return i - (static_cast<double>(i) > y ? 1 : 0);
+}
+
 // Rasterized points as response input: pixels rounded to nearest, normals
 // round(90 n) from the unit normal (as MakeContour does from the angle,
 // without its trigonometry); empty if no point. Errors: InvalidInput for more
@@ -34,11 +41,10 @@ inline Result<Contour> ToResponseContour(const std::vector<MeshContourPoint>& pt
     if (!(std::abs(p.px.x()) < kMax) || !(std::abs(p.px.y()) < kMax)) {
       return InvalidInput("contour point " + std::to_string(i) + " beyond +-2^20 px");
     }
-    c.u[i] = static_cast<int32_t>(std::floor(p.px.x() + 0.5));
-    c.v[i] = static_cast<int32_t>(std::floor(p.px.y() + 0.5));
-    c.normal[2 * i] = static_cast<int8_t>(std::floor(Contour::kNormalScale * p.normal.x() + 0.5));
-    c.normal[2 * i + 1] =
-        static_cast<int8_t>(std::floor(Contour::kNormalScale * p.normal.y() + 0.5));
+    c.u[i] = RoundToInt(p.px.x());
+    c.v[i] = RoundToInt(p.px.y());
+    c.normal[2 * i] = static_cast<int8_t>(RoundToInt(Contour::kNormalScale * p.normal.x()));
+    c.normal[2 * i + 1] = static_cast<int8_t>(RoundToInt(Contour::kNormalScale * p.normal.y()));
   }
   return c;
 }
@@ -48,7 +54,9 @@ inline Result<Contour> ToResponseContour(const std::vector<MeshContourPoint>& pt
 inline Result<Contour> ResponseContour(const TriangleMesh& mesh, const EdgeLut& lut,
                                        const CameraIntrinsics& K, const Pose& X_CO,
                                        const RasterOptions& raster) {
-  auto pts = RasterizeContour(mesh, lut, K, X_CO, raster);
+  RasterOptions no_angles = raster;
+  no_angles.normal_angles = false;  // the response reads only the unit normal
+  auto pts = RasterizeContour(mesh, lut, K, X_CO, no_angles);
   if (!pts.ok()) return pts.status();
   return ToResponseContour(*pts);
 }

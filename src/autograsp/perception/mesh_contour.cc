@@ -99,7 +99,7 @@ inline void EmitEdge(const Eigen::Vector3d& a_O, const Eigen::Vector3d& b_O, boo
   const double nrm_side =
       mx * (nrm.x() * cam.K(1, 1) - cam.K(0, 1) * nrm.y()) + my * nrm.y() * cam.K(0, 0);
   nrm *= ((nrm_side > 0) != want_positive) ? -1.0 : 1.0;
-  const double angle = FastAtan2(nrm.y(), nrm.x());
+  const double angle = opt.normal_angles ? FastAtan2(nrm.y(), nrm.x()) : 0.0;
   const double nrm_len = nrm.norm();
   const Eigen::Vector2d unit = nrm_len > 0 ? Eigen::Vector2d(nrm / nrm_len) : Eigen::Vector2d::UnitX();
   const auto inside = [&cam](const Eigen::Vector2d& p) {

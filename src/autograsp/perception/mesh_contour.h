@@ -45,6 +45,9 @@ struct RasterOptions {
   /// Apply the calibration's distortion (k1, k2, p1, p2, k3) when projecting
   /// the endpoints. Off by default: the paper projects with the pinhole only.
   bool apply_distortion = false;
+  /// Fill MeshContourPoint::normal_angle_rad (an atan2 per edge); false
+  /// leaves it 0 and only the unit `normal` is set (what the response needs).
+  bool normal_angles = true;
   /// Add label edges (faces of different labels, both front-facing).
   bool label_edges = true;
   /// Skip points outside [0, width) x [0, height) (the paper skips midpoints

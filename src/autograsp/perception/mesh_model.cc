@@ -141,15 +141,18 @@ int TriangleMesh::LabelIndex(const std::string& name) const {
   return -1;
 }
 
-Result<TriangleMesh> MeshWithoutLabel(const TriangleMesh& mesh, const std::string& label) {
-  const int drop = mesh.LabelIndex(label);
-  if (drop < 0) return NotFound("MeshWithoutLabel: the mesh has no label '" + label + "'");
+namespace {
+
+// The triangles whose label is (keep == true) or is not (keep == false) `label`.
+Result<TriangleMesh> SelectLabel(const TriangleMesh& mesh, const std::string& label, bool keep) {
+  const int id = mesh.LabelIndex(label);
+  if (id < 0) return NotFound("mesh has no label '" + label + "'");
   std::vector<int32_t> new_index(mesh.vertices.size(), -1);
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int32_t, 3>> triangles;
   std::vector<int32_t> labels;
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-    if (mesh.labels[t] == drop) continue;
+    if ((mesh.labels[t] == id) != keep) continue;
     std::array<int32_t, 3> tri{};
     for (int k = 0; k < 3; ++k) {
       const int32_t v = mesh.triangles[t][k];
@@ -163,10 +166,22 @@ Result<TriangleMesh> MeshWithoutLabel(const TriangleMesh& mesh, const std::strin
     labels.push_back(mesh.labels[t]);
   }
   if (triangles.empty()) {
-    return InvalidInput("MeshWithoutLabel: every triangle is labelled '" + label + "'");
+    return InvalidInput(keep ? "no triangle is labelled '" + label + "'"
+                             : "every triangle is labelled '" + label + "'");
   }
   return BuildTriangleMesh(std::move(vertices), std::move(triangles), std::move(labels),
-                           mesh.label_names, "mesh without '" + label + "'");
+                           mesh.label_names, std::string(keep ? "mesh of '" : "mesh without '") +
+                                                 label + "'");
+}
+
+}  // namespace
+
+Result<TriangleMesh> MeshWithoutLabel(const TriangleMesh& mesh, const std::string& label) {
+  return SelectLabel(mesh, label, false);
+}
+
+Result<TriangleMesh> MeshWithOnlyLabel(const TriangleMesh& mesh, const std::string& label) {
+  return SelectLabel(mesh, label, true);
 }
 
 Result<TriangleMesh> BuildTriangleMesh(std::vector<Eigen::Vector3d> vertices,

@@ -63,6 +63,10 @@ Result<TriangleMesh> BuildTriangleMesh(std::vector<Eigen::Vector3d> vertices,
 /// triangle would remain, or as BuildTriangleMesh.
 Result<TriangleMesh> MeshWithoutLabel(const TriangleMesh& mesh, const std::string& label);
 
+/// The mesh of only the triangles labelled `label` (e.g. the mug's handle).
+/// Errors as MeshWithoutLabel (InvalidInput if no triangle has the label).
+Result<TriangleMesh> MeshWithOnlyLabel(const TriangleMesh& mesh, const std::string& label);
+
 /// Loads a Wavefront OBJ mesh: `v x y z` (m), `f` with 1-based or negative
 /// (relative) indices in the forms i, i/t, i//n, i/t/n (polygons of more than
 /// three vertices are fan-triangulated), and `g name` / `o name` / `usemtl`
