@@ -362,6 +362,35 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
   pair.distractors = num_distractors;
   pair.X_WO = X_WO;
   pair.X_LO = left_.X_WC.inverse() * X_WO;
+  drawn_ = true;
+  last_ = pair;
+  last_.left = {};
+  last_.right = {};
+  return pair;
+}
+
+Result<ClutterPair> MugClutterScene::RenderFrame(const std::optional<Pose>& X_WO,
+                                                 uint64_t noise_seed) {
+  if (!drawn_) return InvalidInput("MugClutterScene::RenderFrame: no scene drawn yet (call Render)");
+  if (X_WO && !IsFinite(*X_WO)) return InvalidInput("MugClutterScene::RenderFrame: X_WO not finite");
+  const Pose hidden = MakePose(Mat3::Identity(), Vec3(0, 0, kHiddenZ));
+  AG_RETURN_IF_ERROR(renderer_->SetFreeBodyPose("mug", X_WO ? *X_WO : hidden));
+  ClutterPair pair = last_;
+  pair.has_mug = X_WO.has_value();
+  pair.X_WO = X_WO ? *X_WO : hidden;
+  pair.X_LO = left_.X_WC.inverse() * pair.X_WO;
+  pair.visible_fraction = 0;
+  Rng rng(noise_seed);
+  auto l = renderer_->Render("left");
+  if (!l.ok()) return l.status();
+  auto r = renderer_->Render("right");
+  if (!r.ok()) return r.status();
+  pair.left = std::move(l).value();
+  pair.right = std::move(r).value();
+  for (robot::CameraImage* img : {&pair.left, &pair.right}) {
+    Blur(img, options_.optics_blur_sigma_px);
+    AddNoise(img, options_.pixel_noise_sigma, &rng);
+  }
   return pair;
 }
 

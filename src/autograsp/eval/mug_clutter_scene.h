@@ -11,6 +11,7 @@
 /// and camera truth are ground truth.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "autograsp/common/status.h"
@@ -68,6 +69,12 @@ class MugClutterScene {
   /// The scene of `seed` (see the file comment). Errors: SensorFailure if
   /// rendering fails; Internal if no mug position fits both images.
   Result<ClutterPair> Render(uint64_t seed);
+  /// The scene of the last Render again, with the mug moved to X_WO (or
+  /// hidden if X_WO is empty): a frame of a sequence, for tracking. New
+  /// noise from noise_seed; visible_fraction is not computed (left 0),
+  /// occluded and distractors are copied. Errors: FailedPrecondition-like
+  /// InvalidInput before any Render; SensorFailure if rendering fails.
+  Result<ClutterPair> RenderFrame(const std::optional<Pose>& X_WO, uint64_t noise_seed);
   /// The ideal calibration of the two cameras.
   const perception::StereoRig& rig() const { return rig_; }
   /// The table normal in the left camera frame (what a robot knows from its
@@ -82,6 +89,8 @@ class MugClutterScene {
   sim::CameraTruth left_, right_;
   perception::StereoRig rig_;
   Vec3 up_L_ = Vec3::UnitZ();
+  bool drawn_ = false;
+  ClutterPair last_;  // truth of the last Render (images empty)
 };
 
 }  // namespace autograsp::eval

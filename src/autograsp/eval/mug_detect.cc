@@ -174,12 +174,15 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
               kDeg};
         }
       }
-      // Rasterization of one pose in one camera (the full model, as refined).
+      // Rasterization of one pose in one camera as the paper times it: the
+      // full model, one point per contour edge (its midpoint), unit normals.
+      perception::RasterOptions paper_raster;
+      paper_raster.normal_angles = false;
       const int reps = 20;
       WallTimer rt;
       for (int k = 0; k < reps; ++k) {
         auto pts = perception::RasterizeContour(model->full, model->full_lut, rig.left, best.X_LO,
-                                                options.search.full_refine.raster);
+                                                paper_raster);
         if (!pts.ok()) return pts.status();
       }
       t.timings_ms["rasterize_per_pose"] = {rt.ElapsedMs() / reps};

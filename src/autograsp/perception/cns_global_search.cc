@@ -56,6 +56,59 @@ Pose RotateAboutZ(const Pose& X_LO, const Vec3& c_O, double angle) {
 
 }  // namespace
 
+Result<double> VerifiedStereoScore(const CnsObjectModel& m, const StereoRig& rig,
+                                   const CnsImage& cns_left, const CnsImage& cns_right,
+                                   const Pose& X_LO, const RasterOptions& raster, int sectors,
+                                   int drop_sectors) {
+  if (sectors < 1 || sectors > 64 || drop_sectors < 0 || drop_sectors >= sectors) {
+    return InvalidInput("VerifiedStereoScore: need 1 <= sectors <= 64 and 0 <= drop_sectors < sectors");
+  }
+  AG_RETURN_IF_ERROR(CheckPair(rig, cns_left, cns_right));
+  if (!IsFinite(X_LO)) return InvalidInput("VerifiedStereoScore: X_LO is not finite");
+  const int kept = sectors - drop_sectors;
+  const std::array<Pose, 2> X_CL = {Pose::Identity(), rig.X_LR.inverse()};
+  double score = 0;
+  for (int c = 0; c < 2; ++c) {
+    const CameraIntrinsics& K = c == 0 ? rig.left : rig.right;
+    const Pose X_CO = X_CL[c] * X_LO;
+    auto pts = RasterizeContour(m.full, m.full_lut, K, X_CO, raster);
+    if (!pts.ok()) return pts.status();
+    if (pts->empty()) continue;
+    // Points by sector of their direction from the object centre's image.
+    const Vec3 q = X_CO * m.centre_O;
+    if (!(q.z() > 0)) continue;
+    const double cu = K.K(0, 0) * q.x() / q.z() + K.K(0, 2);
+    const double cv = K.K(1, 1) * q.y() / q.z() + K.K(1, 2);
+    std::vector<std::vector<MeshContourPoint>> by_sector(sectors);
+    for (const auto& p : *pts) {
+      const double a = std::atan2(p.px.y() - cv, p.px.x() - cu) + M_PI;  // [0, 2 pi]
+      const int k = std::min(sectors - 1, static_cast<int>(a / (2 * M_PI) * sectors));
+      by_sector[k].push_back(p);
+    }
+    // (mean response, points) per sector; the best `kept` sectors count,
+    // weighted by their points.
+    std::vector<std::pair<double, size_t>> per_sector;
+    for (const auto& sec : by_sector) {
+      if (sec.empty()) continue;
+      auto contour = internal::ToResponseContour(sec);
+      if (!contour.ok()) return contour.status();
+      per_sector.push_back({ContourResponse(c == 0 ? cns_left : cns_right, *contour, 0, 0),
+                            sec.size()});
+    }
+    std::sort(per_sector.begin(), per_sector.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
+    const size_t use = static_cast<size_t>(kept);
+    double sum = 0;
+    size_t n = 0;
+    for (size_t k = 0; k < per_sector.size() && k < use; ++k) {
+      sum += per_sector[k].first * per_sector[k].second;
+      n += per_sector[k].second;
+    }
+    if (n > 0) score += 0.5 * sum / n;
+  }
+  return score;
+}
+
 Result<CnsObjectModel> CnsObjectModel::Build(TriangleMesh full,
                                              const std::string& asymmetric_label) {
   auto sym = MeshWithoutLabel(full, asymmetric_label);
@@ -411,55 +464,6 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
   return Status::Ok();
 }
 
-Result<double> CnsGlobalSearch::VerifyScore(const Pose& X_LO, const CnsImage& cns_left,
-                                            const CnsImage& cns_right) const {
-  const CnsObjectModel& m = *model_;
-  const int sectors = options_.verify_sectors, kept = sectors - options_.verify_drop_sectors;
-  const std::array<Pose, 2> X_CL = {Pose::Identity(), rig_.X_LR.inverse()};
-  double score = 0;
-  for (int c = 0; c < 2; ++c) {
-    const CameraIntrinsics& K = c == 0 ? rig_.left : rig_.right;
-    const Pose X_CO = X_CL[c] * X_LO;
-    auto pts = RasterizeContour(m.full, m.full_lut, K, X_CO, options_.verify_raster);
-    if (!pts.ok()) return pts.status();
-    if (pts->empty()) continue;
-    // Points by sector of their direction from the object centre's image.
-    const Vec3 q = X_CO * m.centre_O;
-    if (!(q.z() > 0)) continue;
-    const double cu = K.K(0, 0) * q.x() / q.z() + K.K(0, 2);
-    const double cv = K.K(1, 1) * q.y() / q.z() + K.K(1, 2);
-    std::vector<std::vector<MeshContourPoint>> by_sector(sectors);
-    for (const auto& p : *pts) {
-      const double a = std::atan2(p.px.y() - cv, p.px.x() - cu) + M_PI;  // [0, 2 pi]
-      const int k = std::min(sectors - 1, static_cast<int>(a / (2 * M_PI) * sectors));
-      by_sector[k].push_back(p);
-    }
-    // (mean response, points) per sector; the best `kept` sectors count,
-    // weighted by their points.
-    std::vector<std::pair<double, size_t>> per_sector;
-    for (const auto& sec : by_sector) {
-      if (sec.empty()) continue;
-      auto contour = internal::ToResponseContour(sec);
-      if (!contour.ok()) return contour.status();
-      per_sector.push_back({ContourResponse(c == 0 ? cns_left : cns_right, *contour, 0, 0),
-                            sec.size()});
-    }
-    std::sort(per_sector.begin(), per_sector.end(),
-              [](const auto& a, const auto& b) { return a.first > b.first; });
-    // Sectors without points count as dropped first.
-    const int empty = sectors - static_cast<int>(per_sector.size());
-    const size_t use = static_cast<size_t>(std::max(0, kept - 0 * empty));
-    double sum = 0;
-    size_t n = 0;
-    for (size_t k = 0; k < per_sector.size() && k < use; ++k) {
-      sum += per_sector[k].first * per_sector[k].second;
-      n += per_sector[k].second;
-    }
-    if (n > 0) score += 0.5 * sum / n;
-  }
-  return score;
-}
-
 Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
                                                    const CnsImage& cns_right) {
   WallTimer timer;
@@ -587,7 +591,9 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
     cand.X_LO = full->X_LO;
     cand.refined_score = full->score;
     // Step 5: verification with hidden-line removal.
-    auto verified = VerifyScore(cand.X_LO, cns_left, cns_right);
+    auto verified = VerifiedStereoScore(m, rig_, cns_left, cns_right, cand.X_LO,
+                                        options_.verify_raster, options_.verify_sectors,
+                                        options_.verify_drop_sectors);
     if (!verified.ok()) return verified.status();
     cand.score = *verified;
     result.full_ms += stage.ElapsedMs();

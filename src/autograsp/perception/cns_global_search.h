@@ -181,9 +181,6 @@ class CnsGlobalSearch {
     double score = 0;
   };
   CnsGlobalSearch() = default;
-  // Step 5's score of X_LO (see verify_raster, verify_sectors).
-  Result<double> VerifyScore(const Pose& X_LO, const CnsImage& cns_left,
-                             const CnsImage& cns_right) const;
   const CnsObjectModel* model_ = nullptr;
   StereoRig rig_;
   GlobalSearchOptions options_;
@@ -192,6 +189,18 @@ class CnsGlobalSearch {
   int patches_searched_ = 0, coarse_contours_ = 0;
   double coarse_ms_ = 0;
 };
+
+/// The verification score of step 5 for pose X_LO: per camera, the full
+/// model's contour with `raster` (hidden-line removal by default), grouped
+/// into `sectors` sectors around the object centre's image, the point-weighted
+/// mean response of the best (sectors - drop_sectors); the mean of the two
+/// cameras. Errors: InvalidInput for sectors outside [1, 64], drop_sectors
+/// outside [0, sectors), CNS sizes that differ from the rig, or as
+/// RasterizeContour.
+Result<double> VerifiedStereoScore(const CnsObjectModel& model, const StereoRig& rig,
+                                   const CnsImage& cns_left, const CnsImage& cns_right,
+                                   const Pose& X_LO, const RasterOptions& raster, int sectors,
+                                   int drop_sectors);
 
 /// The whole search on one pair: every patch, then Refine.
 Result<GlobalSearchResult> GlobalSearch(const CnsObjectModel& model, const StereoRig& rig,
