@@ -2,6 +2,7 @@
 // (1412 triangles), one camera (640x480, f = 500 px), midpoint per contour edge:
 //   BM_Rasterize        contour edges from the precomputed EdgeLut (default grid)
 //   BM_RasterizeNoLut   every edge tested (the paper's "go through all edges"; the baseline)
+//   BM_RasterizeUnitNormals  the LUT path without normal angles (what the searches use)
 // One pose per iteration, cycling through 1024 seeded random poses: camera
 // 0.25-0.8 m from the mug, looking at it, random roll. The paper: 28 us per
 // pose per camera on Nao; issue 4 target: <= 5 us.
@@ -54,13 +55,13 @@ const MeshFixture& GetMesh() {
   return f;
 }
 
-void Run(benchmark::State& state, bool use_lut) {
+void Run(benchmark::State& state, bool use_lut, const pc::RasterOptions& options = {}) {
   const MeshFixture& f = GetMesh();
   size_t i = 0, points = 0, n = 0;
   for (auto _ : state) {
     const ag::Pose& X_CO = f.poses[i++ & 1023];
-    auto r = use_lut ? pc::RasterizeContour(f.mesh, f.lut, f.cam, X_CO)
-                     : pc::RasterizeContourBruteForce(f.mesh, f.cam, X_CO);
+    auto r = use_lut ? pc::RasterizeContour(f.mesh, f.lut, f.cam, X_CO, options)
+                     : pc::RasterizeContourBruteForce(f.mesh, f.cam, X_CO, options);
     points += r->size();
     ++n;
     benchmark::DoNotOptimize(r);
@@ -72,8 +73,15 @@ void Run(benchmark::State& state, bool use_lut) {
 
 void BM_Rasterize(benchmark::State& state) { Run(state, true); }
 void BM_RasterizeNoLut(benchmark::State& state) { Run(state, false); }
+// As the searches rasterize: unit normals only (no atan2 per edge).
+void BM_RasterizeUnitNormals(benchmark::State& state) {
+  pc::RasterOptions o;
+  o.normal_angles = false;
+  Run(state, true, o);
+}
 
 }  // namespace
 
 BENCHMARK(BM_Rasterize)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RasterizeNoLut)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RasterizeUnitNormals)->Unit(benchmark::kMicrosecond);

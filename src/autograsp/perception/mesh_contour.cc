@@ -100,23 +100,24 @@ inline void EmitEdge(const Eigen::Vector3d& a_O, const Eigen::Vector3d& b_O, boo
       mx * (nrm.x() * cam.K(1, 1) - cam.K(0, 1) * nrm.y()) + my * nrm.y() * cam.K(0, 0);
   nrm *= ((nrm_side > 0) != want_positive) ? -1.0 : 1.0;
   const double angle = opt.normal_angles ? FastAtan2(nrm.y(), nrm.x()) : 0.0;
-  const double nrm_len = nrm.norm();
-  const Eigen::Vector2d unit = nrm_len > 0 ? Eigen::Vector2d(nrm / nrm_len) : Eigen::Vector2d::UnitX();
+  const double nrm_len2 = nrm.squaredNorm();
+  const Eigen::Vector2d unit =
+      nrm_len2 > 0 ? Eigen::Vector2d(nrm * (1.0 / std::sqrt(nrm_len2))) : Eigen::Vector2d::UnitX();
   const auto inside = [&cam](const Eigen::Vector2d& p) {
     return p.x() >= 0 && p.y() >= 0 && p.x() < cam.width && p.y() < cam.height;
   };
-  // Depth at image fraction t: 1/z is linear in t (perspective-correct).
-  const auto depth_at = [&](double t) { return a.z() * b.z() / ((1 - t) * b.z() + t * a.z()); };
+  // Inverse depth at image fraction t: 1/z is linear in t (perspective-correct).
+  const auto inv_depth_at = [&](double t) { return ((1 - t) * b.z() + t * a.z()) * inv; };
   if (opt.point_spacing_px <= 0) {  // the paper: the midpoint only
     const Eigen::Vector2d p = 0.5 * (pa + pb);
-    if (!opt.skip_outside_image || inside(p)) out->push_back({p, angle, unit, depth_at(0.5)});
+    if (!opt.skip_outside_image || inside(p)) out->push_back({p, angle, unit, inv_depth_at(0.5)});
     return;
   }
   const int count = std::max(1, static_cast<int>(std::ceil(dir.norm() / opt.point_spacing_px)));
   for (int k = 0; k < count; ++k) {
     const double t = (k + 0.5) / count;
     const Eigen::Vector2d p = pa + dir * t;
-    if (!opt.skip_outside_image || inside(p)) out->push_back({p, angle, unit, depth_at(t)});
+    if (!opt.skip_outside_image || inside(p)) out->push_back({p, angle, unit, inv_depth_at(t)});
   }
 }
 
@@ -215,7 +216,9 @@ Result<std::vector<MeshContourPoint>> Rasterize(const TriangleMesh& mesh, const 
     // bits 30 and 29), then projection without unpredictable branches, so
     // that consecutive edges' arithmetic overlaps.
     const PackedEdge* packed = lut->packed_edges().data();
-    std::vector<int32_t> selected(end - begin);
+    // Scratch kept per thread: no allocation (and no zero-fill) per call.
+    thread_local std::vector<int32_t> selected;
+    if (selected.size() < static_cast<size_t>(end - begin)) selected.resize(end - begin);
     size_t n = 0;
     for (const int32_t* i = begin; i != end; ++i) {
       const PackedEdge& e = packed[*i];
@@ -224,7 +227,7 @@ Result<std::vector<MeshContourPoint>> Rasterize(const TriangleMesh& mesh, const 
       selected[n] = *i | (f0 ? kFront0 : 0) | (f1 ? kFront1 : 0);
       n += IsContour(f0, f1, e.boundary, e.labels_differ, options.label_edges) ? 1 : 0;
     }
-    out.reserve(options.point_spacing_px > 0 ? 4 * n : n);
+    out.reserve(options.point_spacing_px > 0 ? 2 * n : n);
     for (size_t k = 0; k < n; ++k) {
       const int32_t s = selected[k];
       const PackedEdge& e = packed[s & kIndexMask];
@@ -298,7 +301,7 @@ void RemoveHiddenPoints(const DepthBuffer& buffer, double tolerance_m,
   for (const auto& p : *points) {
     const float z = buffer.At(static_cast<int>(std::lround(p.px.x())),
                               static_cast<int>(std::lround(p.px.y())));
-    if (!(z < p.depth_m - tolerance_m)) *keep++ = p;
+    if (!(z < p.depth_m() - tolerance_m)) *keep++ = p;
   }
   points->erase(keep, points->end());
 }

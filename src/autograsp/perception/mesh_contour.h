@@ -32,8 +32,11 @@ struct MeshContourPoint {
   double normal_angle_rad = 0;
   /// The same direction as a unit vector (cos, sin of normal_angle_rad).
   Eigen::Vector2d normal = Eigen::Vector2d::UnitX();
-  /// Depth z_C of the point on its 3D edge, m (perspective-correct).
-  double depth_m = 0;
+  /// Inverse depth 1 / z_C of the point on its 3D edge, 1/m (linear along
+  /// the projected edge, so no division is needed to make it).
+  double inv_depth_per_m = 0;
+  /// Depth z_C of the point, m.
+  double depth_m() const { return 1.0 / inv_depth_per_m; }
 };
 
 /// Choices for RasterizeContour.

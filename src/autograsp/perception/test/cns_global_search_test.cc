@@ -136,14 +136,14 @@ TEST(HiddenLineRemoval, DropsOnlyTheBackBoxPointsBehindTheFrontBox) {
   int hidden_expected = 0;
   for (const auto& p : *a) {
     const bool behind = std::abs(p.px.x() - 320) < 22 && std::abs(p.px.y() - 240) < 22 &&
-                        p.depth_m > 0.5;
+                        p.depth_m() > 0.5;
     hidden_expected += behind ? 1 : 0;
   }
   EXPECT_GT(hidden_expected, 10);
   EXPECT_NEAR(static_cast<double>(a->size() - b->size()), hidden_expected, 4);
   for (const auto& p : *b) {
     const bool behind = std::abs(p.px.x() - 320) < 21 && std::abs(p.px.y() - 240) < 21 &&
-                        p.depth_m > 0.5;
+                        p.depth_m() > 0.5;
     EXPECT_FALSE(behind) << p.px.transpose();
   }
 }
@@ -158,7 +158,7 @@ TEST(MeshContourPoint, DepthIsPerspectiveCorrectAndNormalIsUnit) {
     EXPECT_NEAR(p.normal.norm(), 1.0, 1e-12);
     EXPECT_NEAR(std::atan2(p.normal.y(), p.normal.x()), p.normal_angle_rad, 1e-6);
     // Every contour edge of the boxes lies at one of the four face depths.
-    const double z = p.depth_m;
+    const double z = p.depth_m();
     const double d = std::min({std::abs(z - 0.44), std::abs(z - 0.46), std::abs(z - 0.54),
                                std::abs(z - 0.56)});
     EXPECT_LT(d, 0.0201) << z;
