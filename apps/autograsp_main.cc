@@ -115,6 +115,8 @@ int main(int argc, char** argv) {
                     "symmetric refinement: contour point spacing, px");
   ev_md->add_option("--sym-restarts", md.search.symmetric_refine.max_restarts,
                     "symmetric refinement: restarts");
+  ev_md->add_option("--sym-min-step", md.search.symmetric_refine.min_step_fraction,
+                    "symmetric refinement: converged below this fraction of the first steps");
   ev_md->add_option("--full-spacing", md.search.full_refine.raster.point_spacing_px,
                     "full refinement: contour point spacing, px");
   ev_md->add_option("--full-restarts", md.search.full_refine.max_restarts,

@@ -149,6 +149,9 @@ LocalSearchOptions GlobalSearchOptions::DefaultSymmetricRefine() {
   o.refine_z_rotation = false;
   o.initial_window_px = 16;
   o.max_restarts = 1;
+  // Only has to bring the pose into the full refinement's basin: stop at a
+  // quarter (not an eighth) of the first steps.
+  o.min_step_fraction = 0.25;
   return o;
 }
 
