@@ -63,19 +63,64 @@ Status CheckInputs(const CameraIntrinsics& cam, const Pose& X_CO, const RasterOp
   return Status::Ok();
 }
 
-// Projects a contour edge with endpoints a_O, b_O (its faces' facing f0, f1
-// and MeshEdge::forward fwd0, fwd1) and appends its points.
-inline void EmitEdge(const Eigen::Vector3d& a_O, const Eigen::Vector3d& b_O, bool f0, bool f1,
+// A mesh vertex in the camera: p_C, its image and 1/z (0 if nearer than the
+// minimum depth: then pixel is not set).
+struct ProjectedVertex {
+  Eigen::Vector3d p_C = Eigen::Vector3d::Zero();
+  Eigen::Vector2d px = Eigen::Vector2d::Zero();
+  double iz = 0;
+};
+
+// Vertices projected once per call (contour edges form chains, so most
+// vertices serve two edges): a per-thread cache stamped per call.
+struct VertexCache {
+  std::vector<uint32_t> stamp;
+  std::vector<ProjectedVertex> v;
+  uint32_t now = 0;
+  void Begin(size_t n) {
+    if (stamp.size() < n) {
+      stamp.assign(n, 0);
+      v.resize(n);
+    }
+    if (++now == 0) {  // wrapped: forget every stamp
+      std::fill(stamp.begin(), stamp.end(), 0);
+      now = 1;
+    }
+  }
+  const ProjectedVertex& Get(int32_t i, const Eigen::Vector3d& p_O, const Eigen::Matrix3d& R_CO,
+                             const Eigen::Vector3d& p_CO, const CameraIntrinsics& cam,
+                             const RasterOptions& opt) {
+    ProjectedVertex& pv = v[i];
+    if (stamp[i] != now) {
+      stamp[i] = now;
+      pv.p_C = R_CO * p_O + p_CO;
+      if (pv.p_C.z() < opt.min_depth_m) {
+        pv.iz = 0;
+      } else {
+        pv.iz = 1.0 / pv.p_C.z();
+        pv.px = Project(cam, pv.p_C, pv.iz, opt.apply_distortion);
+      }
+    }
+    return pv;
+  }
+};
+
+VertexCache& ThreadVertexCache() {
+  thread_local VertexCache cache;
+  return cache;
+}
+
+// Emits a contour edge with projected endpoints A, B (its faces' facing f0,
+// f1 and MeshEdge::forward fwd0, fwd1): appends its points.
+inline void EmitEdge(const ProjectedVertex& A, const ProjectedVertex& B, bool f0, bool f1,
                      bool boundary, bool label1_larger, bool fwd0, bool fwd1,
-                     const Eigen::Matrix3d& R_CO, const Eigen::Vector3d& p_CO,
                      const CameraIntrinsics& cam, const RasterOptions& opt,
                      std::vector<MeshContourPoint>* out) {
-  const Eigen::Vector3d a = R_CO * a_O + p_CO;
-  const Eigen::Vector3d b = R_CO * b_O + p_CO;
-  if (a.z() < opt.min_depth_m || b.z() < opt.min_depth_m) return;
-  const double inv = 1.0 / (a.z() * b.z());  // one division for both depths
-  const Eigen::Vector2d pa = Project(cam, a, b.z() * inv, opt.apply_distortion);
-  const Eigen::Vector2d pb = Project(cam, b, a.z() * inv, opt.apply_distortion);
+  if (A.iz == 0 || B.iz == 0) return;  // an endpoint nearer than min_depth_m
+  const Eigen::Vector3d& a = A.p_C;
+  const Eigen::Vector3d& b = B.p_C;
+  const Eigen::Vector2d& pa = A.px;
+  const Eigen::Vector2d& pb = B.px;
   const Eigen::Vector2d dir = pb - pa;
   // Reference face: the normal points away from it (silhouette: the
   // front-facing face; boundary: its face) or towards it (label edge: the
@@ -107,7 +152,7 @@ inline void EmitEdge(const Eigen::Vector3d& a_O, const Eigen::Vector3d& b_O, boo
     return p.x() >= 0 && p.y() >= 0 && p.x() < cam.width && p.y() < cam.height;
   };
   // Inverse depth at image fraction t: 1/z is linear in t (perspective-correct).
-  const auto inv_depth_at = [&](double t) { return ((1 - t) * b.z() + t * a.z()) * inv; };
+  const auto inv_depth_at = [&](double t) { return (1 - t) * A.iz + t * B.iz; };
   if (opt.point_spacing_px <= 0) {  // the paper: the midpoint only
     const Eigen::Vector2d p = 0.5 * (pa + pb);
     if (!opt.skip_outside_image || inside(p)) out->push_back({p, angle, unit, inv_depth_at(0.5)});
@@ -210,6 +255,8 @@ Result<std::vector<MeshContourPoint>> Rasterize(const TriangleMesh& mesh, const 
   const Eigen::Vector3d p_CO = X_CO.translation();
   const Eigen::Vector3d p_OC = -(R_CO.transpose() * p_CO);
   std::vector<MeshContourPoint> out;
+  VertexCache& cache = ThreadVertexCache();
+  cache.Begin(mesh.vertices.size());
   const int32_t *begin = nullptr, *end = nullptr;
   if (lut != nullptr && lut->Lookup(p_OC, &begin, &end)) {
     // Two passes: a branch-free selection of the contour edges (facing in
@@ -231,8 +278,10 @@ Result<std::vector<MeshContourPoint>> Rasterize(const TriangleMesh& mesh, const 
     for (size_t k = 0; k < n; ++k) {
       const int32_t s = selected[k];
       const PackedEdge& e = packed[s & kIndexMask];
-      EmitEdge(e.a, e.b, (s & kFront0) != 0, (s & kFront1) != 0, e.boundary, e.label1_larger,
-               e.forward0, e.forward1, R_CO, p_CO, cam, options, &out);
+      EmitEdge(cache.Get(e.va, e.a, R_CO, p_CO, cam, options),
+               cache.Get(e.vb, e.b, R_CO, p_CO, cam, options), (s & kFront0) != 0,
+               (s & kFront1) != 0, e.boundary, e.label1_larger, e.forward0, e.forward1, cam,
+               options, &out);
     }
   } else {
     for (const MeshEdge& e : mesh.edges) {
@@ -241,8 +290,9 @@ Result<std::vector<MeshContourPoint>> Rasterize(const TriangleMesh& mesh, const 
       const bool f1 = !boundary && IsFrontFacing(mesh, e.face[1], p_OC);
       const int32_t l0 = mesh.labels[e.face[0]], l1 = boundary ? l0 : mesh.labels[e.face[1]];
       if (IsContour(f0, f1, boundary, l0 != l1, options.label_edges)) {
-        EmitEdge(mesh.vertices[e.v[0]], mesh.vertices[e.v[1]], f0, f1, boundary, l1 > l0,
-                 e.forward[0], e.forward[1], R_CO, p_CO, cam, options, &out);
+        EmitEdge(cache.Get(e.v[0], mesh.vertices[e.v[0]], R_CO, p_CO, cam, options),
+                 cache.Get(e.v[1], mesh.vertices[e.v[1]], R_CO, p_CO, cam, options), f0, f1,
+                 boundary, l1 > l0, e.forward[0], e.forward[1], cam, options, &out);
       }
     }
   }

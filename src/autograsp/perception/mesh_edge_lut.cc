@@ -77,6 +77,8 @@ Result<EdgeLut> EdgeLut::Build(const TriangleMesh& mesh, const EdgeLutOptions& o
     p.h0 = mesh.face_offsets[e.face[0]];
     p.a = mesh.vertices[e.v[0]];
     p.b = mesh.vertices[e.v[1]];
+    p.va = e.v[0];
+    p.vb = e.v[1];
     p.forward0 = e.forward[0];
     p.forward1 = e.forward[1];
     p.boundary = e.face[1] < 0;

@@ -51,6 +51,7 @@ struct PackedEdge {
   bool labels_differ = false;                    ///< faces of different labels
   bool label1_larger = false;                    ///< label of face[1] > label of face[0]
   bool forward0 = false, forward1 = false;       ///< MeshEdge::forward
+  int32_t va = -1, vb = -1;                      ///< MeshEdge::v (indices of a and b)
 };
 
 /// For each grid cell, the edges that are contour edges for some camera
