@@ -3,6 +3,7 @@
 //   autograsp run pick-place --seed S [--record DIR] [--calibration FILE]
 //   autograsp eval pick-place --trials N --seed S --out DIR
 //   autograsp eval mug-convergence --seed S --out DIR [--trials-per-cell N]
+//   autograsp dataset orientation --n N --seed S --out DIR
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 
 #include "autograsp/common/log.h"
 #include "autograsp/eval/mug_convergence.h"
+#include "autograsp/eval/orientation_dataset.h"
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/trial_recorder.h"
@@ -87,6 +89,17 @@ int main(int argc, char** argv) {
   ev_mc->add_option("--seed", mc_seed, "seed of the true poses and perturbations");
   ev_mc->add_option("--out", mc_out, "output directory")->required();
   ev_mc->add_option("--trials-per-cell", mc_per_cell, "tries per (angle, offset) cell");
+
+  // dataset orientation (paper 002, Sec. 3.3)
+  CLI::App* ds = app.add_subcommand("dataset", "render a training data set");
+  CLI::App* ds_or = ds->add_subcommand("orientation", "hand-camera images of the red object, labelled");
+  ds->require_subcommand(1);
+  int ds_n = 1000;
+  uint64_t ds_seed = 1;
+  std::string ds_out;
+  ds_or->add_option("--n", ds_n, "number of images");
+  ds_or->add_option("--seed", ds_seed, "seed (sample i uses OrientationSampleSeed(seed, i))");
+  ds_or->add_option("--out", ds_out, "output directory (images/, labels.csv)")->required();
 
   CLI11_PARSE(app, argc, argv);
   // Stage timings are one core's CPU time: keep OpenCV on this thread.
@@ -170,6 +183,21 @@ int main(int argc, char** argv) {
     if (!r.ok()) return Fail(r.status());
     std::printf("%s\n", ag::eval::SummaryJson(*r).c_str());
     std::printf("wrote %s/summary.json and %s/trials.jsonl\n", out_dir.c_str(), out_dir.c_str());
+    return 0;
+  }
+
+  if (*ds_or) {
+    ag::eval::OrientationDatasetOptions o;
+    o.num_samples = ds_n;
+    o.seed = ds_seed;
+    o.out_dir = ds_out;
+    o.scene.root_dir = root;
+    const bool tty = isatty(fileno(stderr));
+    const ag::Status s = ag::eval::GenerateOrientationDataset(o, [&](int done, int total) {
+      if (tty && (done % 100 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
+    });
+    if (!s.ok()) return Fail(s);
+    std::printf("wrote %d images and %s/labels.csv\n", ds_n, ds_out.c_str());
     return 0;
   }
 

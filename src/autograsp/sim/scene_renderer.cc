@@ -16,6 +16,8 @@ struct SceneRenderer::Impl {
   mjData* d = nullptr;
   std::unique_ptr<internal::OffscreenRenderer> renderer;
   std::vector<unsigned char> rgb_buffer;
+  std::vector<float> light_diffuse0, light_ambient0;  ///< as loaded, for ScaleLights
+  float headlight_diffuse0[3] = {0, 0, 0}, headlight_ambient0[3] = {0, 0, 0};
   bool forward_done = false;
   ~Impl() {
     renderer.reset();
@@ -41,6 +43,12 @@ Result<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(const std::string& 
   r->impl_ = std::make_unique<Impl>();
   r->impl_->m = m;
   r->impl_->d = mj_makeData(m);
+  r->impl_->light_diffuse0.assign(m->light_diffuse, m->light_diffuse + 3 * m->nlight);
+  r->impl_->light_ambient0.assign(m->light_ambient, m->light_ambient + 3 * m->nlight);
+  for (int k = 0; k < 3; ++k) {
+    r->impl_->headlight_diffuse0[k] = m->vis.headlight.diffuse[k];
+    r->impl_->headlight_ambient0[k] = m->vis.headlight.ambient[k];
+  }
   if (width > m->vis.global.offwidth || height > m->vis.global.offheight) {
     return InvalidInput("SceneRenderer: image " + std::to_string(width) + "x" +
                         std::to_string(height) + " exceeds the offscreen buffer of " + mjcf_path);
@@ -66,6 +74,41 @@ Status SceneRenderer::SetFreeBodyPose(const std::string& body, const Pose& X_WB)
   for (int i = 0; i < 3; ++i) w.d->qpos[adr + i] = p[i];
   for (int i = 0; i < 4; ++i) w.d->qpos[adr + 3 + i] = q[i];
   w.forward_done = false;
+  return Status::Ok();
+}
+
+Status SceneRenderer::SetBoxGeomHalfSize(const std::string& geom, const Vec3& half_size_m) {
+  Impl& w = *impl_;
+  const int g = mj_name2id(w.m, mjOBJ_GEOM, geom.c_str());
+  if (g < 0) return NotFound("SceneRenderer: no geom named '" + geom + "'");
+  if (w.m->geom_type[g] != mjGEOM_BOX) {
+    return InvalidInput("SceneRenderer: geom '" + geom + "' is not a box");
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(half_size_m[i]) || half_size_m[i] <= 0) {
+      return InvalidInput("SceneRenderer: half-extents of '" + geom + "' must be finite and > 0");
+    }
+  }
+  for (int i = 0; i < 3; ++i) w.m->geom_size[3 * g + i] = half_size_m[i];
+  w.m->geom_rbound[g] = half_size_m.norm();
+  w.forward_done = false;
+  return Status::Ok();
+}
+
+Status SceneRenderer::ScaleLights(double factor) {
+  Impl& w = *impl_;
+  if (!std::isfinite(factor) || factor < 0) {
+    return InvalidInput("SceneRenderer::ScaleLights: factor must be finite and >= 0, got " +
+                        std::to_string(factor));
+  }
+  for (int i = 0; i < 3 * w.m->nlight; ++i) {
+    w.m->light_diffuse[i] = static_cast<float>(w.light_diffuse0[i] * factor);
+    w.m->light_ambient[i] = static_cast<float>(w.light_ambient0[i] * factor);
+  }
+  for (int k = 0; k < 3; ++k) {
+    w.m->vis.headlight.diffuse[k] = static_cast<float>(w.headlight_diffuse0[k] * factor);
+    w.m->vis.headlight.ambient[k] = static_cast<float>(w.headlight_ambient0[k] * factor);
+  }
   return Status::Ok();
 }
 

@@ -35,6 +35,17 @@ class SceneRenderer {
   /// InvalidInput if it has no free joint or X_WB is not finite.
   Status SetFreeBodyPose(const std::string& body, const Pose& X_WB);
 
+  /// Sets the half-extents (m) of box geom `geom` (and its bounding radius), for
+  /// renders of one model at many object sizes. Errors: NotFound for an
+  /// unknown geom, InvalidInput if it is not a box or a half-extent is not
+  /// finite and > 0.
+  Status SetBoxGeomHalfSize(const std::string& geom, const Vec3& half_size_m);
+
+  /// Scales every light's diffuse and ambient colour and the headlight's by
+  /// `factor` (>= 0, finite) relative to the values the model was loaded with.
+  /// Errors: InvalidInput for a bad factor.
+  Status ScaleLights(double factor);
+
   /// Renders fixed camera `camera` (RGB only; depth_m left empty), stamped 0.
   /// Errors: NotFound for an unknown camera; SensorFailure if rendering fails.
   Result<robot::CameraImage> Render(const std::string& camera);
