@@ -3,7 +3,9 @@
 //   autograsp run pick-place --seed S [--record DIR] [--calibration FILE]
 //   autograsp eval pick-place --trials N --seed S --out DIR
 //   autograsp eval mug-convergence --seed S --out DIR [--trials-per-cell N]
+//   autograsp eval orientation --samples N --seed S --out DIR [--weights FILE] [--variant FILE]
 //   autograsp dataset orientation --n N --seed S --out DIR
+//   autograsp train orientation --data DIR --epochs E --seed S --out FILE [--output modulo180|vector]
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -13,9 +15,12 @@
 #include "autograsp/common/log.h"
 #include "autograsp/eval/mug_convergence.h"
 #include "autograsp/eval/orientation_dataset.h"
+#include "autograsp/eval/orientation_suite.h"
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/trial_recorder.h"
+#include "autograsp/perception/orientation_cnn.h"
+#include "autograsp/perception/orientation_cnn_training.h"
 #include "autograsp/perception/threads.h"
 
 namespace ag = autograsp;
@@ -58,7 +63,12 @@ int main(int argc, char** argv) {
   double noise = 0;
   bool lighting = false;
   double drop = 0;
+  std::string orientation = "cnn", orientation_weights = "data/orientation_cnn.pt";
   auto add_world_options = [&](CLI::App* cmd) {
+    cmd->add_option("--orientation", orientation,
+                    "orientation estimator: cnn (falls back to moments if the weights do not load) or moments")
+        ->check(CLI::IsMember({"cnn", "moments"}));
+    cmd->add_option("--orientation-weights", orientation_weights, "the CNN's weights file");
     cmd->add_option("--noise", noise, "camera pixel noise sigma, intensity units");
     cmd->add_flag("--lighting", lighting, "randomize the lights' intensity from the trial seed");
     cmd->add_option("--drop-frames", drop, "probability that a camera frame is lost (fault injection)");
@@ -90,6 +100,17 @@ int main(int argc, char** argv) {
   ev_mc->add_option("--out", mc_out, "output directory")->required();
   ev_mc->add_option("--trials-per-cell", mc_per_cell, "tries per (angle, offset) cell");
 
+  // eval orientation (paper 002, Sec. 3.3)
+  CLI::App* ev_or = ev->add_subcommand("orientation", "orientation estimators (moments, CNN) on fresh renders");
+  int or_samples = 500;
+  uint64_t or_seed = 5000;
+  std::string or_out, or_weights = "data/orientation_cnn.pt", or_variant;
+  ev_or->add_option("--samples", or_samples, "number of images");
+  ev_or->add_option("--seed", or_seed, "image seed (use one no training set used)");
+  ev_or->add_option("--out", or_out, "output directory")->required();
+  ev_or->add_option("--weights", or_weights, "the CNN's weights (metrics cnn_*)");
+  ev_or->add_option("--variant", or_variant, "a second CNN's weights (metrics cnn_variant_*)");
+
   // dataset orientation (paper 002, Sec. 3.3)
   CLI::App* ds = app.add_subcommand("dataset", "render a training data set");
   CLI::App* ds_or = ds->add_subcommand("orientation", "hand-camera images of the red object, labelled");
@@ -101,9 +122,26 @@ int main(int argc, char** argv) {
   ds_or->add_option("--seed", ds_seed, "seed (sample i uses OrientationSampleSeed(seed, i))");
   ds_or->add_option("--out", ds_out, "output directory (images/, labels.csv)")->required();
 
+  // train orientation (paper 002, Sec. 3.3)
+  CLI::App* tr = app.add_subcommand("train", "train a learned model");
+  CLI::App* tr_or = tr->add_subcommand("orientation", "the orientation CNN on a data set");
+  tr->require_subcommand(1);
+  std::string tr_data, tr_out = "data/orientation_cnn.pt", tr_output = "modulo180";
+  int tr_epochs = 40, tr_batch = 64, tr_threads = 1, tr_steps = 0;
+  uint64_t tr_seed = 1;
+  tr_or->add_option("--data", tr_data, "data set directory (labels.csv, images/)")->required();
+  tr_or->add_option("--epochs", tr_epochs, "passes over the train split");
+  tr_or->add_option("--seed", tr_seed, "seed of the weights, shuffling and augmentation");
+  tr_or->add_option("--out", tr_out, "weights file");
+  tr_or->add_option("--output", tr_output, "head: modulo180 (paper) or vector (cos 2t, sin 2t)");
+  tr_or->add_option("--batch", tr_batch, "batch size");
+  tr_or->add_option("--threads", tr_threads, "libtorch threads (1 = reproducible)");
+  tr_or->add_option("--max-steps", tr_steps, "steps per epoch at most (0 = all)");
+
   CLI11_PARSE(app, argc, argv);
   // Stage timings are one core's CPU time: keep OpenCV on this thread.
   ag::perception::SetImageThreads(1);
+  ag::perception::SetCnnThreads(1);
 
   if (*cal_stereo) {
     ag::eval::CalibrationSessionOptions co;
@@ -128,6 +166,8 @@ int main(int argc, char** argv) {
     to.pixel_noise_sigma = noise;
     to.randomize_lighting = lighting;
     to.frame_drop_probability = drop;
+    to.orientation_estimator = orientation;
+    to.orientation_weights = orientation_weights;
     to.keep_diagnostics = !record_dir.empty();
     auto progress = [](const ag::task::ActionRecord& a) {
       std::printf("  %-16s %-8s compute %8.2f ms  sim %6.2f-%6.2f s  %s\n", a.name.c_str(),
@@ -169,6 +209,8 @@ int main(int argc, char** argv) {
     so.trial.pixel_noise_sigma = noise;
     so.trial.randomize_lighting = lighting;
     so.trial.frame_drop_probability = drop;
+    so.trial.orientation_estimator = orientation;
+    so.trial.orientation_weights = orientation_weights;
     const bool tty = isatty(fileno(stderr));
     int done = 0, ok = 0;
     auto r = ag::eval::RunPickPlaceSuite(so, [&](const ag::eval::TrialRecord& t) {
@@ -186,6 +228,26 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  if (*ev_or) {
+    ag::eval::OrientationEvalOptions o;
+    o.samples = or_samples;
+    o.seed = or_seed;
+    o.root_dir = root;
+    o.scene.root_dir = root;
+    o.cnns = {{"cnn", or_weights}};
+    if (!or_variant.empty()) o.cnns.emplace_back("cnn_variant", or_variant);
+    const bool tty = isatty(fileno(stderr));
+    auto r = ag::eval::RunOrientationEval(o, [&](int done, int total) {
+      if (tty && (done % 50 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
+    });
+    if (!r.ok()) return Fail(r.status());
+    const ag::Status w = ag::eval::WriteSuiteReport(or_out, *r);
+    if (!w.ok()) return Fail(w);
+    std::printf("%s\n", ag::eval::SummaryJson(*r).c_str());
+    std::printf("wrote %s/summary.json and %s/trials.jsonl\n", or_out.c_str(), or_out.c_str());
+    return 0;
+  }
+
   if (*ds_or) {
     ag::eval::OrientationDatasetOptions o;
     o.num_samples = ds_n;
@@ -198,6 +260,34 @@ int main(int argc, char** argv) {
     });
     if (!s.ok()) return Fail(s);
     std::printf("wrote %d images and %s/labels.csv\n", ds_n, ds_out.c_str());
+    return 0;
+  }
+
+  if (*tr_or) {
+    ag::perception::SetCnnThreads(tr_threads);
+    ag::perception::OrientationTrainingOptions o;
+    auto head = ag::perception::ParseOrientationCnnOutput(tr_output);
+    if (!head.ok()) return Fail(head.status());
+    o.architecture.output = *head;
+    o.epochs = tr_epochs;
+    o.seed = tr_seed;
+    o.batch_size = tr_batch;
+    o.max_steps_per_epoch = tr_steps;
+    auto set = ag::perception::LoadOrientationTrainingSet(ag::eval::ResolvePath(root, tr_data));
+    if (!set.ok()) return Fail(set.status());
+    std::fprintf(stderr, "data: %zu train, %zu val, %zu test (%d skipped: no red blob)\n", set->train.size(),
+                 set->val.size(), set->test.size(), set->skipped);
+    const std::string out = ag::eval::ResolvePath(root, tr_out);
+    auto r = ag::perception::TrainOrientationCnn(*set, o, out, [&](const ag::perception::OrientationEpochReport& e) {
+      std::fprintf(stderr, "epoch %4d/%d  loss %10.4f  train ME %7.3f deg  val ME %7.3f deg  val p95 %7.3f deg  (%.1f s)\n",
+                   e.epoch, tr_epochs, e.train_loss, e.train_mean_error_deg, e.val_mean_error_deg,
+                   e.val_p95_error_deg, e.seconds);
+    });
+    if (!r.ok()) return Fail(r.status());
+    std::printf("trained %s head: best epoch %d, train loss %.4f -> %.4f, test ME %.3f deg, p95 %.3f deg, %.1f s\n",
+                tr_output.c_str(), r->best_epoch, r->initial_train_loss, r->final_train_loss,
+                r->test_mean_error_deg, r->test_p95_error_deg, r->seconds);
+    std::printf("wrote %s\n", out.c_str());
     return 0;
   }
 

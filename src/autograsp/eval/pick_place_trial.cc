@@ -48,6 +48,8 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   settings.root_dir = o.root_dir;
   settings.calibration_file = o.calibration_file;
   settings.keep_diagnostics = o.keep_diagnostics;
+  settings.orientation_estimator = o.orientation_estimator;
+  settings.orientation_weights = o.orientation_weights;
   task::TaskContext ctx(sim, settings);
   AG_RETURN_IF_ERROR(ctx.Initialize());
 

@@ -23,6 +23,10 @@ struct PickPlaceTrialOptions {
   bool randomize_lighting = false;
   double frame_drop_probability = 0;  ///< injected lost camera frames, [0, 1]
   bool keep_diagnostics = false;  ///< keep images and paths (for --record)
+  /// TaskSettings::orientation_estimator: "cnn" (default, falls back to
+  /// moments if the weights do not load) or "moments".
+  std::string orientation_estimator = "cnn";
+  std::string orientation_weights = "data/orientation_cnn.pt";  ///< the CNN's weights
   double max_tilt_deg = 10;       ///< "upright": object z within this of vertical
   Status Check() const;
 };

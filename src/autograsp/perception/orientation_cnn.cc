@@ -87,6 +87,12 @@ Result<std::vector<float>> OrientationInputFromImage(const robot::CameraImage& i
   return OrientationInputFromContour(b->contour_px, 0);
 }
 
+ColorBlobOptions CnnBlobOptions() {
+  ColorBlobOptions o;
+  o.subpixel_edges = false;
+  return o;
+}
+
 std::string OrientationCnnOutputName(OrientationCnnOutput output) {
   return output == OrientationCnnOutput::kAngleModulo180 ? "modulo180" : "vector";
 }

@@ -49,7 +49,7 @@ Result<std::vector<float>> OrientationInputFromContour(const std::vector<Eigen::
 /// The input from an image: FindLargestColorBlob(image, blob) then
 /// OrientationInputFromContour. Errors as those.
 Result<std::vector<float>> OrientationInputFromImage(const robot::CameraImage& image,
-                                                     const ColorBlobOptions& blob = {});
+                                                     const ColorBlobOptions& blob);
 
 /// The network's output head.
 enum class OrientationCnnOutput {
@@ -76,6 +76,10 @@ struct OrientationCnnArchitecture {
 /// timings are one core's (as SetImageThreads for OpenCV).
 void SetCnnThreads(int threads);
 
+/// The segmentation the CNN uses by default: ColorBlobOptions{} (red) without
+/// subpixel_edges (the network needs only the contour, not the weighted moments).
+ColorBlobOptions CnnBlobOptions();
+
 /// The CNN behind OrientationEstimator, loaded from a weights file written by
 /// TrainOrientationCnn (orientation_cnn_training.h).
 class CnnOrientationEstimator final : public OrientationEstimator {
@@ -85,7 +89,7 @@ class CnnOrientationEstimator final : public OrientationEstimator {
   /// network (corrupt, another format, missing or mis-shaped tensors).
   /// `blob` selects the colour (checked: bad options are InvalidInput).
   static Result<std::unique_ptr<CnnOrientationEstimator>> Load(const std::string& weights_path,
-                                                               ColorBlobOptions blob = {});
+                                                               ColorBlobOptions blob = CnnBlobOptions());
   ~CnnOrientationEstimator() override;
   /// "cnn".
   std::string name() const override;

@@ -36,7 +36,7 @@ struct OrientationTrainingSet {
 /// malformed row (missing column, angle not a number in [0, 180], split not
 /// train/val/test) or an unreadable image; InvalidInput if no train sample remains.
 Result<OrientationTrainingSet> LoadOrientationTrainingSet(const std::string& dir,
-                                                          const ColorBlobOptions& blob = {});
+                                                          const ColorBlobOptions& blob = CnnBlobOptions());
 
 /// Options of TrainOrientationCnn.
 struct OrientationTrainingOptions {

@@ -4,7 +4,9 @@
 
 #include "autograsp/control/gripper_controller.h"
 #include "autograsp/control/joint_controller.h"
+#include "autograsp/common/log.h"
 #include "autograsp/perception/calibration.h"
+#include "autograsp/perception/orientation_cnn.h"
 #include "autograsp/perception/orientation_estimator.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_model.h"
@@ -12,14 +14,31 @@
 namespace autograsp::task {
 namespace {
 
-/// Orientation estimators by name (DESIGN.md convention 10).
+/// Orientation estimators by name (DESIGN.md convention 10). "cnn" falls back
+/// to "moments" when its weights do not load; the reason goes to `events`.
 Result<std::unique_ptr<perception::OrientationEstimator>> MakeOrientationEstimator(
-    const std::string& name) {
+    const TaskSettings& settings, std::vector<std::string>* events) {
+  const std::string& name = settings.orientation_estimator;
+  if (name == "cnn") {
+    Result<std::unique_ptr<perception::CnnOrientationEstimator>> cnn =
+        perception::CnnOrientationEstimator::Load(settings.Resolve(settings.orientation_weights));
+    if (cnn.ok()) {
+      events->push_back("orientation estimator: cnn (" + settings.orientation_weights + ", " +
+                        perception::OrientationCnnOutputName((*cnn)->architecture().output) + " head)");
+      return std::unique_ptr<perception::OrientationEstimator>(std::move(cnn).value());
+    }
+    const std::string why = "orientation: CNN unavailable (" + cnn.status().ToString() +
+                            "); falling back to the moments estimator";
+    events->push_back(why);
+    log::Warn(why);
+    return std::unique_ptr<perception::OrientationEstimator>(new perception::MomentsOrientationEstimator());
+  }
   if (name == "moments") {
+    events->push_back("orientation estimator: moments");
     return std::unique_ptr<perception::OrientationEstimator>(
         new perception::MomentsOrientationEstimator());
   }
-  return InvalidInput("unknown orientation estimator '" + name + "' (known: moments)");
+  return InvalidInput("unknown orientation estimator '" + name + "' (known: cnn, moments)");
 }
 
 }  // namespace
@@ -56,7 +75,7 @@ Status TaskContext::Initialize() {
   if (!lib.ok()) return lib.status();
   library_ = std::move(lib).value();
   Result<std::unique_ptr<perception::OrientationEstimator>> est =
-      MakeOrientationEstimator(settings_.orientation_estimator);
+      MakeOrientationEstimator(settings_, &diagnostics.events);
   if (!est.ok()) return est.status();
   orientation_ = std::move(est).value();
   Result<control::JointControllerOptions> gains =

@@ -43,7 +43,11 @@ struct TaskSettings {
   std::string hand_camera_frame = "right_hand_camera_optical";
   std::string arm_root = "base";             ///< frame B
   std::string arm_tip = "r_grip";            ///< frame G
-  std::string orientation_estimator = "moments";
+  /// "cnn" (paper 002's network, falling back to "moments" with a logged
+  /// reason in diagnostics.events when orientation_weights cannot be loaded)
+  /// or "moments".
+  std::string orientation_estimator = "cnn";
+  std::string orientation_weights = "data/orientation_cnn.pt";  ///< the CNN's weights file
   bool keep_diagnostics = false;             ///< keep images and paths for --record
   /// Resolves `path` against root_dir unless it is absolute.
   std::string Resolve(const std::string& path) const;
@@ -83,7 +87,8 @@ class TaskContext {
   TaskContext& operator=(const TaskContext&) = delete;
 
   /// Loads the robot description, builds the arm kinematics and the object
-  /// library, and creates the orientation estimator named in the settings.
+  /// library, and creates the orientation estimator named in the settings
+  /// (see TaskSettings::orientation_estimator for the CNN's fallback).
   Status Initialize();
 
   MeteredRobot& robot() { return robot_; }
