@@ -44,6 +44,33 @@ nlohmann::json Deterministic(const TrialRecord& r) {
   return j;
 }
 
+bool HasEvent(const PickPlaceTrialResult& r, const std::string& part) {
+  for (const std::string& e : r.diagnostics.events) {
+    if (e.find(part) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(PickPlaceTrialTest, OrientationCnnByDefaultAndMomentsFallbackWithAReason) {
+  PickPlaceTrialOptions o = Options();
+  ASSERT_EQ(o.orientation_estimator, "cnn");
+  auto cnn = RunPickPlaceTrial(0, 7, o);
+  ASSERT_TRUE(cnn.ok()) << cnn.status().ToString();
+  EXPECT_TRUE(HasEvent(*cnn, "orientation estimator: cnn"));
+  EXPECT_TRUE(cnn->record.success) << cnn->record.failure_reason;
+  EXPECT_LT(cnn->record.metrics.at("orientation_error_deg").at(0), 3.0);
+
+  o.orientation_weights = "/nonexistent/orientation_cnn.pt";
+  auto fallback = RunPickPlaceTrial(0, 7, o);
+  ASSERT_TRUE(fallback.ok()) << fallback.status().ToString();
+  EXPECT_TRUE(HasEvent(*fallback, "falling back to the moments estimator"));
+  EXPECT_TRUE(HasEvent(*fallback, "/nonexistent/orientation_cnn.pt"));
+  EXPECT_TRUE(fallback->record.success) << fallback->record.failure_reason;
+
+  o.orientation_estimator = "sideways";
+  EXPECT_FALSE(RunPickPlaceTrial(0, 7, o).ok());
+}
+
 TEST(PickPlaceTrialTest, CalibrationMeetsItsTargets) {
   CalibrationSessionOptions o;
   const std::string p = ::testing::TempDir() + "/cal_targets.yml";
