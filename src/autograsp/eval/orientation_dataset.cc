@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -35,34 +36,42 @@ Eigen::Vector2d Project(const sim::CameraTruth& cam, const Vec3& p_C) {
 }  // namespace
 
 Status OrientationSceneOptions::Check() const {
-  if (width <= 0 || height <= 0) return InvalidInput("OrientationSceneOptions: image size must be > 0");
+  if (width <= 0 || height <= 0)
+    return InvalidInput("OrientationSceneOptions: image size must be > 0");
   for (int i = 0; i < 3; ++i) {
     if (!(object_size_m[i] > 0) || !std::isfinite(object_size_m[i])) {
-      return InvalidInput("OrientationSceneOptions.object_size_m: each extent must be finite and > 0");
+      return InvalidInput(
+          "OrientationSceneOptions.object_size_m: each extent must be finite and > 0");
     }
   }
   if (!(size_jitter >= 0 && size_jitter < 0.5)) {
-    return InvalidInput("OrientationSceneOptions.size_jitter: expected [0, 0.5), got " + Num(size_jitter));
+    return InvalidInput("OrientationSceneOptions.size_jitter: expected [0, 0.5), got " +
+                        Num(size_jitter));
   }
   if (!(min_distance_m > 0 && min_distance_m <= max_distance_m && std::isfinite(max_distance_m))) {
-    return InvalidInput("OrientationSceneOptions: expected 0 < min_distance_m <= max_distance_m, got " +
-                        Num(min_distance_m) + ", " + Num(max_distance_m));
+    return InvalidInput(
+        "OrientationSceneOptions: expected 0 < min_distance_m <= max_distance_m, got " +
+        Num(min_distance_m) + ", " + Num(max_distance_m));
   }
   if (!(max_offset_fraction >= 0 && max_offset_fraction < 0.5)) {
     return InvalidInput("OrientationSceneOptions.max_offset_fraction: expected [0, 0.5), got " +
                         Num(max_offset_fraction));
   }
   if (!(max_tilt_deg >= 0 && max_tilt_deg <= 45)) {
-    return InvalidInput("OrientationSceneOptions.max_tilt_deg: expected [0, 45], got " + Num(max_tilt_deg));
+    return InvalidInput("OrientationSceneOptions.max_tilt_deg: expected [0, 45], got " +
+                        Num(max_tilt_deg));
   }
-  if (!(min_light_scale >= 0 && min_light_scale <= max_light_scale && std::isfinite(max_light_scale))) {
-    return InvalidInput("OrientationSceneOptions: expected 0 <= min_light_scale <= max_light_scale");
+  if (!(min_light_scale >= 0 && min_light_scale <= max_light_scale &&
+        std::isfinite(max_light_scale))) {
+    return InvalidInput(
+        "OrientationSceneOptions: expected 0 <= min_light_scale <= max_light_scale");
   }
   if (!(max_noise_sigma >= 0 && std::isfinite(max_noise_sigma))) {
     return InvalidInput("OrientationSceneOptions.max_noise_sigma: expected finite >= 0, got " +
                         Num(max_noise_sigma));
   }
-  if (corner_margin_px < 0) return InvalidInput("OrientationSceneOptions.corner_margin_px: expected >= 0");
+  if (corner_margin_px < 0)
+    return InvalidInput("OrientationSceneOptions.corner_margin_px: expected >= 0");
   return Status::Ok();
 }
 
@@ -80,7 +89,8 @@ Result<std::unique_ptr<OrientationSampleRenderer>> OrientationSampleRenderer::Cr
   if (!cam.ok()) return cam.status();
   AG_RETURN_IF_ERROR(s->renderer_->SetFreeBodyPose(options.object_body, Pose::Identity()));
   AG_RETURN_IF_ERROR(s->renderer_->SetFreeBodyPose(options.table_body, Pose::Identity()));
-  AG_RETURN_IF_ERROR(s->renderer_->SetBoxGeomHalfSize(options.object_geom, options.object_size_m / 2));
+  AG_RETURN_IF_ERROR(
+      s->renderer_->SetBoxGeomHalfSize(options.object_geom, options.object_size_m / 2));
   return s;
 }
 
@@ -174,9 +184,10 @@ Result<OrientationSample> OrientationSampleRenderer::Render(uint64_t seed) {
     hi_u = std::max(hi_u, c.x());
     hi_v = std::max(hi_v, c.y());
   }
-  s.bbox_px = Eigen::Vector4i(static_cast<int>(std::floor(lo_u)), static_cast<int>(std::floor(lo_v)),
-                              static_cast<int>(std::ceil(hi_u) - std::floor(lo_u)) + 1,
-                              static_cast<int>(std::ceil(hi_v) - std::floor(lo_v)) + 1);
+  s.bbox_px =
+      Eigen::Vector4i(static_cast<int>(std::floor(lo_u)), static_cast<int>(std::floor(lo_v)),
+                      static_cast<int>(std::ceil(hi_u) - std::floor(lo_u)) + 1,
+                      static_cast<int>(std::ceil(hi_v) - std::floor(lo_v)) + 1);
   return s;
 }
 
@@ -195,7 +206,8 @@ Status OrientationDatasetOptions::Check() const {
   }
   if (out_dir.empty()) return InvalidInput("OrientationDatasetOptions.out_dir must be set");
   if (!(val_fraction >= 0 && test_fraction >= 0 && val_fraction + test_fraction < 1)) {
-    return InvalidInput("OrientationDatasetOptions: expected val_fraction, test_fraction >= 0 with sum < 1");
+    return InvalidInput(
+        "OrientationDatasetOptions: expected val_fraction, test_fraction >= 0 with sum < 1");
   }
   if (roi_margin_px < 8) {
     return InvalidInput("OrientationDatasetOptions.roi_margin_px: expected >= 8, got " +
@@ -223,8 +235,9 @@ Status GenerateOrientationDataset(const OrientationDatasetOptions& options,
     Result<OrientationSample> s = (*renderer)->Render(seed);
     if (!s.ok()) return s.status();
     const double r = split_rng.Uniform();
-    const char* split =
-        r < options.val_fraction ? "val" : (r < options.val_fraction + options.test_fraction ? "test" : "train");
+    const char* split = r < options.val_fraction
+                            ? "val"
+                            : (r < options.val_fraction + options.test_fraction ? "test" : "train");
     const int m = options.roi_margin_px;
     const int x0 = std::max(0, s->bbox_px[0] - m), y0 = std::max(0, s->bbox_px[1] - m);
     const int x1 = std::min(s->image.width, s->bbox_px[0] + s->bbox_px[2] + m);
@@ -242,11 +255,12 @@ Status GenerateOrientationDataset(const OrientationDatasetOptions& options,
       return Internal("cannot write " + path + ": " + e.what());
     }
     if (!written) return Internal("cannot write " + path);
-    csv << name << ',' << split << ',' << Num(s->angle_rad * 180 / M_PI, 6) << ',' << x0 << ',' << y0
-        << ',' << s->image.width << ',' << s->image.height << ',' << Num(s->center_px.x(), 3) << ','
-        << Num(s->center_px.y(), 3) << ',' << Num(s->distance_m, 5) << ',' << Num(s->tilt_deg, 4) << ','
-        << Num(s->size_m.x(), 5) << ',' << Num(s->size_m.y(), 5) << ',' << Num(s->size_m.z(), 5) << ','
-        << Num(s->light_scale, 4) << ',' << Num(s->noise_sigma, 4) << ',' << seed << '\n';
+    csv << name << ',' << split << ',' << Num(s->angle_rad * 180 / M_PI, 6) << ',' << x0 << ','
+        << y0 << ',' << s->image.width << ',' << s->image.height << ',' << Num(s->center_px.x(), 3)
+        << ',' << Num(s->center_px.y(), 3) << ',' << Num(s->distance_m, 5) << ','
+        << Num(s->tilt_deg, 4) << ',' << Num(s->size_m.x(), 5) << ',' << Num(s->size_m.y(), 5)
+        << ',' << Num(s->size_m.z(), 5) << ',' << Num(s->light_scale, 4) << ','
+        << Num(s->noise_sigma, 4) << ',' << seed << '\n';
     if (progress) progress(i + 1, options.num_samples);
   }
   return WriteFileAtomic((fs::path(options.out_dir) / "labels.csv").string(), csv.str());

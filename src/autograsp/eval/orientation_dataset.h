@@ -39,35 +39,35 @@ struct OrientationSceneOptions {
   std::string scene = "models/scenes/orientation_dataset.xml";
   std::string camera = "right_hand_camera";  ///< camera in the scene
   std::string object_body = "object", object_geom = "object_geom", table_body = "table";
-  int width = 640, height = 480;                ///< image size, px
+  int width = 640, height = 480;                 ///< image size, px
   Vec3 object_size_m = Vec3(0.10, 0.035, 0.05);  ///< nominal box extents (x major), m
-  double size_jitter = 0.20;    ///< each extent times U[1 - j, 1 + j], [0, 0.5)
+  double size_jitter = 0.20;                     ///< each extent times U[1 - j, 1 + j], [0, 0.5)
   /// Camera centre to the box's top face along the optical axis, m (the
   /// pick-and-place task inspects from 0.30 m), 0 < min <= max.
   double min_distance_m = 0.22, max_distance_m = 0.42;
   /// The top face's centre appears at the principal point plus
   /// (U[-f, f] * width, U[-f, f] * height), f = max_offset_fraction in [0, 0.5).
   double max_offset_fraction = 0.2;
-  double max_tilt_deg = 8;      ///< table plane against the image plane, U[0, max], deg, [0, 45]
+  double max_tilt_deg = 8;  ///< table plane against the image plane, U[0, max], deg, [0, 45]
   double min_light_scale = 0.6, max_light_scale = 1.4;  ///< light intensity factor, 0 <= min <= max
-  double max_noise_sigma = 6;   ///< pixel noise sigma U[0, max], intensity units, >= 0
-  int corner_margin_px = 4;     ///< every box corner at least this far inside the image, px
+  double max_noise_sigma = 6;  ///< pixel noise sigma U[0, max], intensity units, >= 0
+  int corner_margin_px = 4;    ///< every box corner at least this far inside the image, px
   /// InvalidInput naming the field if one is out of range.
   Status Check() const;
 };
 
 /// One rendered sample and what made it.
 struct OrientationSample {
-  robot::CameraImage image;        ///< RGB, noise included
-  double angle_rad = 0;            ///< label: image angle of the box's x axis, [0, pi)
+  robot::CameraImage image;  ///< RGB, noise included
+  double angle_rad = 0;      ///< label: image angle of the box's x axis, [0, pi)
   Eigen::Vector2d center_px = Eigen::Vector2d::Zero();  ///< top face's centre in the image, px
-  Eigen::Vector4i bbox_px = Eigen::Vector4i::Zero();    ///< (x, y, w, h) of the projected corners, px
-  Vec3 size_m = Vec3::Zero();      ///< box extents, m
-  double distance_m = 0;           ///< camera to top face along the optical axis, m
-  double tilt_deg = 0;             ///< table tilt, deg
-  double light_scale = 1;          ///< light intensity factor
-  double noise_sigma = 0;          ///< pixel noise sigma, intensity units
-  uint64_t seed = 0;               ///< the sample's seed
+  Eigen::Vector4i bbox_px = Eigen::Vector4i::Zero();  ///< (x, y, w, h) of the projected corners, px
+  Vec3 size_m = Vec3::Zero();                         ///< box extents, m
+  double distance_m = 0;   ///< camera to top face along the optical axis, m
+  double tilt_deg = 0;     ///< table tilt, deg
+  double light_scale = 1;  ///< light intensity factor
+  double noise_sigma = 0;  ///< pixel noise sigma, intensity units
+  uint64_t seed = 0;       ///< the sample's seed
 };
 
 /// Renders samples of one scene. Not thread-safe.
@@ -96,11 +96,11 @@ uint64_t OrientationSampleSeed(uint64_t seed, int index);
 
 /// Options of GenerateOrientationDataset.
 struct OrientationDatasetOptions {
-  int num_samples = 1000;        ///< >= 1
-  uint64_t seed = 1;             ///< sample i uses OrientationSampleSeed(seed, i)
-  std::string out_dir;           ///< created; images/ and labels.csv go here
-  double val_fraction = 0.1;     ///< share of samples in split "val", [0, 1)
-  double test_fraction = 0.1;    ///< share in "test"; the rest are "train"
+  int num_samples = 1000;      ///< >= 1
+  uint64_t seed = 1;           ///< sample i uses OrientationSampleSeed(seed, i)
+  std::string out_dir;         ///< created; images/ and labels.csv go here
+  double val_fraction = 0.1;   ///< share of samples in split "val", [0, 1)
+  double test_fraction = 0.1;  ///< share in "test"; the rest are "train"
   /// Stored image: the rendered image cropped to the box's projected bounding
   /// box plus this margin (px, >= 8: more than the mask clean-up kernels), so
   /// the preprocessing sees what it sees in the whole image.

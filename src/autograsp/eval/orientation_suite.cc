@@ -14,13 +14,15 @@ namespace autograsp::eval {
 
 Status OrientationEvalOptions::Check() const {
   if (samples < 1 || samples > 1000000) {
-    return InvalidInput("OrientationEvalOptions.samples: expected [1, 1000000], got " + std::to_string(samples));
+    return InvalidInput("OrientationEvalOptions.samples: expected [1, 1000000], got " +
+                        std::to_string(samples));
   }
   for (const auto& [name, path] : cnns) {
     if (name.empty() || name == "moments") {
       return InvalidInput("OrientationEvalOptions.cnns: names must be non-empty and not 'moments'");
     }
-    if (path.empty()) return InvalidInput("OrientationEvalOptions.cnns: empty weights path for " + name);
+    if (path.empty())
+      return InvalidInput("OrientationEvalOptions.cnns: empty weights path for " + name);
   }
   return scene.Check();
 }
@@ -35,7 +37,8 @@ Result<SuiteReport> RunOrientationEval(const OrientationEvalOptions& options,
     if (!cnn.ok()) return cnn.status();
     estimators.emplace_back(name, std::move(cnn).value());
   }
-  Result<std::unique_ptr<OrientationSampleRenderer>> renderer = OrientationSampleRenderer::Create(options.scene);
+  Result<std::unique_ptr<OrientationSampleRenderer>> renderer =
+      OrientationSampleRenderer::Create(options.scene);
   if (!renderer.ok()) return renderer.status();
   SuiteReport report;
   report.suite = "orientation";

@@ -21,8 +21,8 @@ namespace autograsp::eval {
 
 /// Options of RunOrientationEval.
 struct OrientationEvalOptions {
-  int samples = 500;      ///< images, >= 1
-  uint64_t seed = 5000;   ///< image seeds; use one no training set used
+  int samples = 500;                            ///< images, >= 1
+  uint64_t seed = 5000;                         ///< image seeds; use one no training set used
   std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< resolves the weights paths
   /// CNNs to run: (metric name prefix, weights file), e.g. ("cnn", "data/orientation_cnn.pt").
   std::vector<std::pair<std::string, std::string>> cnns = {{"cnn", "data/orientation_cnn.pt"}};

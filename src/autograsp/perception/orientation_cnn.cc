@@ -18,13 +18,14 @@ double PeriodicAngleErrorDeg(double a_deg, double b_deg) {
   return std::min(d, 180.0 - d);
 }
 
-Result<std::vector<float>> OrientationInputFromContour(const std::vector<Eigen::Vector2i>& contour_px,
-                                                       double rotation_rad) {
+Result<std::vector<float>> OrientationInputFromContour(
+    const std::vector<Eigen::Vector2i>& contour_px, double rotation_rad) {
   if (contour_px.size() < 3) {
     return InvalidInput("OrientationInputFromContour: expected a contour of >= 3 points, got " +
                         std::to_string(contour_px.size()));
   }
-  if (!std::isfinite(rotation_rad)) return InvalidInput("OrientationInputFromContour: rotation not finite");
+  if (!std::isfinite(rotation_rad))
+    return InvalidInput("OrientationInputFromContour: rotation not finite");
   int lo_u = contour_px[0].x(), hi_u = lo_u, lo_v = contour_px[0].y(), hi_v = lo_v;
   for (const auto& p : contour_px) {
     lo_u = std::min(lo_u, p.x());
@@ -100,19 +101,23 @@ std::string OrientationCnnOutputName(OrientationCnnOutput output) {
 Result<OrientationCnnOutput> ParseOrientationCnnOutput(const std::string& name) {
   if (name == "modulo180") return OrientationCnnOutput::kAngleModulo180;
   if (name == "vector") return OrientationCnnOutput::kDoubleAngleVector;
-  return InvalidInput("orientation CNN output: expected 'modulo180' or 'vector', got '" + name + "'");
+  return InvalidInput("orientation CNN output: expected 'modulo180' or 'vector', got '" + name +
+                      "'");
 }
 
 Status OrientationCnnArchitecture::Check() const {
   if (conv_channels.size() != 3 || dense_widths.size() != 5) {
-    return InvalidInput("OrientationCnnArchitecture: expected 3 conv_channels and 5 dense_widths, got " +
-                        std::to_string(conv_channels.size()) + " and " + std::to_string(dense_widths.size()));
+    return InvalidInput(
+        "OrientationCnnArchitecture: expected 3 conv_channels and 5 dense_widths, got " +
+        std::to_string(conv_channels.size()) + " and " + std::to_string(dense_widths.size()));
   }
   for (int w : conv_channels) {
-    if (w < 1 || w > 4096) return InvalidInput("OrientationCnnArchitecture.conv_channels: each in [1, 4096]");
+    if (w < 1 || w > 4096)
+      return InvalidInput("OrientationCnnArchitecture.conv_channels: each in [1, 4096]");
   }
   for (int w : dense_widths) {
-    if (w < 1 || w > 4096) return InvalidInput("OrientationCnnArchitecture.dense_widths: each in [1, 4096]");
+    if (w < 1 || w > 4096)
+      return InvalidInput("OrientationCnnArchitecture.dense_widths: each in [1, 4096]");
   }
   return Status::Ok();
 }
@@ -139,7 +144,8 @@ OrientationNetImpl::OrientationNetImpl(const OrientationCnnArchitecture& a) : ar
   }
   register_module("body", body);
   head = register_module(
-      "head", torch::nn::Linear(width, arch.output == OrientationCnnOutput::kAngleModulo180 ? 1 : 2));
+      "head",
+      torch::nn::Linear(width, arch.output == OrientationCnnOutput::kAngleModulo180 ? 1 : 2));
 }
 
 torch::Tensor OrientationNetImpl::forward(torch::Tensor x) {
@@ -156,7 +162,8 @@ torch::Tensor DecodeAngleDeg(const torch::Tensor& raw, OrientationCnnOutput outp
   return torch::remainder(a, 180.0);
 }
 
-torch::Tensor PeriodicSquaredErrorDeg2(const torch::Tensor& predicted_deg, const torch::Tensor& true_deg) {
+torch::Tensor PeriodicSquaredErrorDeg2(const torch::Tensor& predicted_deg,
+                                       const torch::Tensor& true_deg) {
   const torch::Tensor d = torch::remainder(predicted_deg - true_deg, 180.0);
   const torch::Tensor e = torch::min(d, 180.0 - d);
   return e * e;
@@ -207,23 +214,27 @@ Result<OrientationNet> LoadOrientationNet(const std::string& path) {
     archive.load_from(path);
     auto read = [&](const char* key) {
       torch::Tensor t;
-      if (!archive.try_read(key, t)) throw std::runtime_error(std::string("missing field '") + key + "'");
+      if (!archive.try_read(key, t))
+        throw std::runtime_error(std::string("missing field '") + key + "'");
       return t.to(torch::kLong).flatten();
     };
     const int64_t version = read("meta_format_version")[0].item<int64_t>();
     if (version != kFormatVersion) {
-      throw std::runtime_error("field 'meta_format_version' is " + std::to_string(version) + ", expected " +
-                               std::to_string(kFormatVersion));
+      throw std::runtime_error("field 'meta_format_version' is " + std::to_string(version) +
+                               ", expected " + std::to_string(kFormatVersion));
     }
     OrientationCnnArchitecture arch;
     const int64_t out = read("meta_output")[0].item<int64_t>();
-    if (out != 0 && out != 1) throw std::runtime_error("field 'meta_output' is " + std::to_string(out));
+    if (out != 0 && out != 1)
+      throw std::runtime_error("field 'meta_output' is " + std::to_string(out));
     arch.output = static_cast<OrientationCnnOutput>(out);
     const torch::Tensor conv = read("meta_conv_channels"), dense = read("meta_dense_widths");
     arch.conv_channels.clear();
     arch.dense_widths.clear();
-    for (int64_t i = 0; i < conv.numel(); ++i) arch.conv_channels.push_back(static_cast<int>(conv[i].item<int64_t>()));
-    for (int64_t i = 0; i < dense.numel(); ++i) arch.dense_widths.push_back(static_cast<int>(dense[i].item<int64_t>()));
+    for (int64_t i = 0; i < conv.numel(); ++i)
+      arch.conv_channels.push_back(static_cast<int>(conv[i].item<int64_t>()));
+    for (int64_t i = 0; i < dense.numel(); ++i)
+      arch.dense_widths.push_back(static_cast<int>(dense[i].item<int64_t>()));
     const Status s = arch.Check();
     if (!s.ok()) throw std::runtime_error(s.message());
     OrientationNet net(arch);
@@ -235,13 +246,15 @@ Result<OrientationNet> LoadOrientationNet(const std::string& path) {
     // c10 messages carry a long C++ backtrace after the first line.
     const size_t nl = what.find('\n');
     if (nl != std::string::npos) what = what.substr(0, nl);
-    return InvalidInput("orientation CNN weights " + path + ": not a valid weights file (" + what + ")");
+    return InvalidInput("orientation CNN weights " + path + ": not a valid weights file (" + what +
+                        ")");
   }
 }
 
 torch::Tensor InputBatch(const std::vector<const std::vector<float>*>& inputs) {
   constexpr int kPx = kOrientationInputPx * kOrientationInputPx;
-  torch::Tensor t = torch::empty({static_cast<int64_t>(inputs.size()), 1, kOrientationInputPx, kOrientationInputPx});
+  torch::Tensor t = torch::empty(
+      {static_cast<int64_t>(inputs.size()), 1, kOrientationInputPx, kOrientationInputPx});
   float* dst = t.data_ptr<float>();
   for (size_t i = 0; i < inputs.size(); ++i) {
     AG_CHECK(inputs[i]->size() == static_cast<size_t>(kPx), "InputBatch: input of the wrong size");
@@ -260,8 +273,8 @@ struct CnnOrientationEstimator::Impl {
 CnnOrientationEstimator::CnnOrientationEstimator() : impl_(std::make_unique<Impl>()) {}
 CnnOrientationEstimator::~CnnOrientationEstimator() = default;
 
-Result<std::unique_ptr<CnnOrientationEstimator>> CnnOrientationEstimator::Load(const std::string& weights_path,
-                                                                               ColorBlobOptions blob) {
+Result<std::unique_ptr<CnnOrientationEstimator>> CnnOrientationEstimator::Load(
+    const std::string& weights_path, ColorBlobOptions blob) {
   AG_RETURN_IF_ERROR(blob.Check());
   Result<internal::OrientationNet> net = internal::LoadOrientationNet(weights_path);
   if (!net.ok()) return net.status();
@@ -273,17 +286,19 @@ Result<std::unique_ptr<CnnOrientationEstimator>> CnnOrientationEstimator::Load(c
 
 std::string CnnOrientationEstimator::name() const { return "cnn"; }
 
-const OrientationCnnArchitecture& CnnOrientationEstimator::architecture() const { return impl_->net->arch; }
+const OrientationCnnArchitecture& CnnOrientationEstimator::architecture() const {
+  return impl_->net->arch;
+}
 
 Result<double> CnnOrientationEstimator::PredictDeg(const std::vector<float>& input) const {
   if (input.size() != static_cast<size_t>(kOrientationInputPx * kOrientationInputPx)) {
     return InvalidInput("CnnOrientationEstimator: expected an input of " +
-                        std::to_string(kOrientationInputPx * kOrientationInputPx) + " values, got " +
-                        std::to_string(input.size()));
+                        std::to_string(kOrientationInputPx * kOrientationInputPx) +
+                        " values, got " + std::to_string(input.size()));
   }
   c10::InferenceMode guard;
-  const torch::Tensor x =
-      torch::from_blob(const_cast<float*>(input.data()), {1, 1, kOrientationInputPx, kOrientationInputPx});
+  const torch::Tensor x = torch::from_blob(const_cast<float*>(input.data()),
+                                           {1, 1, kOrientationInputPx, kOrientationInputPx});
   const torch::Tensor raw = impl_->net->forward(x);
   return internal::DecodeAngleDeg(raw, impl_->net->arch.output)[0].item<double>();
 }

@@ -43,8 +43,8 @@ double PeriodicAngleErrorDeg(double a_deg, double b_deg);
 /// kOrientationInputPx^2, scaled to [0, 1], minus its own mean.
 /// Row-major, kOrientationInputPx^2 values.
 /// Errors: InvalidInput for fewer than 3 contour points.
-Result<std::vector<float>> OrientationInputFromContour(const std::vector<Eigen::Vector2i>& contour_px,
-                                                       double rotation_rad = 0);
+Result<std::vector<float>> OrientationInputFromContour(
+    const std::vector<Eigen::Vector2i>& contour_px, double rotation_rad = 0);
 
 /// The input from an image: FindLargestColorBlob(image, blob) then
 /// OrientationInputFromContour. Errors as those.
@@ -66,7 +66,7 @@ Result<OrientationCnnOutput> ParseOrientationCnnOutput(const std::string& name);
 /// dense 256, 128, 64, 32, 16 then the head (1 or 2).
 struct OrientationCnnArchitecture {
   OrientationCnnOutput output = OrientationCnnOutput::kAngleModulo180;
-  std::vector<int> conv_channels = {8, 16, 32};      ///< three 3x3 convolutions, each >= 1
+  std::vector<int> conv_channels = {8, 16, 32};            ///< three 3x3 convolutions, each >= 1
   std::vector<int> dense_widths = {256, 128, 64, 32, 16};  ///< the five hidden dense layers, >= 1
   /// InvalidInput unless there are 3 conv and 5 dense widths, each in [1, 4096].
   Status Check() const;
@@ -88,8 +88,8 @@ class CnnOrientationEstimator final : public OrientationEstimator {
   /// InvalidInput naming the file if it is not a weights file of this
   /// network (corrupt, another format, missing or mis-shaped tensors).
   /// `blob` selects the colour (checked: bad options are InvalidInput).
-  static Result<std::unique_ptr<CnnOrientationEstimator>> Load(const std::string& weights_path,
-                                                               ColorBlobOptions blob = CnnBlobOptions());
+  static Result<std::unique_ptr<CnnOrientationEstimator>> Load(
+      const std::string& weights_path, ColorBlobOptions blob = CnnBlobOptions());
   ~CnnOrientationEstimator() override;
   /// "cnn".
   std::string name() const override;

@@ -27,7 +27,8 @@ TORCH_MODULE(OrientationNet);
 torch::Tensor DecodeAngleDeg(const torch::Tensor& raw, OrientationCnnOutput output);
 
 /// Eq. 6 per sample: min(d, 180 - d)^2, d = (predicted - truth) mod 180, deg^2, [N].
-torch::Tensor PeriodicSquaredErrorDeg2(const torch::Tensor& predicted_deg, const torch::Tensor& true_deg);
+torch::Tensor PeriodicSquaredErrorDeg2(const torch::Tensor& predicted_deg,
+                                       const torch::Tensor& true_deg);
 
 /// The training loss of a batch (mean): eq. 6 on the decoded angle for
 /// kAngleModulo180; squared error of (cos 2t, sin 2t) for kDoubleAngleVector.

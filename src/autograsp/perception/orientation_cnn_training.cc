@@ -39,7 +39,8 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
 }
 
 /// Errors of `net` (eval mode, no augmentation) on `samples`, deg, and the mean loss.
-std::vector<double> Errors(internal::OrientationNet& net, const std::vector<std::vector<float>>& inputs,
+std::vector<double> Errors(internal::OrientationNet& net,
+                           const std::vector<std::vector<float>>& inputs,
                            const std::vector<double>& labels_deg, double* mean_loss) {
   std::vector<double> errors;
   errors.reserve(inputs.size());
@@ -52,8 +53,8 @@ std::vector<double> Errors(internal::OrientationNet& net, const std::vector<std:
     std::vector<const std::vector<float>*> ptrs;
     for (size_t k = 0; k < n; ++k) ptrs.push_back(&inputs[i + k]);
     const torch::Tensor x = internal::InputBatch(ptrs);
-    const torch::Tensor y =
-        torch::tensor(std::vector<double>(labels_deg.begin() + i, labels_deg.begin() + i + n), torch::kFloat);
+    const torch::Tensor y = torch::tensor(
+        std::vector<double>(labels_deg.begin() + i, labels_deg.begin() + i + n), torch::kFloat);
     const torch::Tensor raw = net->forward(x);
     loss_sum += internal::TrainingLoss(raw, y, net->arch.output).item<double>() * n;
     const torch::Tensor pred = internal::DecodeAngleDeg(raw, net->arch.output);
@@ -78,8 +79,8 @@ double P95(std::vector<double> v) {
 }
 
 /// Unrotated inputs and labels of a split.
-Status Prepare(const std::vector<OrientationTrainingSample>& samples, std::vector<std::vector<float>>* inputs,
-               std::vector<double>* labels) {
+Status Prepare(const std::vector<OrientationTrainingSample>& samples,
+               std::vector<std::vector<float>>* inputs, std::vector<double>* labels) {
   for (const auto& s : samples) {
     Result<std::vector<float>> in = OrientationInputFromContour(s.contour_px, 0);
     if (!in.ok()) return in.status();
@@ -126,22 +127,25 @@ class Adamax {
 
 Result<double> PairsCheck(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.empty() || a.size() != b.size()) {
-    return InvalidInput("periodic error: expected two equal, non-empty lists, got " + std::to_string(a.size()) +
-                        " and " + std::to_string(b.size()));
+    return InvalidInput("periodic error: expected two equal, non-empty lists, got " +
+                        std::to_string(a.size()) + " and " + std::to_string(b.size()));
   }
   return 0.0;
 }
 
 }  // namespace
 
-Result<OrientationTrainingSet> LoadOrientationTrainingSet(const std::string& dir, const ColorBlobOptions& blob) {
+Result<OrientationTrainingSet> LoadOrientationTrainingSet(const std::string& dir,
+                                                          const ColorBlobOptions& blob) {
   AG_RETURN_IF_ERROR(blob.Check());
   namespace fs = std::filesystem;
   const std::string csv_path = (fs::path(dir) / "labels.csv").string();
   std::ifstream in(csv_path);
-  if (!in) return NotFound(csv_path + ": cannot open (expected `autograsp dataset orientation` output)");
+  if (!in)
+    return NotFound(csv_path + ": cannot open (expected `autograsp dataset orientation` output)");
   std::string line;
-  if (!std::getline(in, line)) return InvalidInput(csv_path + ": empty file, expected a header line");
+  if (!std::getline(in, line))
+    return InvalidInput(csv_path + ": empty file, expected a header line");
   const std::vector<std::string> header = SplitCsvLine(line);
   std::map<std::string, size_t> col;
   for (size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
@@ -172,19 +176,25 @@ Result<OrientationTrainingSet> LoadOrientationTrainingSet(const std::string& dir
       return InvalidInput(where + ": field 'angle_deg' must be in [0, 180], got " + f[c_angle]);
     }
     const std::string& split = f[c_split];
-    std::vector<OrientationTrainingSample>* target =
-        split == "train" ? &set.train : split == "val" ? &set.val : split == "test" ? &set.test : nullptr;
-    if (!target) return InvalidInput(where + ": field 'split' must be train, val or test, got '" + split + "'");
+    std::vector<OrientationTrainingSample>* target = split == "train"  ? &set.train
+                                                     : split == "val"  ? &set.val
+                                                     : split == "test" ? &set.test
+                                                                       : nullptr;
+    if (!target)
+      return InvalidInput(where + ": field 'split' must be train, val or test, got '" + split +
+                          "'");
     const std::string image_path = (fs::path(dir) / f[c_file]).string();
     std::error_code ec;
-    if (!fs::is_regular_file(image_path, ec)) return NotFound(where + ": image " + image_path + " not found");
+    if (!fs::is_regular_file(image_path, ec))
+      return NotFound(where + ": image " + image_path + " not found");
     cv::Mat bgr;
     try {
       bgr = cv::imread(image_path, cv::IMREAD_COLOR);
     } catch (const cv::Exception& e) {
       return InvalidInput(where + ": cannot read image " + image_path + ": " + e.what());
     }
-    if (bgr.empty()) return InvalidInput(where + ": cannot read image " + image_path + " (not an image?)");
+    if (bgr.empty())
+      return InvalidInput(where + ": cannot read image " + image_path + " (not an image?)");
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
     robot::CameraImage img;
@@ -207,19 +217,22 @@ Result<OrientationTrainingSet> LoadOrientationTrainingSet(const std::string& dir
 
 Status OrientationTrainingOptions::Check() const {
   AG_RETURN_IF_ERROR(architecture.Check());
-  if (epochs < 1 || epochs > 100000) return InvalidInput("OrientationTrainingOptions.epochs: expected [1, 100000]");
+  if (epochs < 1 || epochs > 100000)
+    return InvalidInput("OrientationTrainingOptions.epochs: expected [1, 100000]");
   if (batch_size < 1 || batch_size > 100000) {
     return InvalidInput("OrientationTrainingOptions.batch_size: expected [1, 100000]");
   }
   if (!(learning_rate > 0 && std::isfinite(learning_rate))) {
     return InvalidInput("OrientationTrainingOptions.learning_rate: expected finite > 0");
   }
-  if (max_steps_per_epoch < 0) return InvalidInput("OrientationTrainingOptions.max_steps_per_epoch: expected >= 0");
+  if (max_steps_per_epoch < 0)
+    return InvalidInput("OrientationTrainingOptions.max_steps_per_epoch: expected >= 0");
   return Status::Ok();
 }
 
 Result<OrientationTrainingResult> TrainOrientationCnn(
-    const OrientationTrainingSet& set, const OrientationTrainingOptions& o, const std::string& out_path,
+    const OrientationTrainingSet& set, const OrientationTrainingOptions& o,
+    const std::string& out_path,
     const std::function<void(const OrientationEpochReport&)>& progress) {
   AG_RETURN_IF_ERROR(o.Check());
   if (set.train.empty()) return InvalidInput("TrainOrientationCnn: the train split is empty");
@@ -245,7 +258,8 @@ Result<OrientationTrainingResult> TrainOrientationCnn(
   for (int epoch = 1; epoch <= o.epochs; ++epoch) {
     const auto t0 = std::chrono::steady_clock::now();
     for (size_t i = order.size(); i > 1; --i) {
-      std::swap(order[i - 1], order[static_cast<size_t>(rng.UniformInt(0, static_cast<int>(i) - 1))]);
+      std::swap(order[i - 1],
+                order[static_cast<size_t>(rng.UniformInt(0, static_cast<int>(i) - 1))]);
     }
     double loss_sum = 0, err_sum = 0;
     size_t seen = 0;
@@ -259,7 +273,8 @@ Result<OrientationTrainingResult> TrainOrientationCnn(
       for (size_t k = 0; k < n; ++k) {
         const OrientationTrainingSample& s = set.train[order[b + k]];
         double rot_deg = o.augment_rotation ? rng.Uniform(-180, 180) : 0;
-        Result<std::vector<float>> in = OrientationInputFromContour(s.contour_px, rot_deg * M_PI / 180);
+        Result<std::vector<float>> in =
+            OrientationInputFromContour(s.contour_px, rot_deg * M_PI / 180);
         if (!in.ok()) return in.status();
         batch.push_back(std::move(in).value());
         labels.push_back(std::fmod(s.angle_deg + rot_deg + 360.0, 180.0));
@@ -277,7 +292,8 @@ Result<OrientationTrainingResult> TrainOrientationCnn(
       {
         torch::NoGradGuard no_grad;
         const torch::Tensor pred = internal::DecodeAngleDeg(raw.detach(), o.architecture.output);
-        for (size_t k = 0; k < n; ++k) err_sum += PeriodicAngleErrorDeg(pred[k].item<double>(), labels[k]);
+        for (size_t k = 0; k < n; ++k)
+          err_sum += PeriodicAngleErrorDeg(pred[k].item<double>(), labels[k]);
       }
       seen += n;
       ++steps;
@@ -314,17 +330,20 @@ Result<OrientationTrainingResult> TrainOrientationCnn(
   return result;
 }
 
-Result<double> PeriodicMseDeg2(const std::vector<double>& predicted_deg, const std::vector<double>& true_deg) {
+Result<double> PeriodicMseDeg2(const std::vector<double>& predicted_deg,
+                               const std::vector<double>& true_deg) {
   AG_RETURN_IF_ERROR(PairsCheck(predicted_deg, true_deg).status());
   const torch::Tensor p = torch::tensor(predicted_deg, torch::kDouble);
   const torch::Tensor t = torch::tensor(true_deg, torch::kDouble);
   return internal::PeriodicSquaredErrorDeg2(p, t).mean().item<double>();
 }
 
-Result<double> PeriodicMeanErrorDeg(const std::vector<double>& predicted_deg, const std::vector<double>& true_deg) {
+Result<double> PeriodicMeanErrorDeg(const std::vector<double>& predicted_deg,
+                                    const std::vector<double>& true_deg) {
   AG_RETURN_IF_ERROR(PairsCheck(predicted_deg, true_deg).status());
   double sum = 0;
-  for (size_t i = 0; i < predicted_deg.size(); ++i) sum += PeriodicAngleErrorDeg(predicted_deg[i], true_deg[i]);
+  for (size_t i = 0; i < predicted_deg.size(); ++i)
+    sum += PeriodicAngleErrorDeg(predicted_deg[i], true_deg[i]);
   return sum / predicted_deg.size();
 }
 

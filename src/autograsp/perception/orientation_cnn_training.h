@@ -35,16 +35,16 @@ struct OrientationTrainingSet {
 /// an image is missing; InvalidInput naming the file, line and field for a
 /// malformed row (missing column, angle not a number in [0, 180], split not
 /// train/val/test) or an unreadable image; InvalidInput if no train sample remains.
-Result<OrientationTrainingSet> LoadOrientationTrainingSet(const std::string& dir,
-                                                          const ColorBlobOptions& blob = CnnBlobOptions());
+Result<OrientationTrainingSet> LoadOrientationTrainingSet(
+    const std::string& dir, const ColorBlobOptions& blob = CnnBlobOptions());
 
 /// Options of TrainOrientationCnn.
 struct OrientationTrainingOptions {
   OrientationCnnArchitecture architecture;  ///< layer widths and head
-  int epochs = 40;               ///< passes over the train split, >= 1
-  int batch_size = 64;           ///< samples per step, >= 1
-  double learning_rate = 0.002;  ///< Adamax step size (the paper's), > 0
-  uint64_t seed = 1;             ///< initial weights, shuffling, augmentation
+  int epochs = 40;                          ///< passes over the train split, >= 1
+  int batch_size = 64;                      ///< samples per step, >= 1
+  double learning_rate = 0.002;             ///< Adamax step size (the paper's), > 0
+  uint64_t seed = 1;                        ///< initial weights, shuffling, augmentation
   bool augment_rotation = true;  ///< rotate each train sample by U[-180, 180) deg per epoch
   int max_steps_per_epoch = 0;   ///< 0 = the whole split (tests use a few)
   /// InvalidInput naming the field if one is out of range.
@@ -66,10 +66,10 @@ struct OrientationTrainingResult {
   double initial_train_loss = 0;  ///< loss on the train split (not augmented) before any step
   double final_train_loss = 0;    ///< the same with the saved weights
   std::vector<OrientationEpochReport> epochs;
-  int best_epoch = 0;             ///< the saved epoch: least val mean error (the last without val)
+  int best_epoch = 0;              ///< the saved epoch: least val mean error (the last without val)
   double test_mean_error_deg = 0;  ///< eq. 7 on the test split with the saved weights (0 if empty)
   double test_p95_error_deg = 0;
-  double seconds = 0;             ///< wall time of training, s
+  double seconds = 0;  ///< wall time of training, s
 };
 
 /// Trains a network on `set.train`, chooses the epoch by `set.val`, writes its
@@ -78,11 +78,13 @@ struct OrientationTrainingResult {
 /// bad options or an empty train split; Internal if the file cannot be written.
 Result<OrientationTrainingResult> TrainOrientationCnn(
     const OrientationTrainingSet& set, const OrientationTrainingOptions& options,
-    const std::string& out_path, const std::function<void(const OrientationEpochReport&)>& progress = {});
+    const std::string& out_path,
+    const std::function<void(const OrientationEpochReport&)>& progress = {});
 
 /// Eq. 6 over pairs (predicted, true), deg^2, computed by the training loss's
 /// own code (for tests). Errors: InvalidInput for different or zero lengths.
-Result<double> PeriodicMseDeg2(const std::vector<double>& predicted_deg, const std::vector<double>& true_deg);
+Result<double> PeriodicMseDeg2(const std::vector<double>& predicted_deg,
+                               const std::vector<double>& true_deg);
 /// Eq. 7 over pairs, deg. Errors as PeriodicMseDeg2.
 Result<double> PeriodicMeanErrorDeg(const std::vector<double>& predicted_deg,
                                     const std::vector<double>& true_deg);

@@ -1,12 +1,13 @@
 // The orientation data set: rendered samples are seeded, labelled consistently with the
 // image, written in the documented layout, and read back by the trainer's loader.
+#include "autograsp/eval/orientation_dataset.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "autograsp/eval/orientation_dataset.h"
 #include "autograsp/eval/orientation_suite.h"
 #include "autograsp/perception/orientation_cnn.h"
 #include "autograsp/perception/orientation_cnn_training.h"
@@ -64,7 +65,8 @@ TEST(OrientationDataset, WritesImagesAndLabelsTheTrainerReads) {
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 12);
   EXPECT_TRUE(fs::is_regular_file(dir / "images" / "000011.png"));
-  Result<perception::OrientationTrainingSet> set = perception::LoadOrientationTrainingSet(dir.string());
+  Result<perception::OrientationTrainingSet> set =
+      perception::LoadOrientationTrainingSet(dir.string());
   ASSERT_TRUE(set.ok()) << set.status().ToString();
   EXPECT_EQ(set->train.size() + set->val.size() + set->test.size() + set->skipped, 12u);
   EXPECT_GT(set->train.size(), 0u);

@@ -1,5 +1,7 @@
 // The orientation CNN: periodic loss and error (eq. 6-7), preprocessing, weights files,
 // data set parsing, and a short training run whose loss must fall.
+#include "autograsp/perception/orientation_cnn.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "autograsp/perception/orientation_cnn.h"
 #include "autograsp/perception/orientation_cnn_training.h"
 
 namespace autograsp::perception {
@@ -81,12 +82,14 @@ TEST(OrientationInput, SquareCropMeanZeroAndRotation) {
   EXPECT_NEAR((*flat)[mid * kOrientationInputPx + 0], hi, 0.1f);
   EXPECT_NEAR((*flat)[mid * kOrientationInputPx + kOrientationInputPx - 1], hi, 0.1f);
   // Rotating a horizontal rectangle by +90 deg gives (nearly) a vertical one: the transpose.
-  Result<std::vector<float>> rotated = OrientationInputFromContour(RectangleContour(120, 40, 0), M_PI / 2);
+  Result<std::vector<float>> rotated =
+      OrientationInputFromContour(RectangleContour(120, 40, 0), M_PI / 2);
   ASSERT_TRUE(rotated.ok());
   double diff = 0;
   for (int r = 0; r < kOrientationInputPx; ++r)
     for (int c = 0; c < kOrientationInputPx; ++c)
-      diff += std::abs((*rotated)[r * kOrientationInputPx + c] - (*flat)[c * kOrientationInputPx + r]);
+      diff +=
+          std::abs((*rotated)[r * kOrientationInputPx + c] - (*flat)[c * kOrientationInputPx + r]);
   EXPECT_LT(diff / flat->size(), 0.03);
   EXPECT_FALSE(OrientationInputFromContour({{0, 0}, {1, 1}}).ok());
 }
@@ -100,7 +103,8 @@ TEST(OrientationCnnWeights, MissingAndCorruptFilesAreClearErrors) {
   EXPECT_NE(missing.status().message().find("none.pt"), std::string::npos);
   const fs::path bad = dir / "bad.pt";
   std::ofstream(bad) << "this is not a torch archive";
-  Result<std::unique_ptr<CnnOrientationEstimator>> corrupt = CnnOrientationEstimator::Load(bad.string());
+  Result<std::unique_ptr<CnnOrientationEstimator>> corrupt =
+      CnnOrientationEstimator::Load(bad.string());
   ASSERT_FALSE(corrupt.ok());
   EXPECT_EQ(corrupt.status().code(), StatusCode::kInvalidInput);
   EXPECT_NE(corrupt.status().message().find("bad.pt"), std::string::npos);
@@ -109,13 +113,15 @@ TEST(OrientationCnnWeights, MissingAndCorruptFilesAreClearErrors) {
 /// A synthetic set of rectangles (random angle, size, aspect 2.5-3.5).
 OrientationTrainingSet SyntheticSet(int n_train, int n_val, uint32_t seed) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> angle(0, 180), len(70, 110), aspect(2.5, 3.5), off(-10, 10);
+  std::uniform_real_distribution<double> angle(0, 180), len(70, 110), aspect(2.5, 3.5),
+      off(-10, 10);
   OrientationTrainingSet set;
   for (int i = 0; i < n_train + n_val; ++i) {
     OrientationTrainingSample s;
     s.angle_deg = angle(rng);
     const double l = len(rng);
-    s.contour_px = RectangleContour(l, l / aspect(rng), s.angle_deg, 100 + off(rng), 100 + off(rng));
+    s.contour_px =
+        RectangleContour(l, l / aspect(rng), s.angle_deg, 100 + off(rng), 100 + off(rng));
     (i < n_train ? set.train : set.val).push_back(std::move(s));
   }
   return set;
@@ -133,8 +139,8 @@ TEST_P(TrainingTest, LossFallsAndWeightsLoad) {
   o.seed = 5;
   const fs::path out = TempDir("train") / "w.pt";
   std::vector<OrientationEpochReport> seen;
-  Result<OrientationTrainingResult> r =
-      TrainOrientationCnn(set, o, out.string(), [&](const OrientationEpochReport& e) { seen.push_back(e); });
+  Result<OrientationTrainingResult> r = TrainOrientationCnn(
+      set, o, out.string(), [&](const OrientationEpochReport& e) { seen.push_back(e); });
   ASSERT_TRUE(r.ok()) << r.status().ToString();
   ASSERT_EQ(seen.size(), 8u);
   ASSERT_EQ(r->epochs.size(), 8u);
@@ -142,7 +148,8 @@ TEST_P(TrainingTest, LossFallsAndWeightsLoad) {
   EXPECT_LT(r->final_train_loss, 0.7 * r->initial_train_loss)
       << "initial " << r->initial_train_loss << " final " << r->final_train_loss;
   EXPECT_GE(r->best_epoch, 1);
-  Result<std::unique_ptr<CnnOrientationEstimator>> cnn = CnnOrientationEstimator::Load(out.string());
+  Result<std::unique_ptr<CnnOrientationEstimator>> cnn =
+      CnnOrientationEstimator::Load(out.string());
   ASSERT_TRUE(cnn.ok()) << cnn.status().ToString();
   EXPECT_EQ((*cnn)->architecture().output, GetParam());
   Result<std::vector<float>> in = OrientationInputFromContour(set.val[0].contour_px);
@@ -197,7 +204,8 @@ TEST(OrientationTrainingSet, MalformedCsvNamesFileLineAndField) {
   ASSERT_FALSE(no_img.ok());
   EXPECT_NE(no_img.status().message().find("missing.png"), std::string::npos);
 
-  EXPECT_EQ(LoadOrientationTrainingSet((dir / "nowhere").string()).status().code(), StatusCode::kNotFound);
+  EXPECT_EQ(LoadOrientationTrainingSet((dir / "nowhere").string()).status().code(),
+            StatusCode::kNotFound);
 }
 
 }  // namespace
