@@ -149,7 +149,22 @@ OrientationNetImpl::OrientationNetImpl(const OrientationCnnArchitecture& a) : ar
 }
 
 torch::Tensor OrientationNetImpl::forward(torch::Tensor x) {
-  torch::Tensor y = head->forward(body->forward(x));
+  // Under InferenceMode (CnnOrientationEstimator) the convolutions run through
+  // oneDNN directly: for these small batch-1 inputs libtorch's Conv2d takes its
+  // im2col path, about 7x slower. Same arithmetic up to float rounding (~1e-6);
+  // training (grad mode, and its NoGrad validation) keeps Conv2d's own forward.
+  const bool direct = at::hasMKLDNN() && c10::InferenceMode::is_enabled();
+  for (auto& layer : *body) {
+    if (direct) {
+      if (auto* conv = layer.ptr()->as<torch::nn::Conv2dImpl>()) {
+        x = at::mkldnn_convolution(x, conv->weight, conv->bias, /*padding=*/{1, 1},
+                                   /*stride=*/{1, 1}, /*dilation=*/{1, 1}, /*groups=*/1);
+        continue;
+      }
+    }
+    x = layer.forward(x);
+  }
+  torch::Tensor y = head->forward(x);
   if (arch.output == OrientationCnnOutput::kAngleModulo180) return y * 180.0;
   return y;
 }

@@ -1,6 +1,7 @@
 // The orientation CNN: periodic loss and error (eq. 6-7), preprocessing, weights files,
 // data set parsing, and a short training run whose loss must fall.
 #include "autograsp/perception/orientation_cnn.h"
+#include "autograsp/perception/orientation_cnn_internal.h"
 
 #include <gtest/gtest.h>
 
@@ -92,6 +93,28 @@ TEST(OrientationInput, SquareCropMeanZeroAndRotation) {
           std::abs((*rotated)[r * kOrientationInputPx + c] - (*flat)[c * kOrientationInputPx + r]);
   EXPECT_LT(diff / flat->size(), 0.03);
   EXPECT_FALSE(OrientationInputFromContour({{0, 0}, {1, 1}}).ok());
+}
+
+TEST(OrientationCnnWeights, InferencePathMatchesTheTrainingPath) {
+  // The committed weights; inference (InferenceMode: direct oneDNN convolutions)
+  // must give the angles of the training code's forward (grad mode off).
+  const std::string path = std::string(AUTOGRASP_SOURCE_DIR) + "/data/orientation_cnn.pt";
+  Result<std::unique_ptr<CnnOrientationEstimator>> cnn = CnnOrientationEstimator::Load(path);
+  ASSERT_TRUE(cnn.ok()) << cnn.status().ToString();
+  Result<internal::OrientationNet> loaded = internal::LoadOrientationNet(path);
+  ASSERT_TRUE(loaded.ok());
+  internal::OrientationNet net = std::move(loaded).value();
+  for (double angle : {3.0, 47.0, 91.0, 150.0}) {
+    Result<std::vector<float>> in = OrientationInputFromContour(RectangleContour(120, 40, angle));
+    ASSERT_TRUE(in.ok());
+    Result<double> fast = (*cnn)->PredictDeg(*in);
+    ASSERT_TRUE(fast.ok());
+    torch::NoGradGuard no_grad;
+    const torch::Tensor raw = net->forward(internal::InputBatch({&*in}));
+    const double slow = internal::DecodeAngleDeg(raw, net->arch.output)[0].item<double>();
+    EXPECT_LT(PeriodicAngleErrorDeg(*fast, slow), 1e-3) << angle;
+    EXPECT_LT(PeriodicAngleErrorDeg(*fast, angle), 2.0) << angle;  // and it is about right
+  }
 }
 
 TEST(OrientationCnnWeights, MissingAndCorruptFilesAreClearErrors) {
