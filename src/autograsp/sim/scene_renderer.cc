@@ -17,6 +17,8 @@ struct SceneRenderer::Impl {
   std::unique_ptr<internal::OffscreenRenderer> renderer;
   std::vector<unsigned char> rgb_buffer;
   std::vector<float> depth_buffer;
+  std::vector<float> light_diffuse0, light_ambient0;  // as loaded, for ScaleLights
+  float headlight_diffuse0[3] = {0, 0, 0}, headlight_ambient0[3] = {0, 0, 0};
   bool forward_done = false;
   ~Impl() {
     renderer.reset();
@@ -42,6 +44,12 @@ Result<std::unique_ptr<SceneRenderer>> SceneRenderer::Create(const std::string& 
   r->impl_ = std::make_unique<Impl>();
   r->impl_->m = m;
   r->impl_->d = mj_makeData(m);
+  r->impl_->light_diffuse0.assign(m->light_diffuse, m->light_diffuse + 3 * m->nlight);
+  r->impl_->light_ambient0.assign(m->light_ambient, m->light_ambient + 3 * m->nlight);
+  for (int k = 0; k < 3; ++k) {
+    r->impl_->headlight_diffuse0[k] = m->vis.headlight.diffuse[k];
+    r->impl_->headlight_ambient0[k] = m->vis.headlight.ambient[k];
+  }
   if (width > m->vis.global.offwidth || height > m->vis.global.offheight) {
     return InvalidInput("SceneRenderer: image " + std::to_string(width) + "x" +
                         std::to_string(height) + " exceeds the offscreen buffer of " + mjcf_path);
@@ -96,6 +104,16 @@ Status SceneRenderer::SetGeomSize(const std::string& geom, const Vec3& size_m) {
     return InvalidInput("SceneRenderer: size of '" + geom + "' must be positive and finite");
   }
   for (int i = 0; i < 3; ++i) w.m->geom_size[3 * g + i] = size_m[i];
+  // The bounding radius MuJoCo's renderer and culling read.
+  const mjtNum* sz = w.m->geom_size + 3 * g;
+  switch (w.m->geom_type[g]) {
+    case mjGEOM_BOX: w.m->geom_rbound[g] = size_m.norm(); break;
+    case mjGEOM_SPHERE: w.m->geom_rbound[g] = sz[0]; break;
+    case mjGEOM_CYLINDER:
+    case mjGEOM_CAPSULE: w.m->geom_rbound[g] = std::hypot(sz[0], sz[1]) + (w.m->geom_type[g] == mjGEOM_CAPSULE ? sz[0] : 0); break;
+    case mjGEOM_ELLIPSOID: w.m->geom_rbound[g] = size_m.maxCoeff(); break;
+    default: break;
+  }
   return Status::Ok();
 }
 
@@ -125,6 +143,23 @@ Status SceneRenderer::SetHeadlight(double ambient, double diffuse) {
   for (int i = 0; i < 3; ++i) {
     impl_->m->vis.headlight.ambient[i] = static_cast<float>(ambient);
     impl_->m->vis.headlight.diffuse[i] = static_cast<float>(diffuse);
+  }
+  return Status::Ok();
+}
+
+Status SceneRenderer::ScaleLights(double factor) {
+  Impl& w = *impl_;
+  if (!std::isfinite(factor) || factor < 0) {
+    return InvalidInput("SceneRenderer::ScaleLights: factor must be finite and >= 0, got " +
+                        std::to_string(factor));
+  }
+  for (int i = 0; i < 3 * w.m->nlight; ++i) {
+    w.m->light_diffuse[i] = static_cast<float>(w.light_diffuse0[i] * factor);
+    w.m->light_ambient[i] = static_cast<float>(w.light_ambient0[i] * factor);
+  }
+  for (int k = 0; k < 3; ++k) {
+    w.m->vis.headlight.diffuse[k] = static_cast<float>(w.headlight_diffuse0[k] * factor);
+    w.m->vis.headlight.ambient[k] = static_cast<float>(w.headlight_ambient0[k] * factor);
   }
   return Status::Ok();
 }

@@ -41,8 +41,9 @@ class SceneRenderer {
   Status SetGeomRgba(const std::string& geom, const std::array<double, 4>& rgba);
   /// Sets the MJCF size parameters of primitive geom `geom` (box half-sizes,
   /// cylinder radius and half-length, sphere radius; unused entries ignored),
-  /// m, for the next Render. Errors: NotFound for an unknown geom;
-  /// InvalidInput for a mesh geom or a size not positive and finite.
+  /// m, for the next Render; the bounding radius follows. Errors: NotFound
+  /// for an unknown geom; InvalidInput for a mesh geom or a size not positive
+  /// and finite.
   Status SetGeomSize(const std::string& geom, const Vec3& size_m);
   /// Sets light `light` (index in MJCF order): diffuse intensity (grey, in
   /// [0, 1]) and direction in W (normalized here). Errors: NotFound for an
@@ -51,6 +52,11 @@ class SceneRenderer {
   /// Sets the headlight's ambient and diffuse intensities (grey, in [0, 1]).
   /// Errors: InvalidInput out of range.
   Status SetHeadlight(double ambient, double diffuse);
+  /// Scales every light's diffuse and ambient colour and the headlight's by
+  /// `factor` (>= 0, finite) relative to the values the model was loaded with
+  /// (overrides SetLight/SetHeadlight intensities). Errors: InvalidInput for
+  /// a bad factor.
+  Status ScaleLights(double factor);
 
   /// Renders fixed camera `camera`, stamped 0: RGB, and with_depth the depth
   /// along the optical axis (m; 0 where nothing is within the far plane).
