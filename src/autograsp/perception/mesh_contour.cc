@@ -267,12 +267,17 @@ Result<std::vector<MeshContourPoint>> Rasterize(const TriangleMesh& mesh, const 
     thread_local std::vector<int32_t> selected;
     if (selected.size() < static_cast<size_t>(end - begin)) selected.resize(end - begin);
     size_t n = 0;
+    const EdgePlanes* planes = lut->edge_planes().data();
     for (const int32_t* i = begin; i != end; ++i) {
-      const PackedEdge& e = packed[*i];
+      const EdgePlanes& e = planes[*i];
       const bool f0 = e.n0.dot(p_OC) - e.h0 > 0;
-      const bool f1 = !e.boundary && e.n1.dot(p_OC) - e.h1 > 0;
+      const bool f1 = e.n1.dot(p_OC) - e.h1 > 0;  // boundary edges: !f0 (EdgePlanes)
       selected[n] = *i | (f0 ? kFront0 : 0) | (f1 ? kFront1 : 0);
-      n += IsContour(f0, f1, e.boundary, e.labels_differ, options.label_edges) ? 1 : 0;
+      // Silhouette or boundary (the facings differ), or a label edge (both
+      // front, labels differ: only then is the cold record read).
+      bool contour = f0 != f1;
+      if (!contour && f0 && options.label_edges) contour = packed[*i].labels_differ;
+      n += contour ? 1 : 0;
     }
     out.reserve(options.point_spacing_px > 0 ? 2 * n : n);
     for (size_t k = 0; k < n; ++k) {

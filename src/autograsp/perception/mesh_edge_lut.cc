@@ -71,6 +71,7 @@ Result<EdgeLut> EdgeLut::Build(const TriangleMesh& mesh, const EdgeLutOptions& o
   lut.num_edges_ = mesh.edges.size();
   lut.num_triangles_ = mesh.triangles.size();
   lut.packed_.reserve(mesh.edges.size());
+  lut.planes_.reserve(mesh.edges.size());
   for (const MeshEdge& e : mesh.edges) {
     PackedEdge p;
     p.n0 = mesh.face_normals[e.face[0]];
@@ -89,6 +90,12 @@ Result<EdgeLut> EdgeLut::Build(const TriangleMesh& mesh, const EdgeLutOptions& o
       p.label1_larger = mesh.labels[e.face[1]] > mesh.labels[e.face[0]];
     }
     lut.packed_.push_back(p);
+    EdgePlanes planes;
+    planes.n0 = p.n0;
+    planes.h0 = p.h0;
+    planes.n1 = p.boundary ? Eigen::Vector3d(-p.n0) : p.n1;
+    planes.h1 = p.boundary ? -p.h0 : p.h1;
+    lut.planes_.push_back(planes);
   }
   const int n = options.cells_per_face, bins = options.distance_bins;
   const double t_max = 1.0 / options.min_camera_distance_m;  // 1/m

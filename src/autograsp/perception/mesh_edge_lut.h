@@ -54,6 +54,17 @@ struct PackedEdge {
   int32_t va = -1, vb = -1;                      ///< MeshEdge::v (indices of a and b)
 };
 
+/// The hot part of a PackedEdge for the facing test, one cache line: the two
+/// face planes. A boundary edge (one face) gets the flipped plane of its face
+/// as its second, so that its two "facings" always differ and it is selected
+/// like a silhouette edge (except on the plane itself, a measure-zero set).
+struct EdgePlanes {
+  Eigen::Vector3d n0 = Eigen::Vector3d::Zero();  ///< as PackedEdge::n0
+  double h0 = 0;                                 ///< as PackedEdge::h0
+  Eigen::Vector3d n1 = Eigen::Vector3d::Zero();  ///< as PackedEdge::n1 (boundary: -n0)
+  double h1 = 0;                                 ///< as PackedEdge::h1 (boundary: -h0)
+};
+
 /// For each grid cell, the edges that are contour edges for some camera
 /// centre in the cell (conservative: exact bounds of each face's orientation
 /// over the cell's angular radius and distance range, plus a 1e-9 margin).
@@ -81,6 +92,8 @@ class EdgeLut {
   const EdgeLutOptions& options() const { return options_; }
   /// One PackedEdge per mesh edge, in mesh.edges order.
   const std::vector<PackedEdge>& packed_edges() const { return packed_; }
+  /// One EdgePlanes per mesh edge, in mesh.edges order.
+  const std::vector<EdgePlanes>& edge_planes() const { return planes_; }
 
  private:
   EdgeLutOptions options_;
@@ -88,6 +101,7 @@ class EdgeLut {
   std::vector<uint32_t> offsets_;  // per cell, into edges_; size num_cells + 1
   std::vector<int32_t> edges_;
   std::vector<PackedEdge> packed_;
+  std::vector<EdgePlanes> planes_;
 };
 
 /// Whether triangle `face` of `mesh` is front-facing from camera centre p_OC (m, frame O).
