@@ -313,7 +313,6 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
   RasterOptions ref_raster = options_.coarse_raster;
   ref_raster.skip_outside_image = false;
   const std::array<Pose, 2> X_CL = {Pose::Identity(), X_RL};
-  std::vector<MeshContourPoint> scaled_points;
   std::vector<std::pair<double, int>> maxima;  // (left response, shift index)
   for (int p = std::max(0, first); p < end; ++p) {
     // The patch's centre pixel and its ray in the left camera.

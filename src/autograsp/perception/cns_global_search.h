@@ -9,11 +9,14 @@
 /// one orientation suffices. Then, as the paper does:
 ///  1. Coarse: the left image is cut into patches of patch_width_px x
 ///     patch_height_px (64 x 48); for each patch the symmetric model is
-///     rasterized at distance_steps points along the ray through the patch's
-///     centre pixel, and for each such contour the stereo responses of all
-///     64 x 48 image shifts that cover the patch are computed (16x16 blocks,
-///     the same shift in both images: exact for a parallel rig). Each
-///     (patch, distance) keeps its best shift: a peak.
+///     placed at distance_steps points along the ray through the patch's
+///     centre pixel, and for each such contour the responses of all the
+///     image shifts that cover the patch are computed (8x8 / 16x16 blocks;
+///     the same shift in both images is exact for a parallel rig). Each
+///     (patch, distance) keeps its best shift: a peak. Departures for speed
+///     (documented at the options): coarse_scale, the contour rasterized once
+///     per ray and scaled for the other distances, right_checks; points
+///     outside the image count as zeros unless coarse_raster says otherwise.
 ///  2. The best peaks, mutually at least candidate_separation_m apart (3D
 ///     object centres), are refined by the local search with the symmetric
 ///     model (no rotation about z).
@@ -85,7 +88,8 @@ struct GlobalSearchOptions {
   /// every shift in the left image, then the right image only at the left
   /// window's k best local maxima (half the work; not in the paper).
   int right_checks = 4;
-  /// Rasterization of the coarse contours, at the coarse resolution.
+  /// Rasterization of the coarse contours, at the coarse resolution
+  /// (skip_outside_image false: points outside the image count as zeros).
   RasterOptions coarse_raster = DefaultCoarseRaster();
   /// Peaks refined with the symmetric model (after suppression of those
   /// nearer than candidate_separation_m to a better one), in [1, 64].
