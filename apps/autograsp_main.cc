@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "autograsp/common/log.h"
@@ -348,6 +349,11 @@ int main(int argc, char** argv) {
 
   if (*ev_md) {
     md.root_dir = root;
+    {  // Fail before the run, not after it, if the output cannot be written.
+      std::error_code ec;
+      std::filesystem::create_directories(md_out, ec);
+      if (ec) return Fail(ag::InvalidInput(md_out + ": cannot create directory: " + ec.message()));
+    }
     if (md_images) md.image_dir = md_out + "/images";
     const bool tty = isatty(fileno(stderr));
     auto r = ag::eval::RunMugDetect(md, [&](int done, int total) {
