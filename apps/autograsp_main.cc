@@ -6,7 +6,8 @@
 //   autograsp eval mug-detect --images N --seed S --out DIR [--save-images]
 //   autograsp eval orientation --samples N --seed S --out DIR [--weights FILE] [--variant FILE]
 //   autograsp dataset orientation --n N --seed S --out DIR
-//   autograsp train orientation --data DIR --epochs E --seed S --out FILE [--output modulo180|vector]
+//   autograsp train orientation --data DIR --epochs E --seed S --out FILE [--output
+//   modulo180|vector]
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -45,7 +46,8 @@ int main(int argc, char** argv) {
 
   // calibrate stereo
   CLI::App* calibrate = app.add_subcommand("calibrate", "calibrate sensors");
-  CLI::App* cal_stereo = calibrate->add_subcommand("stereo", "chessboard stereo calibration + table PnP");
+  CLI::App* cal_stereo =
+      calibrate->add_subcommand("stereo", "chessboard stereo calibration + table PnP");
   calibrate->require_subcommand(1);
   uint64_t cal_seed = 1;
   int cal_views = 24;
@@ -69,12 +71,14 @@ int main(int argc, char** argv) {
   std::string orientation = "cnn", orientation_weights = "data/orientation_cnn.pt";
   auto add_world_options = [&](CLI::App* cmd) {
     cmd->add_option("--orientation", orientation,
-                    "orientation estimator: cnn (falls back to moments if the weights do not load) or moments")
+                    "orientation estimator: cnn (falls back to moments if the weights do not load) "
+                    "or moments")
         ->check(CLI::IsMember({"cnn", "moments"}));
     cmd->add_option("--orientation-weights", orientation_weights, "the CNN's weights file");
     cmd->add_option("--noise", noise, "camera pixel noise sigma, intensity units");
     cmd->add_flag("--lighting", lighting, "randomize the lights' intensity from the trial seed");
-    cmd->add_option("--drop-frames", drop, "probability that a camera frame is lost (fault injection)");
+    cmd->add_option("--drop-frames", drop,
+                    "probability that a camera frame is lost (fault injection)");
   };
   run_pp->add_option("--seed", run_seed, "trial seed (item placement, noise)");
   run_pp->add_option("--record", record_dir, "save pictures and the trial's JSON here");
@@ -94,8 +98,8 @@ int main(int argc, char** argv) {
   add_world_options(ev_pp);
 
   // eval mug-convergence (paper 000, Fig. 9)
-  CLI::App* ev_mc = ev->add_subcommand("mug-convergence",
-                                       "paper 000 Fig. 9: local search convergence vs start offset");
+  CLI::App* ev_mc = ev->add_subcommand(
+      "mug-convergence", "paper 000 Fig. 9: local search convergence vs start offset");
   uint64_t mc_seed = 1;
   int mc_per_cell = 20;
   std::string mc_out;
@@ -112,16 +116,19 @@ int main(int argc, char** argv) {
   ev_md->add_option("--images", md.images, "rendered stereo pairs");
   ev_md->add_option("--seed", md.seed, "seed of the scenes, lighting and noise");
   ev_md->add_option("--out", md_out, "output directory")->required();
-  ev_md->add_option("--noise", md.scene.pixel_noise_sigma, "camera pixel noise sigma, intensity levels");
+  ev_md->add_option("--noise", md.scene.pixel_noise_sigma,
+                    "camera pixel noise sigma, intensity levels");
   ev_md->add_option("--blur", md.scene.optics_blur_sigma_px, "lens blur sigma, px");
   ev_md->add_option("--occlusion", md.scene.occlusion_probability, "probability of an occluder");
   ev_md->add_option("--threshold", md.threshold, "detection threshold (response)");
   ev_md->add_flag("--save-images", md_images, "write annotated left images to OUT/images");
-  ev_md->add_option("--coarse-scale", md.search.coarse_scale, "global search resolution: 1, 2 or 4");
+  ev_md->add_option("--coarse-scale", md.search.coarse_scale,
+                    "global search resolution: 1, 2 or 4");
   ev_md->add_option("--distance-steps", md.search.distance_steps, "hypotheses along each ray");
   ev_md->add_option("--coarse-spacing", md.search.coarse_raster.point_spacing_px,
                     "coarse contour point spacing, coarse px");
-  ev_md->add_option("--right-checks", md.search.right_checks, "coarse: right-image checks (0: all)");
+  ev_md->add_option("--right-checks", md.search.right_checks,
+                    "coarse: right-image checks (0: all)");
   ev_md->add_option("--drop-sectors", md.search.verify_drop_sectors,
                     "verification: worst sectors (of 8) left out");
   ev_md->add_option("--sym-spacing", md.search.symmetric_refine.raster.point_spacing_px,
@@ -136,7 +143,8 @@ int main(int argc, char** argv) {
                     "full refinement: restarts");
   ev_md->add_option("--candidates", md.search.max_candidates, "peaks refined (symmetric model)");
   // eval orientation (paper 002, Sec. 3.3)
-  CLI::App* ev_or = ev->add_subcommand("orientation", "orientation estimators (moments, CNN) on fresh renders");
+  CLI::App* ev_or =
+      ev->add_subcommand("orientation", "orientation estimators (moments, CNN) on fresh renders");
   int or_samples = 500;
   uint64_t or_seed = 5000;
   std::string or_out, or_weights = "data/orientation_cnn.pt", or_variant;
@@ -148,7 +156,8 @@ int main(int argc, char** argv) {
 
   // dataset orientation (paper 002, Sec. 3.3)
   CLI::App* ds = app.add_subcommand("dataset", "render a training data set");
-  CLI::App* ds_or = ds->add_subcommand("orientation", "hand-camera images of the red object, labelled");
+  CLI::App* ds_or =
+      ds->add_subcommand("orientation", "hand-camera images of the red object, labelled");
   ds->require_subcommand(1);
   int ds_n = 1000;
   uint64_t ds_seed = 1;
@@ -184,9 +193,10 @@ int main(int argc, char** argv) {
     const std::string out = ag::eval::ResolvePath(root, cal_out);
     auto r = ag::eval::CalibrateAndSave(ag::eval::ResolvePath(root, scene), cal_seed, co, out);
     if (!r.ok()) return Fail(r.status());
-    std::printf("calibration: %d views used (%zu skipped), stereo RMS %.3f px (cam1 %.3f, cam2 %.3f)\n",
-                r->calibration.num_views, r->calibration.skipped_views.size(), r->calibration.rms_px,
-                r->calibration.rms1_px, r->calibration.rms2_px);
+    std::printf(
+        "calibration: %d views used (%zu skipped), stereo RMS %.3f px (cam1 %.3f, cam2 %.3f)\n",
+        r->calibration.num_views, r->calibration.skipped_views.size(), r->calibration.rms_px,
+        r->calibration.rms1_px, r->calibration.rms2_px);
     std::printf("baseline: %.2f mm estimated, %.2f mm true, error %.3f mm; table PnP RMS %.3f px\n",
                 r->baseline_estimated_m * 1e3, r->baseline_true_m * 1e3, r->baseline_error_mm,
                 r->calibration.table_rms_px);
@@ -226,7 +236,8 @@ int main(int argc, char** argv) {
       std::printf("\n");
     }
     std::printf("outcome: %s%s%s (sim %.1f s, wall %.1f s)\n", rec.success ? "SUCCESS" : "FAILURE",
-                rec.success ? "" : ": ", rec.failure_reason.c_str(), rec.sim_time_s, rec.wall_time_s);
+                rec.success ? "" : ": ", rec.failure_reason.c_str(), rec.sim_time_s,
+                rec.wall_time_s);
     if (!record_dir.empty()) {
       auto files = ag::eval::RecordTrial(record_dir, *r);
       if (!files.ok()) return Fail(files.status());
@@ -310,18 +321,23 @@ int main(int argc, char** argv) {
     o.max_steps_per_epoch = tr_steps;
     auto set = ag::perception::LoadOrientationTrainingSet(ag::eval::ResolvePath(root, tr_data));
     if (!set.ok()) return Fail(set.status());
-    std::fprintf(stderr, "data: %zu train, %zu val, %zu test (%d skipped: no red blob)\n", set->train.size(),
-                 set->val.size(), set->test.size(), set->skipped);
+    std::fprintf(stderr, "data: %zu train, %zu val, %zu test (%d skipped: no red blob)\n",
+                 set->train.size(), set->val.size(), set->test.size(), set->skipped);
     const std::string out = ag::eval::ResolvePath(root, tr_out);
-    auto r = ag::perception::TrainOrientationCnn(*set, o, out, [&](const ag::perception::OrientationEpochReport& e) {
-      std::fprintf(stderr, "epoch %4d/%d  loss %10.4f  train ME %7.3f deg  val ME %7.3f deg  val p95 %7.3f deg  (%.1f s)\n",
-                   e.epoch, tr_epochs, e.train_loss, e.train_mean_error_deg, e.val_mean_error_deg,
-                   e.val_p95_error_deg, e.seconds);
-    });
+    auto r = ag::perception::TrainOrientationCnn(
+        *set, o, out, [&](const ag::perception::OrientationEpochReport& e) {
+          std::fprintf(stderr,
+                       "epoch %4d/%d  loss %10.4f  train ME %7.3f deg  val ME %7.3f deg  val p95 "
+                       "%7.3f deg  (%.1f s)\n",
+                       e.epoch, tr_epochs, e.train_loss, e.train_mean_error_deg,
+                       e.val_mean_error_deg, e.val_p95_error_deg, e.seconds);
+        });
     if (!r.ok()) return Fail(r.status());
-    std::printf("trained %s head: best epoch %d, train loss %.4f -> %.4f, test ME %.3f deg, p95 %.3f deg, %.1f s\n",
-                tr_output.c_str(), r->best_epoch, r->initial_train_loss, r->final_train_loss,
-                r->test_mean_error_deg, r->test_p95_error_deg, r->seconds);
+    std::printf(
+        "trained %s head: best epoch %d, train loss %.4f -> %.4f, test ME %.3f deg, p95 %.3f deg, "
+        "%.1f s\n",
+        tr_output.c_str(), r->best_epoch, r->initial_train_loss, r->final_train_loss,
+        r->test_mean_error_deg, r->test_p95_error_deg, r->seconds);
     std::printf("wrote %s\n", out.c_str());
     return 0;
   }
@@ -363,10 +379,11 @@ int main(int argc, char** argv) {
     const ag::Status w = ag::eval::WriteMugDetect(md_out, *r);
     if (!w.ok()) return Fail(w);
     std::printf("%s\n", ag::eval::SummaryJson(r->report).c_str());
-    std::printf("threshold %.2f: precision %.3f, recall %.3f; average precision %.3f (%d of %d "
-                "images with the mug)\n",
-                md.threshold, r->precision_at_threshold, r->recall_at_threshold,
-                r->average_precision, r->images_with_mug, md.images);
+    std::printf(
+        "threshold %.2f: precision %.3f, recall %.3f; average precision %.3f (%d of %d "
+        "images with the mug)\n",
+        md.threshold, r->precision_at_threshold, r->recall_at_threshold, r->average_precision,
+        r->images_with_mug, md.images);
     std::printf("wrote %s/pr_curve.csv, pr_curve.png, summary.json, trials.jsonl\n",
                 md_out.c_str());
     return 0;

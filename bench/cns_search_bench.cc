@@ -89,8 +89,7 @@ void BM_CoarseSearch(benchmark::State& state) {
   if (!search.ok()) throw std::runtime_error(search.status().ToString());
   for (auto _ : state) {
     search->Reset();
-    const ag::Status s =
-        search->SearchPatches(f.left, f.right, f.up_L, 0, search->num_patches());
+    const ag::Status s = search->SearchPatches(f.left, f.right, f.up_L, 0, search->num_patches());
     if (!s.ok()) state.SkipWithError(s.ToString().c_str());
   }
   state.counters["patches"] = search->num_patches();

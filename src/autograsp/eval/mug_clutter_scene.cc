@@ -91,7 +91,9 @@ Shaped ShapeDistractor(Kind kind, Rng* rng, bool occluder) {
       const double r = rng->Uniform(0.015, 0.04);
       s.size = Vec3(r, r, r);
       s.radius = r;
-      s.pose = [r](double x, double y, double) { return MakePose(Mat3::Identity(), Vec3(x, y, r)); };
+      s.pose = [r](double x, double y, double) {
+        return MakePose(Mat3::Identity(), Vec3(x, y, r));
+      };
       break;
     }
     case Kind::kSheet: {
@@ -200,24 +202,24 @@ Result<std::unique_ptr<MugClutterScene>> MugClutterScene::Create(
 MugClutterScene::~MugClutterScene() = default;
 
 Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
-  sim::SceneRenderer& scene_ = *renderer_;
+  sim::SceneRenderer& scene = *renderer_;
   Rng rng(seed);
   const Vec3 c_O(0, 0, 0.5 * options_.mug_height_m);
   const std::vector<Distractor> distractors = SceneDistractors();
   const Pose hidden = MakePose(Mat3::Identity(), Vec3(0, 0, kHiddenZ));
   const Vec3 head_W = left_.X_WC.translation();
   ClutterPair pair;
-    // ---- The scene of this image.
+  // ---- The scene of this image.
   if (options_.vary_lighting) {
-    AG_RETURN_IF_ERROR(scene_.SetLight(
-        0, rng.Uniform(0.15, 0.7), Vec3(rng.Uniform(-0.6, 0.6), rng.Uniform(-0.6, 0.6), -1)));
-    AG_RETURN_IF_ERROR(scene_.SetHeadlight(rng.Uniform(0.1, 0.45), rng.Uniform(0.2, 0.6)));
+    AG_RETURN_IF_ERROR(scene.SetLight(0, rng.Uniform(0.15, 0.7),
+                                      Vec3(rng.Uniform(-0.6, 0.6), rng.Uniform(-0.6, 0.6), -1)));
+    AG_RETURN_IF_ERROR(scene.SetHeadlight(rng.Uniform(0.1, 0.45), rng.Uniform(0.2, 0.6)));
   }
   const double grey = rng.Uniform(0.2, 0.6);
-  AG_RETURN_IF_ERROR(scene_.SetGeomRgba(
+  AG_RETURN_IF_ERROR(scene.SetGeomRgba(
       "table", {grey * rng.Uniform(0.9, 1.2), grey, grey * rng.Uniform(0.75, 1.0), 1.0}));
   for (const Distractor& d : distractors) {
-    AG_RETURN_IF_ERROR(scene_.SetFreeBodyPose(d.name, hidden));
+    AG_RETURN_IF_ERROR(scene.SetFreeBodyPose(d.name, hidden));
   }
   std::vector<Footprint> placed;
   const bool has_mug = rng.Uniform() < options_.mug_probability;
@@ -241,21 +243,21 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
     for (int k = 0; k < 100 && std::abs(Luma(rgba) - grey) < options_.min_luma_contrast; ++k) {
       rgba = RandomColor(&rng);
     }
-    AG_RETURN_IF_ERROR(scene_.SetGeomRgba("mug", rgba));
+    AG_RETURN_IF_ERROR(scene.SetGeomRgba("mug", rgba));
   }
-  AG_RETURN_IF_ERROR(scene_.SetFreeBodyPose("mug", X_WO));
+  AG_RETURN_IF_ERROR(scene.SetFreeBodyPose("mug", X_WO));
   // The mug's pixels in the left image, for its visible fraction: depth of
   // the mug alone against the empty table.
   std::vector<float> mug_alone, empty_table;
   if (has_mug) {
-    auto alone = scene_.Render("left", true);
+    auto alone = scene.Render("left", true);
     if (!alone.ok()) return alone.status();
     mug_alone = std::move(alone).value().depth_m;
-    AG_RETURN_IF_ERROR(scene_.SetFreeBodyPose("mug", hidden));
-    auto empty = scene_.Render("left", true);
+    AG_RETURN_IF_ERROR(scene.SetFreeBodyPose("mug", hidden));
+    auto empty = scene.Render("left", true);
     if (!empty.ok()) return empty.status();
     empty_table = std::move(empty).value().depth_m;
-    AG_RETURN_IF_ERROR(scene_.SetFreeBodyPose("mug", X_WO));
+    AG_RETURN_IF_ERROR(scene.SetFreeBodyPose("mug", X_WO));
   }
   // The mug's bounding circle in the left image (u, v, radius), px.
   double mug_u = 0, mug_v = 0, mug_r_px = 0;
@@ -280,9 +282,9 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
       const Eigen::Vector2d perp(-dir.y(), dir.x());
       const Eigen::Vector2d p =
           m + dir * (0.04 + s.radius + rng.Uniform(0.0, 0.06)) + perp * rng.Uniform(-0.04, 0.04);
-      AG_RETURN_IF_ERROR(scene_.SetGeomSize(distractors[k].name, s.size));
-      AG_RETURN_IF_ERROR(scene_.SetGeomRgba(distractors[k].name, RandomColor(&rng)));
-      AG_RETURN_IF_ERROR(scene_.SetFreeBodyPose(distractors[k].name,
+      AG_RETURN_IF_ERROR(scene.SetGeomSize(distractors[k].name, s.size));
+      AG_RETURN_IF_ERROR(scene.SetGeomRgba(distractors[k].name, RandomColor(&rng)));
+      AG_RETURN_IF_ERROR(scene.SetFreeBodyPose(distractors[k].name,
                                                s.pose(p.x(), p.y(), rng.Uniform(-M_PI, M_PI))));
       placed.push_back({p.x(), p.y(), s.radius});
       used[k] = true;
@@ -295,7 +297,7 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
   for (int k : order) {
     if (used[k]) continue;
     if (num_distractors >= wanted) {
-      AG_RETURN_IF_ERROR(scene_.SetFreeBodyPose(distractors[k].name, hidden));
+      AG_RETURN_IF_ERROR(scene.SetFreeBodyPose(distractors[k].name, hidden));
       continue;
     }
     const Shaped s = ShapeDistractor(distractors[k].kind, &rng, false);
@@ -322,20 +324,20 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
       }
     }
     if (!ok) {
-      AG_RETURN_IF_ERROR(scene_.SetFreeBodyPose(distractors[k].name, hidden));
+      AG_RETURN_IF_ERROR(scene.SetFreeBodyPose(distractors[k].name, hidden));
       continue;
     }
-    if (s.sized) AG_RETURN_IF_ERROR(scene_.SetGeomSize(distractors[k].name, s.size));
-    AG_RETURN_IF_ERROR(scene_.SetGeomRgba(distractors[k].name, RandomColor(&rng)));
+    if (s.sized) AG_RETURN_IF_ERROR(scene.SetGeomSize(distractors[k].name, s.size));
+    AG_RETURN_IF_ERROR(scene.SetGeomRgba(distractors[k].name, RandomColor(&rng)));
     AG_RETURN_IF_ERROR(
-        scene_.SetFreeBodyPose(distractors[k].name, s.pose(f.x, f.y, rng.Uniform(-M_PI, M_PI))));
+        scene.SetFreeBodyPose(distractors[k].name, s.pose(f.x, f.y, rng.Uniform(-M_PI, M_PI))));
     placed.push_back(f);
     ++num_distractors;
   }
   // ---- What the detector sees.
-  auto rendered_l = scene_.Render("left");
+  auto rendered_l = scene.Render("left");
   if (!rendered_l.ok()) return rendered_l.status();
-  auto rendered_r = scene_.Render("right");
+  auto rendered_r = scene.Render("right");
   if (!rendered_r.ok()) return rendered_r.status();
   robot::CameraImage img_l = std::move(rendered_l).value();
   robot::CameraImage img_r = std::move(rendered_r).value();
@@ -343,8 +345,8 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
   Blur(&img_r, options_.optics_blur_sigma_px);
   AddNoise(&img_l, options_.pixel_noise_sigma, &rng);
   AddNoise(&img_r, options_.pixel_noise_sigma, &rng);
-    if (has_mug) {
-    auto full = scene_.Render("left", true);
+  if (has_mug) {
+    auto full = scene.Render("left", true);
     if (!full.ok()) return full.status();
     const std::vector<float>& d = full->depth_m;
     int mug_px = 0, seen_px = 0;
@@ -371,8 +373,10 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
 
 Result<ClutterPair> MugClutterScene::RenderFrame(const std::optional<Pose>& X_WO,
                                                  uint64_t noise_seed) {
-  if (!drawn_) return InvalidInput("MugClutterScene::RenderFrame: no scene drawn yet (call Render)");
-  if (X_WO && !IsFinite(*X_WO)) return InvalidInput("MugClutterScene::RenderFrame: X_WO not finite");
+  if (!drawn_)
+    return InvalidInput("MugClutterScene::RenderFrame: no scene drawn yet (call Render)");
+  if (X_WO && !IsFinite(*X_WO))
+    return InvalidInput("MugClutterScene::RenderFrame: X_WO not finite");
   const Pose hidden = MakePose(Mat3::Identity(), Vec3(0, 0, kHiddenZ));
   AG_RETURN_IF_ERROR(renderer_->SetFreeBodyPose("mug", X_WO ? *X_WO : hidden));
   ClutterPair pair = last_;

@@ -32,7 +32,7 @@ struct ClutterSceneOptions {
   std::string scene = "models/scenes/mug_clutter.xml";  ///< cameras "left"/"right", body "mug"
   double mug_probability = 0.8;                         ///< share of scenes with the mug, [0, 1]
   int min_distractors = 4, max_distractors = 10;        ///< per scene, 0 <= min <= max <= 14
-  double occlusion_probability = 0.3;  ///< an occluder in front of the mug, [0, 1]
+  double occlusion_probability = 0.3;                   ///< an occluder in front of the mug, [0, 1]
   /// Least difference of luma (BT.601, colours in [0, 1]) between the mug's
   /// and the table's colour, [0, 0.5]: a grey-level detector cannot see a mug
   /// the table's brightness. Distractors' colours are not constrained.
@@ -41,7 +41,7 @@ struct ClutterSceneOptions {
   /// The lens' blur (point spread) as a Gaussian, px, [0, 5]; 0: MuJoCo's
   /// aliased one-pixel-sharp edges, which no real camera gives.
   double optics_blur_sigma_px = 0.8;
-  bool vary_lighting = true;   ///< random light intensities and direction
+  bool vary_lighting = true;    ///< random light intensities and direction
   double mug_height_m = 0.095;  ///< for the mug centre (0, 0, h/2) in O, m, > 0
   /// InvalidInput naming the field if one is out of range.
   Status Check() const;
@@ -51,10 +51,10 @@ struct ClutterSceneOptions {
 struct ClutterPair {
   robot::CameraImage left, right;  ///< what the detector gets (blurred, noisy)
   bool has_mug = false;
-  bool occluded = false;          ///< the deliberate occluder was placed
-  int distractors = 0;            ///< distractors in the scene (occluder included)
-  Pose X_WO = Pose::Identity();   ///< the mug's pose in W (if has_mug)
-  Pose X_LO = Pose::Identity();   ///< the mug's pose in the left camera (if has_mug)
+  bool occluded = false;         ///< the deliberate occluder was placed
+  int distractors = 0;           ///< distractors in the scene (occluder included)
+  Pose X_WO = Pose::Identity();  ///< the mug's pose in W (if has_mug)
+  Pose X_LO = Pose::Identity();  ///< the mug's pose in the left camera (if has_mug)
   /// Share of the mug's pixels in the left image that nothing hides (if has_mug).
   double visible_fraction = 0;
 };

@@ -106,7 +106,8 @@ Result<MugConvergenceResult> RunMugConvergence(const MugConvergenceOptions& opti
   if (!cam_l.ok()) return cam_l.status();
   auto cam_r = scene.Camera(options.right_camera);
   if (!cam_r.ok()) return cam_r.status();
-  const perception::CameraIntrinsics K_l = IntrinsicsFromTruth(*cam_l), K_r = IntrinsicsFromTruth(*cam_r);
+  const perception::CameraIntrinsics K_l = IntrinsicsFromTruth(*cam_l),
+                                     K_r = IntrinsicsFromTruth(*cam_r);
   const Pose X_LR = cam_l->X_WC.inverse() * cam_r->X_WC;
   const Vec3 c_O(0, 0, 0.5 * options.mug_height_m);
 

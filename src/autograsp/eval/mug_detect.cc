@@ -106,12 +106,21 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
   SuiteReport& report = result.report;
   report.suite = "mug-detect";
   report.seed = options.seed;
-  report.metric_units = {{"score", "response"},         {"position_error_mm", "mm"}, {"refined_score", "response"}, {"true_pose_score", "response"},
-                         {"true_distance_m", "m"}, {"true_centre_px", "px"}, {"found_centre_px", "px"},
-                         {"found_distance_m", "m"}, {"visible_fraction", "fraction"},
-                         {"rotation_error_deg", "deg"}, {"axis_error_deg", "deg"},
-                         {"has_mug", "bool"},           {"occluded", "bool"},
-                         {"distractors", "count"},      {"candidates", "count"}};
+  report.metric_units = {{"score", "response"},
+                         {"position_error_mm", "mm"},
+                         {"refined_score", "response"},
+                         {"true_pose_score", "response"},
+                         {"true_distance_m", "m"},
+                         {"true_centre_px", "px"},
+                         {"found_centre_px", "px"},
+                         {"found_distance_m", "m"},
+                         {"visible_fraction", "fraction"},
+                         {"rotation_error_deg", "deg"},
+                         {"axis_error_deg", "deg"},
+                         {"has_mug", "bool"},
+                         {"occluded", "bool"},
+                         {"distractors", "count"},
+                         {"candidates", "count"}};
   if (!options.image_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(options.image_dir, ec);
@@ -166,11 +175,11 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
         correct = distance_m <= options.true_positive_distance_m;
         if (correct) {
           t.metrics["position_error_mm"] = {distance_m * 1000};
-          t.metrics["rotation_error_deg"] = {
-              RotationAngle(best.X_LO.linear(), X_LO_true.linear()) / kDeg};
+          t.metrics["rotation_error_deg"] = {RotationAngle(best.X_LO.linear(), X_LO_true.linear()) /
+                                             kDeg};
           t.metrics["axis_error_deg"] = {
-              std::acos(std::clamp(best.X_LO.linear().col(2).dot(X_LO_true.linear().col(2)), -1.0,
-                                   1.0)) /
+              std::acos(
+                  std::clamp(best.X_LO.linear().col(2).dot(X_LO_true.linear().col(2)), -1.0, 1.0)) /
               kDeg};
         }
       }
@@ -187,17 +196,17 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
       }
       t.timings_ms["rasterize_per_pose"] = {rt.ElapsedMs() / reps};
       // One refinement from the detected pose, as tracking does each frame.
-      auto refined = perception::RefinePose(model->full, model->full_lut, rig.left, rig.right,
-                                            rig.X_LR, *cns_l, *cns_r, best.X_LO,
-                                            options.search.full_refine);
+      auto refined =
+          perception::RefinePose(model->full, model->full_lut, rig.left, rig.right, rig.X_LR,
+                                 *cns_l, *cns_r, best.X_LO, options.search.full_refine);
       if (!refined.ok()) return refined.status();
       t.timings_ms["refine"] = {refined->elapsed_ms};
     }
     if (has_mug) {
       // Diagnostic: the verification score of the true pose (the ceiling).
       auto at_truth = perception::StereoContourScore(model->full, model->full_lut, rig.left,
-                                                     rig.right, rig.X_LR, *cns_l, *cns_r,
-                                                     X_LO_true, options.search.verify_raster);
+                                                     rig.right, rig.X_LR, *cns_l, *cns_r, X_LO_true,
+                                                     options.search.verify_raster);
       if (!at_truth.ok()) return at_truth.status();
       t.metrics["true_pose_score"] = {*at_truth};
       const Vec3 c_true = X_LO_true * c_O;
@@ -220,8 +229,8 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
         t.failure_reason = "missed: best score " + Num(score) + " < " + Num(options.threshold) +
                            (correct ? " (at the mug)" : "");
       } else {
-        t.failure_reason = "false detection " + Num(distance_m * 100, 1) +
-                           " cm from the mug: score " + Num(score);
+        t.failure_reason =
+            "false detection " + Num(distance_m * 100, 1) + " cm from the mug: score " + Num(score);
       }
     }
     t.metrics["has_mug"] = {has_mug ? 1.0 : 0.0};
@@ -235,7 +244,7 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
       cv::Mat bgr;
       cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
       if (found.ok()) {
-        const cv::Scalar ink = !detected  ? cv::Scalar(160, 160, 160)
+        const cv::Scalar ink = !detected ? cv::Scalar(160, 160, 160)
                                : correct ? cv::Scalar(0, 220, 0)
                                          : cv::Scalar(0, 0, 255);
         auto pts = perception::RasterizeContour(model->full, model->full_lut, rig.left,

@@ -31,9 +31,9 @@ namespace autograsp::eval {
 
 /// Choices for RunMugDetect.
 struct MugDetectOptions {
-  uint64_t seed = 1;                                   ///< all random choices
-  int images = 60;                                     ///< stereo pairs, in [1, 100000]
-  std::string root_dir = AUTOGRASP_SOURCE_DIR;         ///< relative paths start here
+  uint64_t seed = 1;                            ///< all random choices
+  int images = 60;                              ///< stereo pairs, in [1, 100000]
+  std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< relative paths start here
   std::string mesh = "models/objects/mug.obj";  ///< the detector's model
   std::string asymmetric_label = "handle";      ///< removed for the symmetric model
   /// The scenes (its root_dir is replaced by root_dir above).
@@ -55,7 +55,7 @@ struct PrPoint {
 
 /// The experiment's outcome.
 struct MugDetectResult {
-  SuiteReport report;  ///< suite "mug-detect": one trial per image
+  SuiteReport report;          ///< suite "mug-detect": one trial per image
   std::vector<PrPoint> curve;  ///< thresholds descending (recall rising)
   double average_precision = 0;
   double precision_at_threshold = 0, recall_at_threshold = 0;

@@ -61,7 +61,8 @@ Result<double> VerifiedStereoScore(const CnsObjectModel& m, const StereoRig& rig
                                    const Pose& X_LO, const RasterOptions& raster, int sectors,
                                    int drop_sectors) {
   if (sectors < 1 || sectors > 64 || drop_sectors < 0 || drop_sectors >= sectors) {
-    return InvalidInput("VerifiedStereoScore: need 1 <= sectors <= 64 and 0 <= drop_sectors < sectors");
+    return InvalidInput(
+        "VerifiedStereoScore: need 1 <= sectors <= 64 and 0 <= drop_sectors < sectors");
   }
   AG_RETURN_IF_ERROR(CheckPair(rig, cns_left, cns_right));
   if (!IsFinite(X_LO)) return InvalidInput("VerifiedStereoScore: X_LO is not finite");
@@ -92,8 +93,8 @@ Result<double> VerifiedStereoScore(const CnsObjectModel& m, const StereoRig& rig
       if (sec.empty()) continue;
       auto contour = internal::ToResponseContour(sec);
       if (!contour.ok()) return contour.status();
-      per_sector.push_back({ContourResponse(c == 0 ? cns_left : cns_right, *contour, 0, 0),
-                            sec.size()});
+      per_sector.push_back(
+          {ContourResponse(c == 0 ? cns_left : cns_right, *contour, 0, 0), sec.size()});
     }
     std::sort(per_sector.begin(), per_sector.end(),
               [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -137,7 +138,7 @@ Result<CnsObjectModel> CnsObjectModel::Build(TriangleMesh full,
 RasterOptions GlobalSearchOptions::DefaultCoarseRaster() {
   RasterOptions r;
   r.normal_angles = false;  // only unit normals are read
-  r.point_spacing_px = 2;  // at quarter resolution: 8 px of the full image
+  r.point_spacing_px = 2;   // at quarter resolution: 8 px of the full image
   r.skip_outside_image = false;
   return r;
 }
@@ -200,8 +201,9 @@ Status GlobalSearchOptions::Check() const {
                         std::to_string(max_candidates));
   }
   if (max_full_candidates < 1 || max_full_candidates > max_candidates) {
-    return InvalidInput("GlobalSearchOptions.max_full_candidates must be in [1, max_candidates], got " +
-                        std::to_string(max_full_candidates));
+    return InvalidInput(
+        "GlobalSearchOptions.max_full_candidates must be in [1, max_candidates], got " +
+        std::to_string(max_full_candidates));
   }
   if (!(candidate_separation_m >= 0) || !std::isfinite(candidate_separation_m)) {
     return InvalidInput("GlobalSearchOptions.candidate_separation_m must be finite and >= 0");
@@ -323,15 +325,16 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
     std::array<Vec3, 2> centre_ref;  // object centre in each camera at the reference distance
     std::array<std::vector<int8_t>, 2> ref_normals;  // Contour's int8 normals of ref
     for (int c = 0; c < 2; ++c) {
-      auto pts = RasterizeContour(m.symmetric, m.symmetric_lut, K[c], X_CL[c] * X_LO_ref,
-                                  ref_raster);
+      auto pts =
+          RasterizeContour(m.symmetric, m.symmetric_lut, K[c], X_CL[c] * X_LO_ref, ref_raster);
       if (!pts.ok()) return pts.status();
       ref[c] = std::move(pts).value();
       centre_ref[c] = X_CL[c] * (X_LO_ref * m.centre_O);
       ref_normals[c].resize(2 * ref[c].size());
       for (size_t j = 0; j < ref[c].size(); ++j) {
         const Eigen::Vector2d& nrm = ref[c][j].normal;
-        ref_normals[c][2 * j] = static_cast<int8_t>(internal::RoundToInt(Contour::kNormalScale * nrm.x()));
+        ref_normals[c][2 * j] =
+            static_cast<int8_t>(internal::RoundToInt(Contour::kNormalScale * nrm.x()));
         ref_normals[c][2 * j + 1] =
             static_cast<int8_t>(internal::RoundToInt(Contour::kNormalScale * nrm.y()));
       }
@@ -366,8 +369,7 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
         const bool keep_outside = !options_.coarse_raster.skip_outside_image;
         for (size_t j = 0; j < r.size(); ++j) {
           const Eigen::Vector2d px = img + (r[j].px - img0) * ratio;
-          const bool inside =
-              px.x() >= 0 && px.y() >= 0 && px.x() < Kc.width && px.y() < Kc.height;
+          const bool inside = px.x() >= 0 && px.y() >= 0 && px.x() < Kc.width && px.y() < Kc.height;
           if (!inside && (!keep_outside || !(std::abs(px.x()) < Contour::kMaxCoordinate) ||
                           !(std::abs(px.y()) < Contour::kMaxCoordinate))) {
             continue;
@@ -457,8 +459,7 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
         }
       }
       const double du = scale * (best_x - ww / 2), dv = scale * (best_y - wh / 2);
-      peaks_.push_back(
-          {internal::ShiftInImage(X_LO, m.centre_O, rig_.left, du, dv), best_score});
+      peaks_.push_back({internal::ShiftInImage(X_LO, m.centre_O, rig_.left, du, dv), best_score});
     }
     ++patches_searched_;
   }
@@ -544,9 +545,8 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
     std::array<double, 2> body_sum{0, 0};
     std::array<size_t, 2> body_n{0, 0};
     for (int c = 0; c < 2; ++c) {
-      auto raster = RasterizeContour(m.symmetric, m.symmetric_lut,
-                                     c == 0 ? rig_.left : rig_.right, X_CL[c] * X_sym,
-                                     options_.symmetric_refine.raster);
+      auto raster = RasterizeContour(m.symmetric, m.symmetric_lut, c == 0 ? rig_.left : rig_.right,
+                                     X_CL[c] * X_sym, options_.symmetric_refine.raster);
       if (!raster.ok()) return raster.status();
       std::vector<MeshContourPoint> pts = std::move(raster).value();
       RemoveHiddenPoints(body[c], options_.verify_raster.hidden_tolerance_m, &pts);
@@ -563,9 +563,9 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
       const Pose X = RotateAboutZ(X_sym, m.centre_O, 2 * M_PI * k / options_.yaw_hypotheses);
       double score = 0;
       for (int c = 0; c < 2; ++c) {
-        auto raster = RasterizeContour(m.asymmetric, m.asymmetric_lut,
-                                       c == 0 ? rig_.left : rig_.right, X_CL[c] * X,
-                                       options_.symmetric_refine.raster);
+        auto raster =
+            RasterizeContour(m.asymmetric, m.asymmetric_lut, c == 0 ? rig_.left : rig_.right,
+                             X_CL[c] * X, options_.symmetric_refine.raster);
         if (!raster.ok()) return raster.status();
         std::vector<MeshContourPoint> pts = std::move(raster).value();
         RemoveHiddenPoints(body[c], options_.verify_raster.hidden_tolerance_m, &pts);
@@ -593,9 +593,9 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
     cand.X_LO = full->X_LO;
     cand.refined_score = full->score;
     // Step 5: verification with hidden-line removal.
-    auto verified = VerifiedStereoScore(m, rig_, cns_left, cns_right, cand.X_LO,
-                                        options_.verify_raster, options_.verify_sectors,
-                                        options_.verify_drop_sectors);
+    auto verified =
+        VerifiedStereoScore(m, rig_, cns_left, cns_right, cand.X_LO, options_.verify_raster,
+                            options_.verify_sectors, options_.verify_drop_sectors);
     if (!verified.ok()) return verified.status();
     cand.score = *verified;
     result.full_ms += stage.ElapsedMs();

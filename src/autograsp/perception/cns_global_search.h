@@ -144,11 +144,11 @@ struct GlobalSearchCandidate {
 struct GlobalSearchResult {
   /// The best candidate (largest score); meaningless if candidates is empty.
   GlobalSearchCandidate best;
-  std::vector<GlobalSearchCandidate> candidates;  ///< all refined, best first
-  int patches = 0;                                ///< patches searched
-  int coarse_contours = 0;                        ///< (patch, distance) hypotheses scored
-  double coarse_ms = 0;                           ///< step 1, wall time, ms
-  double refine_ms = 0;                           ///< steps 2-5, ms
+  std::vector<GlobalSearchCandidate> candidates;     ///< all refined, best first
+  int patches = 0;                                   ///< patches searched
+  int coarse_contours = 0;                           ///< (patch, distance) hypotheses scored
+  double coarse_ms = 0;                              ///< step 1, wall time, ms
+  double refine_ms = 0;                              ///< steps 2-5, ms
   double symmetric_ms = 0, yaw_ms = 0, full_ms = 0;  ///< parts of refine_ms: steps 2, 3, 4-5
 };
 

@@ -28,7 +28,7 @@ struct CnsTrackerOptions {
   /// refinement in the frame that scores the last patch (the paper: one or two
   /// 64x48 patches a frame). In [0, 10000].
   int patches_per_frame = 0;
-  GlobalSearchOptions search;                                         ///< detection
+  GlobalSearchOptions search;                                           ///< detection
   LocalSearchOptions track = GlobalSearchOptions::DefaultFullRefine();  ///< tracking
   /// InvalidInput naming the field if one is out of range (thresholds must
   /// be finite with lost_threshold <= detect_threshold).

@@ -354,8 +354,8 @@ void RemoveHiddenPoints(const DepthBuffer& buffer, double tolerance_m,
                         std::vector<MeshContourPoint>* points) {
   auto keep = points->begin();
   for (const auto& p : *points) {
-    const float z = buffer.At(static_cast<int>(std::lround(p.px.x())),
-                              static_cast<int>(std::lround(p.px.y())));
+    const float z =
+        buffer.At(static_cast<int>(std::lround(p.px.x())), static_cast<int>(std::lround(p.px.y())));
     if (!(z < p.depth_m() - tolerance_m)) *keep++ = p;
   }
   points->erase(keep, points->end());

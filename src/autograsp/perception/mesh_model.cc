@@ -170,8 +170,8 @@ Result<TriangleMesh> SelectLabel(const TriangleMesh& mesh, const std::string& la
                              : "every triangle is labelled '" + label + "'");
   }
   return BuildTriangleMesh(std::move(vertices), std::move(triangles), std::move(labels),
-                           mesh.label_names, std::string(keep ? "mesh of '" : "mesh without '") +
-                                                 label + "'");
+                           mesh.label_names,
+                           std::string(keep ? "mesh of '" : "mesh without '") + label + "'");
 }
 
 }  // namespace

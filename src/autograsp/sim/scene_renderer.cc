@@ -107,12 +107,22 @@ Status SceneRenderer::SetGeomSize(const std::string& geom, const Vec3& size_m) {
   // The bounding radius MuJoCo's renderer and culling read.
   const mjtNum* sz = w.m->geom_size + 3 * g;
   switch (w.m->geom_type[g]) {
-    case mjGEOM_BOX: w.m->geom_rbound[g] = size_m.norm(); break;
-    case mjGEOM_SPHERE: w.m->geom_rbound[g] = sz[0]; break;
+    case mjGEOM_BOX:
+      w.m->geom_rbound[g] = size_m.norm();
+      break;
+    case mjGEOM_SPHERE:
+      w.m->geom_rbound[g] = sz[0];
+      break;
     case mjGEOM_CYLINDER:
-    case mjGEOM_CAPSULE: w.m->geom_rbound[g] = std::hypot(sz[0], sz[1]) + (w.m->geom_type[g] == mjGEOM_CAPSULE ? sz[0] : 0); break;
-    case mjGEOM_ELLIPSOID: w.m->geom_rbound[g] = size_m.maxCoeff(); break;
-    default: break;
+    case mjGEOM_CAPSULE:
+      w.m->geom_rbound[g] =
+          std::hypot(sz[0], sz[1]) + (w.m->geom_type[g] == mjGEOM_CAPSULE ? sz[0] : 0);
+      break;
+    case mjGEOM_ELLIPSOID:
+      w.m->geom_rbound[g] = size_m.maxCoeff();
+      break;
+    default:
+      break;
   }
   return Status::Ok();
 }
@@ -177,8 +187,8 @@ Result<robot::CameraImage> SceneRenderer::Render(const std::string& camera, bool
   const size_t row_bytes = static_cast<size_t>(width_) * 3;
   w.rgb_buffer.resize(row_bytes * height_);
   if (with_depth) w.depth_buffer.resize(static_cast<size_t>(width_) * height_);
-  AG_RETURN_IF_ERROR(
-      w.renderer->Render(w.m, w.d, c, w.rgb_buffer.data(), with_depth ? w.depth_buffer.data() : nullptr));
+  AG_RETURN_IF_ERROR(w.renderer->Render(w.m, w.d, c, w.rgb_buffer.data(),
+                                        with_depth ? w.depth_buffer.data() : nullptr));
   robot::CameraImage img;
   img.camera = camera;
   img.width = width_;

@@ -4,6 +4,7 @@
 #include "autograsp/eval/mug_detect.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -78,10 +79,10 @@ TEST(GlobalSearch, FindsTheMugOnAClutteredTable) {
     auto result = pc::GlobalSearch(Model(), world->rig(), l, r, world->up_L());
     ASSERT_TRUE(result.ok()) << result.status().ToString();
     const double err = (result->best.X_LO * kCentre_O - pair->X_LO * kCentre_O).norm();
-    const double axis_deg = std::acos(std::clamp(
-                                result->best.X_LO.linear().col(2).dot(pair->X_LO.linear().col(2)),
-                                -1.0, 1.0)) *
-                            180 / M_PI;
+    const double axis_deg =
+        std::acos(std::clamp(result->best.X_LO.linear().col(2).dot(pair->X_LO.linear().col(2)),
+                             -1.0, 1.0)) *
+        180 / M_PI;
     if (err < 0.01 && axis_deg < 5 && result->best.score >= 0.65) ++found;
     EXPECT_GT(result->patches, 0);
     EXPECT_LE(result->candidates.size(), 2u);
@@ -176,15 +177,15 @@ TEST(MugDetect, WritesTheCurveAndTheSchemaAndRepeatsWithTheSeed) {
   };
   EXPECT_EQ(results(*a), results(*b));
   EXPECT_EQ(a->average_precision, b->average_precision);
-  const std::string dir = ::testing::TempDir() + "/mug_detect_test";
+  const std::string dir = ::testing::TempDir() + "/mug_detect_test_" + std::to_string(::getpid());
   ASSERT_TRUE(ev::WriteMugDetect(dir, *a).ok());
   for (const char* f : {"pr_curve.csv", "pr_curve.png", "summary.json", "trials.jsonl"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   }
   const std::string summary = ev::SummaryJson(a->report);
-  for (const char* key : {"\"precision_at_0_65\"", "\"recall_at_0_65\"", "\"average_precision\"",
-                          "\"cns_image\"", "\"global_search\"", "\"rasterize_per_pose\"",
-                          "\"refine\""}) {
+  for (const char* key :
+       {"\"precision_at_0_65\"", "\"recall_at_0_65\"", "\"average_precision\"", "\"cns_image\"",
+        "\"global_search\"", "\"rasterize_per_pose\"", "\"refine\""}) {
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   }
   o.images = 0;

@@ -94,7 +94,8 @@ TEST(HalveCnsImage, AveragesTwoByTwoBlocksAndKeepsBordersZero) {
   const pc::CnsImage half = pc::HalveCnsImage(cns);
   ASSERT_EQ(half.width, 4);
   ASSERT_EQ(half.height, 3);
-  // Pixel (1, 1) averages u in {2, 3}, v in {2, 3}: x = mean(-10, 0) = -5, y = -2.5 -> -2 (ties up).
+  // Pixel (1, 1) averages u in {2, 3}, v in {2, 3}: x = mean(-10, 0) = -5, y = -2.5 -> -2 (ties
+  // up).
   EXPECT_EQ(half.at(1, 1)[0], -5);
   EXPECT_EQ(half.at(1, 1)[1], -2);
   EXPECT_EQ(half.at(2, 1)[0], 15);  // u in {4, 5}: mean(10, 20)
@@ -135,15 +136,15 @@ TEST(HiddenLineRemoval, DropsOnlyTheBackBoxPointsBehindTheFrontBox) {
   // box's long edges (y = +-0.01 at z 0.54, v = 240 +- 9.3) cross behind it.
   int hidden_expected = 0;
   for (const auto& p : *a) {
-    const bool behind = std::abs(p.px.x() - 320) < 22 && std::abs(p.px.y() - 240) < 22 &&
-                        p.depth_m() > 0.5;
+    const bool behind =
+        std::abs(p.px.x() - 320) < 22 && std::abs(p.px.y() - 240) < 22 && p.depth_m() > 0.5;
     hidden_expected += behind ? 1 : 0;
   }
   EXPECT_GT(hidden_expected, 10);
   EXPECT_NEAR(static_cast<double>(a->size() - b->size()), hidden_expected, 4);
   for (const auto& p : *b) {
-    const bool behind = std::abs(p.px.x() - 320) < 21 && std::abs(p.px.y() - 240) < 21 &&
-                        p.depth_m() > 0.5;
+    const bool behind =
+        std::abs(p.px.x() - 320) < 21 && std::abs(p.px.y() - 240) < 21 && p.depth_m() > 0.5;
     EXPECT_FALSE(behind) << p.px.transpose();
   }
 }
@@ -159,8 +160,8 @@ TEST(MeshContourPoint, DepthIsPerspectiveCorrectAndNormalIsUnit) {
     EXPECT_NEAR(std::atan2(p.normal.y(), p.normal.x()), p.normal_angle_rad, 1e-6);
     // Every contour edge of the boxes lies at one of the four face depths.
     const double z = p.depth_m();
-    const double d = std::min({std::abs(z - 0.44), std::abs(z - 0.46), std::abs(z - 0.54),
-                               std::abs(z - 0.56)});
+    const double d =
+        std::min({std::abs(z - 0.44), std::abs(z - 0.46), std::abs(z - 0.54), std::abs(z - 0.56)});
     EXPECT_LT(d, 0.0201) << z;
   }
 }

@@ -4,6 +4,9 @@
 #include "autograsp/perception/orientation_cnn_internal.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cctype>
 
 #include <cmath>
 #include <filesystem>
@@ -40,8 +43,20 @@ std::vector<Eigen::Vector2i> RectangleContour(double w, double h, double angle_d
   return out;
 }
 
+// A fresh directory of this process and test: ctest runs every test (and each
+// parameter of TrainingTest) as its own process, in parallel, so shared
+// paths would race (one process's remove_all under another's weights file).
 fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("autograsp_orientation_cnn_test_" + name);
+  std::string test = "test";
+  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
+    test = info->name();
+    for (char& c : test) {
+      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    }
+  }
+  const fs::path d = fs::temp_directory_path() /
+                     ("autograsp_orientation_cnn_test_" + std::to_string(::getpid()) + "_" +
+                      test + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
