@@ -268,15 +268,16 @@ Result<std::vector<MeshContourPoint>> Rasterize(const TriangleMesh& mesh, const 
     if (selected.size() < static_cast<size_t>(end - begin)) selected.resize(end - begin);
     size_t n = 0;
     const EdgePlanes* planes = lut->edge_planes().data();
+    const uint8_t* labels_differ = lut->labels_differ().data();
+    const bool label_edges = options.label_edges;
     for (const int32_t* i = begin; i != end; ++i) {
       const EdgePlanes& e = planes[*i];
       const bool f0 = e.n0.dot(p_OC) - e.h0 > 0;
       const bool f1 = e.n1.dot(p_OC) - e.h1 > 0;  // boundary edges: !f0 (EdgePlanes)
       selected[n] = *i | (f0 ? kFront0 : 0) | (f1 ? kFront1 : 0);
       // Silhouette or boundary (the facings differ), or a label edge (both
-      // front, labels differ: only then is the cold record read).
-      bool contour = f0 != f1;
-      if (!contour && f0 && options.label_edges) contour = packed[*i].labels_differ;
+      // front, labels differ), without branches: facing is unpredictable.
+      const bool contour = (f0 != f1) | (f0 & label_edges & (labels_differ[*i] != 0));
       n += contour ? 1 : 0;
     }
     out.reserve(options.point_spacing_px > 0 ? 2 * n : n);

@@ -96,6 +96,7 @@ Result<EdgeLut> EdgeLut::Build(const TriangleMesh& mesh, const EdgeLutOptions& o
     planes.n1 = p.boundary ? Eigen::Vector3d(-p.n0) : p.n1;
     planes.h1 = p.boundary ? -p.h0 : p.h1;
     lut.planes_.push_back(planes);
+    lut.labels_differ_.push_back(p.labels_differ ? 1 : 0);
   }
   const int n = options.cells_per_face, bins = options.distance_bins;
   const double t_max = 1.0 / options.min_camera_distance_m;  // 1/m

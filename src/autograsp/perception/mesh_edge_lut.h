@@ -94,6 +94,9 @@ class EdgeLut {
   const std::vector<PackedEdge>& packed_edges() const { return packed_; }
   /// One EdgePlanes per mesh edge, in mesh.edges order.
   const std::vector<EdgePlanes>& edge_planes() const { return planes_; }
+  /// Per mesh edge: 1 if its two faces have different labels (a possible
+  /// label edge), else 0; a byte each, so the facing test stays branch-free.
+  const std::vector<uint8_t>& labels_differ() const { return labels_differ_; }
 
  private:
   EdgeLutOptions options_;
@@ -102,6 +105,7 @@ class EdgeLut {
   std::vector<int32_t> edges_;
   std::vector<PackedEdge> packed_;
   std::vector<EdgePlanes> planes_;
+  std::vector<uint8_t> labels_differ_;
 };
 
 /// Whether triangle `face` of `mesh` is front-facing from camera centre p_OC (m, frame O).
