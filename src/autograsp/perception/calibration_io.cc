@@ -199,11 +199,34 @@ Result<StereoCalibration> LoadStereoCalibration(const std::string& path) {
 
 namespace {
 Result<StereoCalibration> LoadStereoCalibrationUnguarded(const std::string& path) {
-  if (!std::ifstream(path).good())
+  std::ifstream in(path, std::ios::binary);
+  if (!in.good()) {
     return InvalidInput("LoadStereoCalibration: " + path + ": file missing or unreadable");
+  }
+  constexpr std::streamsize kMaxBytes = 1 << 20;
+  std::string text(static_cast<size_t>(kMaxBytes) + 1, '\0');
+  in.read(&text[0], kMaxBytes + 1);
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (static_cast<std::streamsize>(text.size()) > kMaxBytes) {
+    return InvalidInput("LoadStereoCalibration: " + path + ": larger than 1 MiB");
+  }
+  // OpenCV 4.6's YAML reader never returns on some malformed multi-document
+  // inputs (a second "%YAML" directive or "---" marker: found by
+  // fuzz/calibration_yaml_fuzz), so only the one-document layout that
+  // SaveStereoCalibration writes is handed to it.
+  const std::string kHeader = "%YAML:1.0\n---\n";
+  if (text.compare(0, kHeader.size(), kHeader) != 0) {
+    return InvalidInput("LoadStereoCalibration: " + path +
+                        ": does not start with the OpenCV YAML header '%YAML:1.0' and '---'");
+  }
+  if (text.find("---", kHeader.size()) != std::string::npos ||
+      text.find("\n%", kHeader.size() - 1) != std::string::npos) {
+    return InvalidInput("LoadStereoCalibration: " + path +
+                        ": more than one YAML document or directive (one is expected)");
+  }
   cv::FileStorage fs;
   try {
-    if (!fs.open(path, cv::FileStorage::READ))
+    if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
       return InvalidInput("LoadStereoCalibration: " + path + ": not an OpenCV FileStorage file");
   } catch (const cv::Exception& e) {
     return InvalidInput("LoadStereoCalibration: " + path + ": cannot parse: " + e.what());

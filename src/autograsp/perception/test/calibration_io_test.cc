@@ -200,6 +200,23 @@ TEST(CalibrationIoTest, WrongShapedYamlIsAnErrorNotACrash) {
   r = LoadStereoCalibration(garbage_path);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
+
+  // Found by the fuzzer: OpenCV 4.6's reader never returns on a second YAML
+  // document; the loader refuses it first (kept in the fuzz corpus).
+  r = LoadStereoCalibration(std::string(AUTOGRASP_SOURCE_DIR) +
+                            "/fuzz/corpus/calibration_yaml_fuzz/opencv_hang");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
+  EXPECT_NE(r.status().message().find("opencv_hang"), std::string::npos) << r.status().message();
+  std::ofstream(path) << "%YAML:1.0\n---\nformat: a\n---\nformat: b\n";  // two documents
+  r = LoadStereoCalibration(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("more than one YAML document"), std::string::npos)
+      << r.status().message();
+  std::ofstream(path) << "calibration: 1\n";  // no header at all
+  r = LoadStereoCalibration(path);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("header"), std::string::npos) << r.status().message();
 }
 
 }  // namespace
