@@ -36,11 +36,7 @@ Vec3 RandomUnit(Rng* rng) {
   }
 }
 
-std::string Num(double v, int digits = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
+std::string Num(double v, int digits = 3) { return FormatFixed(v, digits); }
 
 }  // namespace
 

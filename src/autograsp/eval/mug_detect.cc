@@ -24,11 +24,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-std::string Num(double v, int digits = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
+std::string Num(double v, int digits = 3) { return FormatFixed(v, digits); }
 
 std::string MetricName(const std::string& base, double threshold) {
   std::string t = Num(threshold, 2);

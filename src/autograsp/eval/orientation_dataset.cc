@@ -22,11 +22,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-std::string Num(double v, int digits = 6) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
+std::string Num(double v, int digits = 6) { return FormatFixed(v, digits); }
 
 /// Pinhole projection of p_C (optical frame), px.
 Eigen::Vector2d Project(const sim::CameraTruth& cam, const Vec3& p_C) {
@@ -89,8 +85,7 @@ Result<std::unique_ptr<OrientationSampleRenderer>> OrientationSampleRenderer::Cr
   if (!cam.ok()) return cam.status();
   AG_RETURN_IF_ERROR(s->renderer_->SetFreeBodyPose(options.object_body, Pose::Identity()));
   AG_RETURN_IF_ERROR(s->renderer_->SetFreeBodyPose(options.table_body, Pose::Identity()));
-  AG_RETURN_IF_ERROR(
-      s->renderer_->SetGeomSize(options.object_geom, options.object_size_m / 2));
+  AG_RETURN_IF_ERROR(s->renderer_->SetGeomSize(options.object_geom, options.object_size_m / 2));
   return s;
 }
 

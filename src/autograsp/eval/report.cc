@@ -108,4 +108,10 @@ Status WriteSuiteReport(const std::string& dir, const SuiteReport& r) {
   return WriteFileAtomic(dir + "/summary.json", SummaryJson(r));
 }
 
+std::string FormatFixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
 }  // namespace autograsp::eval

@@ -48,6 +48,8 @@ std::string SummaryJson(const SuiteReport& r);
 /// Writes DIR/summary.json and DIR/trials.jsonl (each through a temporary file
 /// and a rename, so a crash leaves no half-written report). Creates DIR.
 Status WriteSuiteReport(const std::string& dir, const SuiteReport& r);
+/// `v` in fixed notation with `digits` decimals ("%.*f"), for reports and messages.
+std::string FormatFixed(double v, int digits);
 /// Writes `text` to `path` atomically (temp file + rename).
 Status WriteFileAtomic(const std::string& path, const std::string& text);
 

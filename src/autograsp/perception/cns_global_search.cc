@@ -391,23 +391,8 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
       for (int c = 0; c < full_cameras; ++c) {
         if (contours[c].size() == 0) continue;
         const double weight = full_cameras == 2 ? 0.5 : 1.0;
-        for (int ty = 0; ty < th; ty += tile) {
-          for (int tx = 0; tx < tw; tx += tile) {
-            if (tile == 16) {
-              const auto b = ContourResponse16x16(*cns[c], contours[c], tx - ww / 2, ty - wh / 2,
-                                                  options_.use_simd);
-              for (int i = 0; i < 256; ++i) {
-                window[static_cast<size_t>(ty + i / 16) * tw + tx + i % 16] += weight * b[i];
-              }
-            } else {
-              const auto b = ContourResponse8x8(*cns[c], contours[c], tx - ww / 2, ty - wh / 2,
-                                                options_.use_simd);
-              for (int i = 0; i < 64; ++i) {
-                window[static_cast<size_t>(ty + i / 8) * tw + tx + i % 8] += weight * b[i];
-              }
-            }
-          }
-        }
+        internal::AddResponseWindow(*cns[c], contours[c], -ww / 2, -wh / 2, tw, th, tile, weight,
+                                    options_.use_simd, window.data());
       }
       int best_x = 0, best_y = 0;
       double best_score = -1;

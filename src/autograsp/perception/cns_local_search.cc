@@ -58,18 +58,8 @@ struct Search {
       auto contour = ContourIn(c, X_LO);
       if (!contour.ok()) return contour.status();
       if (contour->size() == 0) continue;
-      for (int ty = 0; ty < w; ty += tile) {
-        for (int tx = 0; tx < w; tx += tile) {
-          const int x0 = tx - w / 2, y0 = ty - w / 2;
-          if (tile == 16) {
-            const auto b = ContourResponse16x16(*views[c].cns, *contour, x0, y0, use_simd);
-            for (int i = 0; i < 256; ++i) window[c][(ty + i / 16) * w + tx + i % 16] = b[i];
-          } else {
-            const auto b = ContourResponse8x8(*views[c].cns, *contour, x0, y0, use_simd);
-            for (int i = 0; i < 64; ++i) window[c][(ty + i / 8) * w + tx + i % 8] = b[i];
-          }
-        }
-      }
+      internal::AddResponseWindow(*views[c].cns, *contour, -w / 2, -w / 2, w, w, tile, 1.0,
+                                  use_simd, window[c].data());
     }
     return window;
   }

@@ -61,6 +61,28 @@ inline Result<Contour> ResponseContour(const TriangleMesh& mesh, const EdgeLut& 
   return ToResponseContour(*pts);
 }
 
+// Adds weight times the responses of `contour` shifted by (x0 + dx, y0 + dy)
+// into window[dy * tw + dx], dx in [0, tw), dy in [0, th), in tile x tile
+// blocks (tile 8 or 16; tw and th multiples of it).
+inline void AddResponseWindow(const CnsImage& cns, const Contour& contour, int x0, int y0, int tw,
+                              int th, int tile, double weight, bool use_simd, double* window) {
+  for (int ty = 0; ty < th; ty += tile) {
+    for (int tx = 0; tx < tw; tx += tile) {
+      if (tile == 16) {
+        const auto b = ContourResponse16x16(cns, contour, x0 + tx, y0 + ty, use_simd);
+        for (int i = 0; i < 256; ++i) {
+          window[static_cast<size_t>(ty + i / 16) * tw + tx + i % 16] += weight * b[i];
+        }
+      } else {
+        const auto b = ContourResponse8x8(cns, contour, x0 + tx, y0 + ty, use_simd);
+        for (int i = 0; i < 64; ++i) {
+          window[static_cast<size_t>(ty + i / 8) * tw + tx + i % 8] += weight * b[i];
+        }
+      }
+    }
+  }
+}
+
 // Rotates X_LO about the left camera centre so that the projection of the
 // object point c_O moves by (du, dv) px in the camera with intrinsics K.
 inline Pose ShiftInImage(const Pose& X_LO, const Vec3& c_O, const CameraIntrinsics& K, double du,

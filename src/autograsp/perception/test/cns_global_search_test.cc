@@ -51,13 +51,7 @@ pc::TriangleMesh TwoBoxes() {
   return m.value();
 }
 
-pc::CameraIntrinsics Camera() {
-  pc::CameraIntrinsics c;
-  c.K << 500, 0, 320, 0, 500, 240, 0, 0, 1;
-  c.width = 640;
-  c.height = 480;
-  return c;
-}
+pc::CameraIntrinsics Camera() { return pc::testing::Camera640x480(); }
 
 // The camera 0.5 m in front of the boxes (on -z, looking along +z): X_CO.
 ag::Pose Front() { return ag::Translation(ag::Vec3(0, 0, 0.5)); }

@@ -1,4 +1,3 @@
-#include "autograsp/perception/test/mug_fixture.h"
 #include "autograsp/perception/mesh_contour.h"
 
 #include <gtest/gtest.h>
@@ -10,20 +9,14 @@
 
 #include "autograsp/perception/mesh_edge_lut.h"
 #include "autograsp/perception/mesh_model.h"
+#include "autograsp/perception/test/mug_fixture.h"
 
 namespace ag = autograsp;
 namespace pc = autograsp::perception;
 
 namespace {
 
-
-pc::CameraIntrinsics Camera() {
-  pc::CameraIntrinsics c;
-  c.K << 500, 0, 320, 0, 500, 240, 0, 0, 1;
-  c.width = 640;
-  c.height = 480;
-  return c;
-}
+pc::CameraIntrinsics Camera() { return pc::testing::Camera640x480(); }
 
 // X_CO for a camera at p_OC looking at target_O, image "up" (-y_C) towards up_O.
 ag::Pose LookAt(const Eigen::Vector3d& p_OC, const Eigen::Vector3d& target_O,

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "autograsp/perception/calibration.h"
 #include "autograsp/perception/mesh_edge_lut.h"
 #include "autograsp/perception/mesh_model.h"
 
@@ -15,6 +16,15 @@ inline const TriangleMesh& Mug() {
     return r.value();
   }();
   return m;
+}
+
+/// A 640x480 pinhole camera, f = 500 px, principal point (320, 240).
+inline CameraIntrinsics Camera640x480() {
+  CameraIntrinsics c;
+  c.K << 500, 0, 320, 0, 500, 240, 0, 0, 1;
+  c.width = 640;
+  c.height = 480;
+  return c;
 }
 
 inline const EdgeLut& MugLut() {
