@@ -142,6 +142,8 @@ int main(int argc, char** argv) {
   ev_md->add_option("--full-restarts", md.search.full_refine.max_restarts,
                     "full refinement: restarts");
   ev_md->add_option("--candidates", md.search.max_candidates, "peaks refined (symmetric model)");
+  ev_md->add_option("--full-candidates", md.search.max_full_candidates,
+                    "of those, refined with the full model");
   // eval orientation (paper 002, Sec. 3.3)
   CLI::App* ev_or =
       ev->add_subcommand("orientation", "orientation estimators (moments, CNN) on fresh renders");

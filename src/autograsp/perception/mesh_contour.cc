@@ -6,47 +6,10 @@
 #include <cstdint>
 #include <limits>
 
+#include "autograsp/perception/mesh_contour_internal.h"
+
 namespace autograsp::perception {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-// atan2(y, x) in (-pi, pi], |error| <= 1e-7 rad: Abramowitz & Stegun 4.4.49
-// (odd polynomial of degree 15 on [0, 1], |error| <= 2e-8) with octant
-// reduction. About 4x faster than std::atan2 here, which dominated the cost.
-double FastAtan2(double y, double x) {
-  const double ax = std::abs(x), ay = std::abs(y);
-  const double mx = std::max(ax, ay), mn = std::min(ax, ay);
-  const double t = mn / (mx > 0 ? mx : 1.0), t2 = t * t;
-  // Estrin's scheme in t2 (shorter dependency chain than Horner).
-  const double t4 = t2 * t2, t8 = t4 * t4;
-  const double c01 = 0.9999993329 - 0.3332985605 * t2, c23 = 0.1994653599 - 0.1390853351 * t2;
-  const double c45 = 0.0964200441 - 0.0559098861 * t2, c67 = 0.0218612288 - 0.0040540580 * t2;
-  double a = (c01 + c23 * t4) + (c45 + c67 * t4) * t8;
-  a *= t;
-  // Selects rather than branches: the octant is unpredictable.
-  const double s1 = ay > ax ? 1.0 : 0.0, s2 = x < 0 ? 1.0 : 0.0;
-  a = s1 * (kPi / 2) + (1 - 2 * s1) * a;
-  a = s2 * kPi + (1 - 2 * s2) * a;
-  return std::copysign(a, y);
-}
-
-// Pinhole (and optionally OpenCV-distortion) projection of p_C with 1/z = iz, px.
-inline Eigen::Vector2d Project(const CameraIntrinsics& cam, const Eigen::Vector3d& p_C, double iz,
-                               bool distort) {
-  double x = p_C.x() * iz, y = p_C.y() * iz;
-  if (distort) {
-    const auto& d = cam.dist;
-    const double r2 = x * x + y * y;
-    const double radial = 1 + r2 * (d[0] + r2 * (d[1] + r2 * d[4]));
-    const double xd = x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x);
-    const double yd = y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y;
-    x = xd;
-    y = yd;
-  }
-  const auto& K = cam.K;
-  return {K(0, 0) * x + K(0, 1) * y + K(0, 2), K(1, 1) * y + K(1, 2)};
-}
 
 Status CheckInputs(const CameraIntrinsics& cam, const Pose& X_CO, const RasterOptions& options) {
   AG_RETURN_IF_ERROR(options.Check());
@@ -61,116 +24,6 @@ Status CheckInputs(const CameraIntrinsics& cam, const Pose& X_CO, const RasterOp
         std::to_string(cam.width) + "x" + std::to_string(cam.height) + ")");
   }
   return Status::Ok();
-}
-
-// A mesh vertex in the camera: p_C, its image and 1/z (0 if nearer than the
-// minimum depth: then pixel is not set).
-struct ProjectedVertex {
-  Eigen::Vector3d p_C = Eigen::Vector3d::Zero();
-  Eigen::Vector2d px = Eigen::Vector2d::Zero();
-  double iz = 0;
-};
-
-// Vertices projected once per call (contour edges form chains, so most
-// vertices serve two edges): a per-thread cache stamped per call.
-struct VertexCache {
-  std::vector<uint32_t> stamp;
-  std::vector<ProjectedVertex> v;
-  uint32_t now = 0;
-  void Begin(size_t n) {
-    if (stamp.size() < n) {
-      stamp.assign(n, 0);
-      v.resize(n);
-    }
-    if (++now == 0) {  // wrapped: forget every stamp
-      std::fill(stamp.begin(), stamp.end(), 0);
-      now = 1;
-    }
-  }
-  const ProjectedVertex& Get(int32_t i, const Eigen::Vector3d& p_O, const Eigen::Matrix3d& R_CO,
-                             const Eigen::Vector3d& p_CO, const CameraIntrinsics& cam,
-                             const RasterOptions& opt) {
-    ProjectedVertex& pv = v[i];
-    if (stamp[i] != now) {
-      stamp[i] = now;
-      pv.p_C = R_CO * p_O + p_CO;
-      if (pv.p_C.z() < opt.min_depth_m) {
-        pv.iz = 0;
-      } else {
-        pv.iz = 1.0 / pv.p_C.z();
-        pv.px = Project(cam, pv.p_C, pv.iz, opt.apply_distortion);
-      }
-    }
-    return pv;
-  }
-};
-
-VertexCache& ThreadVertexCache() {
-  thread_local VertexCache cache;
-  return cache;
-}
-
-// Emits a contour edge with projected endpoints A, B (its faces' facing f0,
-// f1 and MeshEdge::forward fwd0, fwd1): appends its points.
-inline void EmitEdge(const ProjectedVertex& A, const ProjectedVertex& B, bool f0, bool f1,
-                     bool boundary, bool label1_larger, bool fwd0, bool fwd1,
-                     const CameraIntrinsics& cam, const RasterOptions& opt,
-                     std::vector<MeshContourPoint>* out) {
-  if (A.iz == 0 || B.iz == 0) return;  // an endpoint nearer than min_depth_m
-  const Eigen::Vector3d& a = A.p_C;
-  const Eigen::Vector3d& b = B.p_C;
-  const Eigen::Vector2d& pa = A.px;
-  const Eigen::Vector2d& pb = B.px;
-  const Eigen::Vector2d dir = pb - pa;
-  // Reference face: the normal points away from it (silhouette: the
-  // front-facing face; boundary: its face) or towards it (label edge: the
-  // face with the larger label). Selects, not branches: facing is
-  // unpredictable from edge to edge.
-  const bool label_edge = !boundary && f0 == f1;
-  const bool ref1 = label_edge ? label1_larger : (!boundary && !f0);
-  // The plane through the camera centre and the edge has normal m = a x b
-  // (frame C). The reference face lies near the edge on the side sign(m . o),
-  // o its opposite vertex: m . o = det[a - c, b - c, o - c] (frame O, c the
-  // camera centre) = -2 area * winding * (n . c - offset), so the side is
-  // -winding * facing, with winding +1 if the face runs v[0] -> v[1]: no
-  // need to transform o.
-  const bool ref_front = ref1 ? f1 : f0, ref_fwd = ref1 ? fwd1 : fwd0;
-  const bool ref_side_positive = ref_front != ref_fwd;  // sign(m . o) > 0
-  const bool want_positive = label_edge ? ref_side_positive : !ref_side_positive;
-  const double mx = a.y() * b.z() - a.z() * b.y(), my = a.z() * b.x() - a.x() * b.z();
-  Eigen::Vector2d nrm(-dir.y(), dir.x());  // +90 degrees in the image (towards +v from +u)
-  // Side of the pixel direction nrm: m . (K^-1 nrm as a direction), scaled
-  // by fx * fy > 0 to avoid divisions.
-  const double nrm_side =
-      mx * (nrm.x() * cam.K(1, 1) - cam.K(0, 1) * nrm.y()) + my * nrm.y() * cam.K(0, 0);
-  nrm *= ((nrm_side > 0) != want_positive) ? -1.0 : 1.0;
-  const double angle = opt.normal_angles ? FastAtan2(nrm.y(), nrm.x()) : 0.0;
-  const double nrm_len2 = nrm.squaredNorm();
-  const Eigen::Vector2d unit =
-      nrm_len2 > 0 ? Eigen::Vector2d(nrm * (1.0 / std::sqrt(nrm_len2))) : Eigen::Vector2d::UnitX();
-  const auto inside = [&cam](const Eigen::Vector2d& p) {
-    return p.x() >= 0 && p.y() >= 0 && p.x() < cam.width && p.y() < cam.height;
-  };
-  // Inverse depth at image fraction t: 1/z is linear in t (perspective-correct).
-  const auto inv_depth_at = [&](double t) { return (1 - t) * A.iz + t * B.iz; };
-  if (opt.point_spacing_px <= 0) {  // the paper: the midpoint only
-    const Eigen::Vector2d p = 0.5 * (pa + pb);
-    if (!opt.skip_outside_image || inside(p)) out->push_back({p, angle, unit, inv_depth_at(0.5)});
-    return;
-  }
-  const int count = std::max(1, static_cast<int>(std::ceil(dir.norm() / opt.point_spacing_px)));
-  for (int k = 0; k < count; ++k) {
-    const double t = (k + 0.5) / count;
-    const Eigen::Vector2d p = pa + dir * t;
-    if (!opt.skip_outside_image || inside(p)) out->push_back({p, angle, unit, inv_depth_at(t)});
-  }
-}
-
-constexpr int32_t kFront0 = 1 << 30, kFront1 = 1 << 29, kIndexMask = kFront1 - 1;
-
-// Contour test (as IsContourEdge) from facing values, then EmitEdge.
-inline bool IsContour(bool f0, bool f1, bool boundary, bool labels_differ, bool label_edges) {
-  return boundary || f0 != f1 || (label_edges && f0 && labels_differ);
 }
 
 // The z-buffer fill (inputs checked by the callers).
@@ -243,65 +96,128 @@ void RemoveSelfHidden(const TriangleMesh& mesh, const CameraIntrinsics& cam, con
   RemoveHiddenPoints(buf, tolerance_m, points);
 }
 
+bool HaveAvx2() {
+  static const bool have = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return have;
+}
+
+internal::ContourKernelParams KernelParams(const CameraIntrinsics& cam, const Pose& X_CO,
+                                           const RasterOptions& options) {
+  internal::ContourKernelParams p;
+  const Eigen::Matrix3d R_CO = X_CO.linear();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) p.R[3 * i + j] = R_CO(i, j);
+    p.t[i] = X_CO.translation()[i];
+  }
+  p.fx = cam.K(0, 0);
+  p.skew = cam.K(0, 1);
+  p.cx = cam.K(0, 2);
+  p.fy = cam.K(1, 1);
+  p.cy = cam.K(1, 2);
+  for (int i = 0; i < 5; ++i) p.dist[i] = cam.dist[i];
+  p.distort = options.apply_distortion;
+  p.min_depth_m = options.min_depth_m;
+  p.width = cam.width;
+  p.height = cam.height;
+  p.skip_outside = options.skip_outside_image;
+  p.normal_angles = options.normal_angles;
+  p.spacing_px = options.point_spacing_px;
+  return p;
+}
+
+// Per-thread scratch (no allocation per call): face facing, selected edges.
+struct RasterScratch {
+  std::vector<uint8_t> facing;
+  std::vector<int32_t> va, vb;
+  std::vector<uint8_t> want_positive;
+  void Reserve(size_t faces, size_t edges) {
+    if (facing.size() < faces) facing.resize(faces);
+    if (va.size() < edges) {
+      va.resize(edges);
+      vb.resize(edges);
+      want_positive.resize(edges);
+    }
+  }
+};
+
+// Contour-edge selection into raw arrays (local pointers: the compiler
+// need not reload the scratch vectors after each store).
+struct Selector {
+  const uint8_t* facing;
+  const uint8_t* table;
+  int label_bit;
+  int32_t* va;
+  int32_t* vb;
+  uint8_t* want_positive;
+  /// Appends edge `r` at position n (always written, kept if it is a contour
+  /// edge: no unpredictable branch); returns the new count.
+  size_t Add(const EdgeRecord& r, size_t n) const {
+    const uint8_t d = table[r.code | (facing[r.face0] << internal::kFacing0Shift) |
+                            (facing[r.face1] << internal::kFacing1Shift) | label_bit];
+    va[n] = r.va;
+    vb[n] = r.vb;
+    want_positive[n] = d >> 1;
+    return n + (d & 1);
+  }
+};
+
 Result<std::vector<MeshContourPoint>> Rasterize(const TriangleMesh& mesh, const EdgeLut* lut,
                                                 const CameraIntrinsics& cam, const Pose& X_CO,
                                                 const RasterOptions& options) {
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "vertices are read as x, y, z");
   AG_RETURN_IF_ERROR(CheckInputs(cam, X_CO, options));
   if (lut != nullptr && !lut->Matches(mesh)) {
     return InvalidInput("RasterizeContour: the EdgeLut was built for another mesh (" +
                         std::to_string(mesh.edges.size()) + " edges here)");
   }
-  const Eigen::Matrix3d R_CO = X_CO.linear();
-  const Eigen::Vector3d p_CO = X_CO.translation();
-  const Eigen::Vector3d p_OC = -(R_CO.transpose() * p_CO);
-  std::vector<MeshContourPoint> out;
-  VertexCache& cache = ThreadVertexCache();
-  cache.Begin(mesh.vertices.size());
-  const int32_t *begin = nullptr, *end = nullptr;
-  if (lut != nullptr && lut->Lookup(p_OC, &begin, &end)) {
-    // Two passes: a branch-free selection of the contour edges (facing in
-    // bits 30 and 29), then projection without unpredictable branches, so
-    // that consecutive edges' arithmetic overlaps.
-    const PackedEdge* packed = lut->packed_edges().data();
-    // Scratch kept per thread: no allocation (and no zero-fill) per call.
-    thread_local std::vector<int32_t> selected;
-    if (selected.size() < static_cast<size_t>(end - begin)) selected.resize(end - begin);
-    size_t n = 0;
-    const EdgePlanes* planes = lut->edge_planes().data();
-    const uint8_t* labels_differ = lut->labels_differ().data();
-    const bool label_edges = options.label_edges;
-    for (const int32_t* i = begin; i != end; ++i) {
-      const EdgePlanes& e = planes[*i];
-      const bool f0 = e.n0.dot(p_OC) - e.h0 > 0;
-      const bool f1 = e.n1.dot(p_OC) - e.h1 > 0;  // boundary edges: !f0 (EdgePlanes)
-      selected[n] = *i | (f0 ? kFront0 : 0) | (f1 ? kFront1 : 0);
-      // Silhouette or boundary (the facings differ), or a label edge (both
-      // front, labels differ), without branches: facing is unpredictable.
-      const bool contour = (f0 != f1) | (f0 & label_edges & (labels_differ[*i] != 0));
-      n += contour ? 1 : 0;
-    }
-    out.reserve(options.point_spacing_px > 0 ? 2 * n : n);
-    for (size_t k = 0; k < n; ++k) {
-      const int32_t s = selected[k];
-      const PackedEdge& e = packed[s & kIndexMask];
-      EmitEdge(cache.Get(e.va, e.a, R_CO, p_CO, cam, options),
-               cache.Get(e.vb, e.b, R_CO, p_CO, cam, options), (s & kFront0) != 0,
-               (s & kFront1) != 0, e.boundary, e.label1_larger, e.forward0, e.forward1, cam,
-               options, &out);
-    }
-  } else {
-    for (const MeshEdge& e : mesh.edges) {
-      const bool boundary = e.face[1] < 0;
-      const bool f0 = IsFrontFacing(mesh, e.face[0], p_OC);
-      const bool f1 = !boundary && IsFrontFacing(mesh, e.face[1], p_OC);
-      const int32_t l0 = mesh.labels[e.face[0]], l1 = boundary ? l0 : mesh.labels[e.face[1]];
-      if (IsContour(f0, f1, boundary, l0 != l1, options.label_edges)) {
-        EmitEdge(cache.Get(e.v[0], mesh.vertices[e.v[0]], R_CO, p_CO, cam, options),
-                 cache.Get(e.v[1], mesh.vertices[e.v[1]], R_CO, p_CO, cam, options), f0, f1,
-                 boundary, l1 > l0, e.forward[0], e.forward[1], cam, options, &out);
+  const Eigen::Vector3d p_OC = -(X_CO.linear().transpose() * X_CO.translation());
+  const double camera_O[3] = {p_OC.x(), p_OC.y(), p_OC.z()};
+  thread_local RasterScratch scratch;
+  scratch.Reserve(mesh.triangles.size(), mesh.edges.size());
+  const bool avx2 = HaveAvx2();
+  uint8_t* facing = scratch.facing.data();
+  const Selector select{facing,
+                        internal::ContourDecisionTable().data(),
+                        options.label_edges ? 1 << internal::kLabelEdgesShift : 0,
+                        scratch.va.data(),
+                        scratch.vb.data(),
+                        scratch.want_positive.data()};
+  // 1. Facing of every face; 2. the contour edges among the candidates (the
+  // table's for the camera centre's cell, or all edges), branch-free.
+  size_t n = 0;
+  if (lut != nullptr) {
+    (avx2 ? internal::FacingAvx2 : internal::FacingScalar)(lut->face_planes(), camera_O, facing);
+    const EdgeRecord* records = lut->edge_records().data();
+    const int32_t *begin = nullptr, *end = nullptr;
+    if (lut->Lookup(p_OC, &begin, &end)) {
+      for (const int32_t* i = begin; i != end; ++i) {
+        n = select.Add(records[*i], n);
+      }
+    } else {
+      for (size_t e = 0; e < mesh.edges.size(); ++e) {
+        n = select.Add(records[e], n);
       }
     }
+  } else {  // the baseline: the mesh's own arrays, every edge
+    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const Eigen::Vector3d& nrm = mesh.face_normals[t];
+      facing[t] = internal::FacesCamera(nrm.x(), nrm.y(), nrm.z(), mesh.face_offsets[t], camera_O);
+    }
+    for (const MeshEdge& e : mesh.edges) {
+      n = select.Add(EdgeRecord::Of(mesh, e), n);
+    }
   }
+  // 3. Projection and points.
+  std::vector<MeshContourPoint> out;
+  out.reserve(options.point_spacing_px > 0 ? 2 * n : n);
+  const internal::SelectedEdges selected{scratch.va.data(), scratch.vb.data(),
+                                         scratch.want_positive.data(), n};
+  const double* vertices = mesh.vertices.empty() ? nullptr : mesh.vertices[0].data();
+  (avx2 ? internal::EmitContourPointsAvx2 : internal::EmitContourPointsScalar)(
+      KernelParams(cam, X_CO, options), vertices, selected, &out);
   if (options.remove_hidden) {
     RemoveSelfHidden(mesh, cam, X_CO, options.hidden_tolerance_m, options.min_depth_m, &out);
   }

@@ -8,6 +8,9 @@
 /// Contour edges are chosen as in mesh_edge_lut.h (silhouette, label and
 /// boundary edges; back-face based only, no global occlusion / hidden-line
 /// removal, as in the paper), through the precomputed EdgeLut.
+/// Cost: about 3 us per pose and camera for the 1412-triangle mug with AVX2
+/// (docs/mug_detection.md, "Rasterization"); the kernels are in
+/// mesh_contour_internal.h.
 /// Frames: O object, C camera (optical: z forward, x right, y down); pixels
 /// (u, v), u right, v down, px.
 #include <Eigen/Core>

@@ -50,6 +50,20 @@ Status EdgeLutOptions::Check() const {
   return Status::Ok();
 }
 
+EdgeRecord EdgeRecord::Of(const TriangleMesh& mesh, const MeshEdge& e) {
+  EdgeRecord r;
+  r.face0 = e.face[0];
+  r.va = e.v[0];
+  r.vb = e.v[1];
+  const bool boundary = e.face[1] < 0;
+  r.face1 = boundary ? e.face[0] : e.face[1];
+  const int32_t l0 = mesh.labels[r.face0], l1 = mesh.labels[r.face1];
+  r.code = static_cast<uint8_t>((boundary ? kBoundary : 0) | (l0 != l1 ? kLabelsDiffer : 0) |
+                                (l1 > l0 ? kLabel1Larger : 0) | (e.forward[0] ? kForward0 : 0) |
+                                (e.forward[1] ? kForward1 : 0));
+  return r;
+}
+
 bool IsContourEdge(const TriangleMesh& mesh, const MeshEdge& e, const Eigen::Vector3d& p_OC,
                    bool label_edges) {
   if (e.face[1] < 0) return true;  // boundary edge
@@ -70,33 +84,14 @@ Result<EdgeLut> EdgeLut::Build(const TriangleMesh& mesh, const EdgeLutOptions& o
   lut.options_ = options;
   lut.num_edges_ = mesh.edges.size();
   lut.num_triangles_ = mesh.triangles.size();
-  lut.packed_.reserve(mesh.edges.size());
-  lut.planes_.reserve(mesh.edges.size());
-  for (const MeshEdge& e : mesh.edges) {
-    PackedEdge p;
-    p.n0 = mesh.face_normals[e.face[0]];
-    p.h0 = mesh.face_offsets[e.face[0]];
-    p.a = mesh.vertices[e.v[0]];
-    p.b = mesh.vertices[e.v[1]];
-    p.va = e.v[0];
-    p.vb = e.v[1];
-    p.forward0 = e.forward[0];
-    p.forward1 = e.forward[1];
-    p.boundary = e.face[1] < 0;
-    if (!p.boundary) {
-      p.n1 = mesh.face_normals[e.face[1]];
-      p.h1 = mesh.face_offsets[e.face[1]];
-      p.labels_differ = mesh.labels[e.face[0]] != mesh.labels[e.face[1]];
-      p.label1_larger = mesh.labels[e.face[1]] > mesh.labels[e.face[0]];
-    }
-    lut.packed_.push_back(p);
-    EdgePlanes planes;
-    planes.n0 = p.n0;
-    planes.h0 = p.h0;
-    planes.n1 = p.boundary ? Eigen::Vector3d(-p.n0) : p.n1;
-    planes.h1 = p.boundary ? -p.h0 : p.h1;
-    lut.planes_.push_back(planes);
-    lut.labels_differ_.push_back(p.labels_differ ? 1 : 0);
+  lut.records_.reserve(mesh.edges.size());
+  for (const MeshEdge& e : mesh.edges) lut.records_.push_back(EdgeRecord::Of(mesh, e));
+  FacePlanes& fp = lut.face_planes_;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    fp.nx.push_back(mesh.face_normals[t].x());
+    fp.ny.push_back(mesh.face_normals[t].y());
+    fp.nz.push_back(mesh.face_normals[t].z());
+    fp.offset.push_back(mesh.face_offsets[t]);
   }
   const int n = options.cells_per_face, bins = options.distance_bins;
   const double t_max = 1.0 / options.min_camera_distance_m;  // 1/m

@@ -36,33 +36,30 @@ struct EdgeLutOptions {
   Status Check() const;
 };
 
-/// One mesh edge with copies of what contour selection and projection read,
-/// in one contiguous record (EdgeLut::packed_edges(), to avoid scattered
-/// loads through vertex and face indices). Values are copied, not
-/// recomputed, so results equal those computed from the mesh arrays.
-struct PackedEdge {
-  Eigen::Vector3d n0 = Eigen::Vector3d::Zero();  ///< unit normal of face[0], frame O
-  double h0 = 0;                                 ///< offset of face[0], m
-  Eigen::Vector3d n1 = Eigen::Vector3d::Zero();  ///< unit normal of face[1] (boundary: zero)
-  double h1 = 0;                                 ///< offset of face[1], m
-  Eigen::Vector3d a = Eigen::Vector3d::Zero();   ///< endpoint v[0], p_OV, m
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();   ///< endpoint v[1], m
-  bool boundary = false;                         ///< only one face
-  bool labels_differ = false;                    ///< faces of different labels
-  bool label1_larger = false;                    ///< label of face[1] > label of face[0]
-  bool forward0 = false, forward1 = false;       ///< MeshEdge::forward
-  int32_t va = -1, vb = -1;                      ///< MeshEdge::v (indices of a and b)
+/// One mesh edge as contour selection reads it (EdgeLut::edge_records()):
+/// its faces, endpoints and the facing-independent flags, in 20 bytes.
+struct EdgeRecord {
+  /// Flag bits of `code`.
+  static constexpr uint8_t kBoundary = 1;      ///< only one face
+  static constexpr uint8_t kLabelsDiffer = 2;  ///< faces of different labels
+  static constexpr uint8_t kLabel1Larger = 4;  ///< label of face[1] > label of face[0]
+  static constexpr uint8_t kForward0 = 8;      ///< MeshEdge::forward[0]
+  static constexpr uint8_t kForward1 = 16;     ///< MeshEdge::forward[1]
+  int32_t face0 = -1;                          ///< MeshEdge::face[0]
+  int32_t face1 = -1;                          ///< MeshEdge::face[1]; a boundary edge repeats face0
+  int32_t va = -1;                             ///< MeshEdge::v[0]
+  int32_t vb = -1;                             ///< MeshEdge::v[1]
+  uint8_t code = 0;                            ///< the k* bits
+  /// The record of mesh.edges[e].
+  static EdgeRecord Of(const TriangleMesh& mesh, const MeshEdge& e);
 };
 
-/// The hot part of a PackedEdge for the facing test, one cache line: the two
-/// face planes. A boundary edge (one face) gets the flipped plane of its face
-/// as its second, so that its two "facings" always differ and it is selected
-/// like a silhouette edge (except on the plane itself, a measure-zero set).
-struct EdgePlanes {
-  Eigen::Vector3d n0 = Eigen::Vector3d::Zero();  ///< as PackedEdge::n0
-  double h0 = 0;                                 ///< as PackedEdge::h0
-  Eigen::Vector3d n1 = Eigen::Vector3d::Zero();  ///< as PackedEdge::n1 (boundary: -n0)
-  double h1 = 0;                                 ///< as PackedEdge::h1 (boundary: -h0)
+/// The mesh's face planes as structure of arrays (for the SIMD facing test):
+/// face t is front-facing from p_OC iff
+/// ((nx[t] px + ny[t] py) + nz[t] pz) - offset[t] > 0, evaluated in this order.
+struct FacePlanes {
+  std::vector<double> nx, ny, nz;  ///< unit outward normal, frame O
+  std::vector<double> offset;      ///< n . p for a point p of the face, m
 };
 
 /// For each grid cell, the edges that are contour edges for some camera
@@ -90,22 +87,19 @@ class EdgeLut {
   /// Mean number of candidate edges per cell.
   double mean_candidates() const;
   const EdgeLutOptions& options() const { return options_; }
-  /// One PackedEdge per mesh edge, in mesh.edges order.
-  const std::vector<PackedEdge>& packed_edges() const { return packed_; }
-  /// One EdgePlanes per mesh edge, in mesh.edges order.
-  const std::vector<EdgePlanes>& edge_planes() const { return planes_; }
-  /// Per mesh edge: 1 if its two faces have different labels (a possible
-  /// label edge), else 0; a byte each, so the facing test stays branch-free.
-  const std::vector<uint8_t>& labels_differ() const { return labels_differ_; }
+  /// One EdgeRecord per mesh edge, in mesh.edges order.
+  const std::vector<EdgeRecord>& edge_records() const { return records_; }
+  /// The mesh's face planes (copied, not recomputed: the facing test gives
+  /// the same answers as from the mesh's own arrays).
+  const FacePlanes& face_planes() const { return face_planes_; }
 
  private:
   EdgeLutOptions options_;
   size_t num_edges_ = 0, num_triangles_ = 0;
   std::vector<uint32_t> offsets_;  // per cell, into edges_; size num_cells + 1
   std::vector<int32_t> edges_;
-  std::vector<PackedEdge> packed_;
-  std::vector<EdgePlanes> planes_;
-  std::vector<uint8_t> labels_differ_;
+  std::vector<EdgeRecord> records_;
+  FacePlanes face_planes_;
 };
 
 /// Whether triangle `face` of `mesh` is front-facing from camera centre p_OC (m, frame O).
