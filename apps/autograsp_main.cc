@@ -4,6 +4,7 @@
 //   autograsp eval pick-place --trials N --seed S --out DIR
 //   autograsp eval mug-convergence --seed S --out DIR [--trials-per-cell N]
 //   autograsp eval mug-detect --images N --seed S --out DIR [--save-images]
+//   autograsp eval mug-track --sequences N --seed S --out DIR [--frames F] [--speed MM]
 //   autograsp eval orientation --samples N --seed S --out DIR [--weights FILE] [--variant FILE]
 //   autograsp dataset orientation --n N --seed S --out DIR
 //   autograsp train orientation --data DIR --epochs E --seed S --out FILE [--output
@@ -18,6 +19,7 @@
 #include "autograsp/common/log.h"
 #include "autograsp/eval/mug_convergence.h"
 #include "autograsp/eval/mug_detect.h"
+#include "autograsp/eval/mug_track.h"
 #include "autograsp/eval/orientation_dataset.h"
 #include "autograsp/eval/orientation_suite.h"
 #include "autograsp/eval/pick_place_suite.h"
@@ -144,6 +146,22 @@ int main(int argc, char** argv) {
   ev_md->add_option("--candidates", md.search.max_candidates, "peaks refined (symmetric model)");
   ev_md->add_option("--full-candidates", md.search.max_full_candidates,
                     "of those, refined with the full model");
+  // eval mug-track (paper 000, Sec. III-C: detection -> tracking -> giving up)
+  CLI::App* ev_mt = ev->add_subcommand(
+      "mug-track", "paper 000 Sec. III-C: tracking the mug through rendered stereo sequences");
+  ag::eval::MugTrackOptions mt;
+  std::string mt_out;
+  ev_mt->add_option("--sequences", mt.sequences, "rendered sequences (trials)");
+  ev_mt->add_option("--seed", mt.seed, "seed of the scenes, motions and noise");
+  ev_mt->add_option("--out", mt_out, "output directory")->required();
+  ev_mt->add_option("--frames", mt.frames, "frames with the mug per sequence");
+  ev_mt->add_option("--absent-frames", mt.absent_frames, "frames after the mug is taken away");
+  ev_mt->add_option("--speed", mt.peak_speed_mm_per_frame, "peak sliding speed, mm per frame");
+  ev_mt->add_option("--turn", mt.max_turn_deg_per_frame, "largest turn rate, deg per frame");
+  ev_mt->add_option("--patches-per-frame", mt.tracker.patches_per_frame,
+                    "global-search patches per detection frame (0: all)");
+  ev_mt->add_option("--occlusion", mt.scene.occlusion_probability, "probability of an occluder");
+
   // eval orientation (paper 002, Sec. 3.3)
   CLI::App* ev_or =
       ev->add_subcommand("orientation", "orientation estimators (moments, CNN) on fresh renders");
@@ -362,6 +380,28 @@ int main(int argc, char** argv) {
                 r->convergence_at_half_diameter);
     std::printf("wrote %s/convergence.csv, convergence.png, summary.json, trials.jsonl\n",
                 mc_out.c_str());
+    return 0;
+  }
+
+  if (*ev_mt) {
+    mt.root_dir = root;
+    {  // Fail before the run, not after it, if the output cannot be written.
+      std::error_code ec;
+      std::filesystem::create_directories(mt_out, ec);
+      if (ec) return Fail(ag::InvalidInput(mt_out + ": cannot create directory: " + ec.message()));
+    }
+    const bool tty = isatty(fileno(stderr));
+    auto r = ag::eval::RunMugTrack(mt, [&](int done, int total) {
+      if (tty) std::fprintf(stderr, "[%d/%d]\n", done, total);
+    });
+    if (!r.ok()) return Fail(r.status());
+    const ag::Status w = ag::eval::WriteSuiteReport(mt_out, *r);
+    if (!w.ok()) return Fail(w);
+    std::printf("%s\n", ag::eval::SummaryJson(*r).c_str());
+    int ok = 0;
+    for (const auto& t : r->trials) ok += t.success ? 1 : 0;
+    std::printf("%d of %zu sequences tracked\nwrote %s/summary.json, trials.jsonl\n", ok,
+                r->trials.size(), mt_out.c_str());
     return 0;
   }
 

@@ -110,6 +110,15 @@ Result<double> VerifiedStereoScore(const CnsObjectModel& m, const StereoRig& rig
   return score;
 }
 
+bool IsPlausiblePose(const CnsObjectModel& model, const GlobalSearchOptions& options,
+                     const Pose& X_LO, const Vec3& up_L) {
+  const double cos_tilt = X_LO.linear().col(2).dot(up_L.normalized());
+  const double tilt_deg = std::acos(std::clamp(cos_tilt, -1.0, 1.0)) * 180 / M_PI;
+  const double distance_m = (X_LO * model.centre_O).norm();
+  return tilt_deg <= options.max_tilt_deg && distance_m >= 0.75 * options.min_distance_m &&
+         distance_m <= 1.25 * options.max_distance_m;
+}
+
 Result<CnsObjectModel> CnsObjectModel::Build(TriangleMesh full,
                                              const std::string& asymmetric_label) {
   auto sym = MeshWithoutLabel(full, asymmetric_label);
@@ -584,11 +593,7 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
     if (!verified.ok()) return verified.status();
     cand.score = *verified;
     result.full_ms += stage.ElapsedMs();
-    const double tilt_deg =
-        std::acos(std::clamp(cand.X_LO.linear().col(2).dot(up_L_), -1.0, 1.0)) * 180 / M_PI;
-    const double distance_m = (cand.X_LO * m.centre_O).norm();
-    if (tilt_deg > options_.max_tilt_deg || distance_m < 0.75 * options_.min_distance_m ||
-        distance_m > 1.25 * options_.max_distance_m) {
+    if (!IsPlausiblePose(m, options_, cand.X_LO, up_L_)) {
       continue;  // implausible: not upright or out of the searched range
     }
     result.candidates.push_back(cand);

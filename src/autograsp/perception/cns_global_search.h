@@ -131,6 +131,12 @@ struct GlobalSearchOptions {
   Status Check() const;
 };
 
+/// The search's plausibility rule: the object's z axis within
+/// options.max_tilt_deg of up_L (any non-zero length) and its centre (frame
+/// L) within [0.75 min_distance_m, 1.25 max_distance_m] of the left camera.
+bool IsPlausiblePose(const CnsObjectModel& model, const GlobalSearchOptions& options,
+                     const Pose& X_LO, const Vec3& up_L);
+
 /// One refined candidate.
 struct GlobalSearchCandidate {
   Pose X_LO = Pose::Identity();  ///< final pose (object in left camera)

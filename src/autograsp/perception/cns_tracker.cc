@@ -51,6 +51,9 @@ void CnsTracker::Reset() {
 
 Result<TrackerUpdate> CnsTracker::Update(const CnsImage& cns_left, const CnsImage& cns_right,
                                          const Vec3& up_L) {
+  if (!up_L.allFinite() || up_L.norm() < 1e-9) {
+    return InvalidInput("CnsTracker::Update: up_L must be a finite non-zero vector");
+  }
   WallTimer timer;
   TrackerUpdate u;
   const TrackerMode before = mode_;
@@ -83,7 +86,8 @@ Result<TrackerUpdate> CnsTracker::Update(const CnsImage& cns_left, const CnsImag
                                      s.verify_sectors, s.verify_drop_sectors);
     if (!score.ok()) return score.status();
     u.score = *score;
-    bad_frames_ = *score < options_.lost_threshold ? bad_frames_ + 1 : 0;
+    u.plausible = !options_.implausible_is_bad || IsPlausiblePose(*model_, s, X_LO_, up_L);
+    bad_frames_ = (*score < options_.lost_threshold || !u.plausible) ? bad_frames_ + 1 : 0;
     if (bad_frames_ >= options_.lost_frames) Reset();
   }
   u.mode = mode_;

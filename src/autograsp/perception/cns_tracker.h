@@ -7,7 +7,12 @@
 /// the local search (cns_local_search.h) on the new pair. When the score
 /// stays below lost_threshold (0.5) for lost_frames (15) frames in a row, it
 /// switches back to detection. Scores are VerifiedStereoScore with the
-/// search's verification options, in both modes.
+/// search's verification options, in both modes. Not in the paper: a
+/// tracking frame whose pose the global search would reject as implausible
+/// (IsPlausiblePose: tilted beyond max_tilt_deg or out of range) is a bad
+/// frame too, whatever its score (implausible_is_bad): without it, a local
+/// search left on clutter after the object is taken away can keep a score
+/// above 0.5 and never give up (eval mug-track).
 ///
 /// Frames: L left camera, O object. Metres, radians, milliseconds.
 #include <optional>
@@ -23,6 +28,9 @@ struct CnsTrackerOptions {
   double detect_threshold = 0.65;  ///< detection -> tracking at this score or above
   double lost_threshold = 0.5;     ///< a tracking frame below this score is a bad frame
   int lost_frames = 15;            ///< bad frames in a row before tracking -> detection, >= 1
+  /// A tracking frame with an implausible pose (IsPlausiblePose with
+  /// `search`'s options) counts as bad whatever its score.
+  bool implausible_is_bad = true;
   /// Global-search patches scored per detection frame: 0 = all of them and
   /// the refinement in the same frame; k > 0 = k patches a frame, and the
   /// refinement in the frame that scores the last patch (the paper: one or two
@@ -47,8 +55,10 @@ struct TrackerUpdate {
   bool has_pose = false;
   Pose X_LO = Pose::Identity();  ///< the object's pose in the left camera (if has_pose)
   double score = 0;              ///< this frame's score (0 while a spread search is running)
-  int bad_frames = 0;            ///< consecutive tracking frames below lost_threshold
-  double elapsed_ms = 0;         ///< wall time of this Update, ms
+  /// Tracking: the pose passed IsPlausiblePose (or implausible_is_bad is off).
+  bool plausible = true;
+  int bad_frames = 0;     ///< consecutive tracking frames below lost_threshold
+  double elapsed_ms = 0;  ///< wall time of this Update, ms
 };
 
 /// The detect/track state machine. Keeps a pointer to `model` (must outlive it).
@@ -58,7 +68,8 @@ class CnsTracker {
   static Result<CnsTracker> Create(const CnsObjectModel* model, const StereoRig& rig,
                                    const CnsTrackerOptions& options);
   /// Processes the next pair, with the object's up direction in the left
-  /// camera. Errors: as CnsGlobalSearch and RefinePose (the state is kept).
+  /// camera. Errors: InvalidInput if up_L is not finite or zero; as CnsGlobalSearch and
+  /// RefinePose (the state is kept).
   Result<TrackerUpdate> Update(const CnsImage& cns_left, const CnsImage& cns_right,
                                const Vec3& up_L);
   TrackerMode mode() const { return mode_; }

@@ -210,4 +210,26 @@ TEST(CnsGlobalSearch, RejectsBadInputs) {
   EXPECT_FALSE(pc::CnsGlobalSearch::Create(nullptr, rig, {}).ok());
 }
 
+TEST(GlobalSearch, PlausiblePosesAreUprightAndInRange) {
+  auto model = pc::CnsObjectModel::Build(pc::testing::Mug(), "handle");
+  ASSERT_TRUE(model.ok());
+  const pc::GlobalSearchOptions o;  // 25 deg, [0.25, 0.65] m (x 0.75, x 1.25)
+  const ag::Vec3 up_L(0, -1, 0);    // the table normal: image up
+  // Upright: the mug's z along up_L, its centre 0.5 m ahead.
+  ag::Mat3 R;
+  R << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  const auto at = [&](const ag::Mat3& rot, double depth) {
+    return ag::MakePose(rot, ag::Vec3(0, 0, depth) - rot * model->centre_O);
+  };
+  EXPECT_TRUE(pc::IsPlausiblePose(*model, o, at(R, 0.5), up_L));
+  EXPECT_TRUE(pc::IsPlausiblePose(*model, o, at(R, 0.5), 3 * up_L)) << "any length of up";
+  const ag::Mat3 tilt20 = Eigen::AngleAxisd(20 * M_PI / 180, ag::Vec3::UnitX()).toRotationMatrix();
+  const ag::Mat3 tilt30 = Eigen::AngleAxisd(30 * M_PI / 180, ag::Vec3::UnitX()).toRotationMatrix();
+  EXPECT_TRUE(pc::IsPlausiblePose(*model, o, at(tilt20 * R, 0.5), up_L));
+  EXPECT_FALSE(pc::IsPlausiblePose(*model, o, at(tilt30 * R, 0.5), up_L));
+  EXPECT_TRUE(pc::IsPlausiblePose(*model, o, at(R, 0.8), up_L));    // <= 1.25 x 0.65
+  EXPECT_FALSE(pc::IsPlausiblePose(*model, o, at(R, 0.85), up_L));  // > 0.8125 m
+  EXPECT_FALSE(pc::IsPlausiblePose(*model, o, at(R, 0.18), up_L));  // < 0.1875 m
+}
+
 }  // namespace
