@@ -44,10 +44,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       ro.apply_distortion = k == 2;
       ro.remove_hidden = k == 3;
       ro.skip_outside_image = k != 1;
+      ro.label_edges = k != 2;
+      ro.normal_angles = k % 2 == 0;
       auto with_lut = pc::RasterizeContour(*mesh, *lut, cam, X_CO, ro);
       auto brute = pc::RasterizeContourBruteForce(*mesh, cam, X_CO, ro);
-      if (with_lut.ok() != brute.ok()) __builtin_trap();
-      if (with_lut.ok() && with_lut->size() != brute->size()) __builtin_trap();
+      if (!with_lut.ok() || !brute.ok()) __builtin_trap();  // valid inputs
+      // The same selection and kernels: the same points, bit for bit.
+      if (with_lut->size() != brute->size()) __builtin_trap();
+      for (size_t i = 0; i < brute->size(); ++i) {
+        const pc::MeshContourPoint &a = (*with_lut)[i], &b = (*brute)[i];
+        if (a.px != b.px || a.normal != b.normal || a.normal_angle_rad != b.normal_angle_rad ||
+            a.inv_depth_per_m != b.inv_depth_per_m) {
+          __builtin_trap();
+        }
+      }
     }
   }
   return 0;

@@ -161,18 +161,22 @@ Result<SuiteReport> RunMugTrack(const MugTrackOptions& options, const MugTrackPr
     const double on_target_fraction =
         after_lock > 0 ? static_cast<double>(on_target) / after_lock : 0;
     t.metrics["frames_to_lock"] = {static_cast<double>(lock >= 0 ? lock : options.frames)};
-    t.metrics["on_target_fraction"] = {on_target_fraction};
+    // Tracking quality only where there was tracking (detection misses are
+    // frames_to_lock == frames).
+    if (lock >= 0) t.metrics["on_target_fraction"] = {on_target_fraction};
     t.metrics["losses"] = {static_cast<double>(losses)};
     t.metrics["off_target_frames"] = {static_cast<double>(off_target)};
     t.metrics["turn_deg_per_frame"] = {turn_deg};
     t.metrics["occluded"] = {first->occluded ? 1.0 : 0.0};
-    if (options.absent_frames > 0 && tracking_at_removal) {
-      t.metrics["give_up_frames"] = {
-          static_cast<double>(give_up > 0 ? give_up : options.absent_frames + 1)};
+    if (options.absent_frames > 0) {
       t.metrics["false_locks_absent"] = {static_cast<double>(false_locks)};
+      if (tracking_at_removal) {
+        t.metrics["give_up_frames"] = {
+            static_cast<double>(give_up > 0 ? give_up : options.absent_frames + 1)};
+      }
     }
     const bool gave_up = !tracking_at_removal || give_up > 0 || options.absent_frames == 0;
-    t.success = lock >= 0 && on_target_fraction >= 0.9 && gave_up;
+    t.success = lock >= 0 && on_target_fraction >= 0.9 && gave_up && false_locks == 0;
     if (lock < 0) {
       t.failure_reason = "never locked in " + std::to_string(options.frames) + " frames";
     } else if (on_target_fraction < 0.9) {
@@ -183,6 +187,9 @@ Result<SuiteReport> RunMugTrack(const MugTrackOptions& options, const MugTrackPr
       t.failure_reason = "still tracking " + std::to_string(options.absent_frames) +
                          " frames after the mug was taken away (lost_frames " +
                          std::to_string(lost_frames) + ")";
+    } else if (false_locks > 0) {
+      t.failure_reason =
+          "locked on clutter " + std::to_string(false_locks) + " time(s) while the mug was away";
     }
     t.wall_time_s = wall.ElapsedMs() / 1000;
     report.trials.push_back(std::move(t));

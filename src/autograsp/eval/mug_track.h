@@ -14,15 +14,18 @@
 /// the truth is used only to score.
 ///
 /// Metrics per sequence: frames_to_lock (the first frame in tracking mode,
-/// counted from 0; `frames` if never), on_target_fraction (of the frames
-/// with the mug from the lock on: tracking with the centre within
-/// on_target_distance_m), track_error_mm (centre error, every tracking frame
-/// with the mug), losses (tracking -> detection switches with the mug
-/// there), off_target_frames (tracking frames more than 2 x
-/// on_target_distance_m off), give_up_frames (frames after the mug is taken
-/// away until the tracker is back in detection; absent_frames + 1 if never).
-/// A sequence succeeds if it locks, stays on target in >= 90 % of its
-/// frames, and gives up while the mug is away.
+/// counted from 0; `frames` if never), on_target_fraction (sequences that
+/// locked: of the frames with the mug from the lock on, those tracking with
+/// the centre within on_target_distance_m), track_error_mm (centre error,
+/// every tracking frame with the mug), track_score, losses (tracking ->
+/// detection switches with the mug there), off_target_frames (tracking
+/// frames more than 2 x on_target_distance_m off), give_up_frames
+/// (sequences tracking when the mug is taken away: frames until the tracker
+/// is back in detection; absent_frames + 1 if never), false_locks_absent
+/// (switches to tracking while the mug is away: clutter locked),
+/// absent_track_score (scores of tracking frames while the mug is away).
+/// A sequence succeeds if it locks, is on target in >= 90 % of the frames
+/// from the lock on, gives up while the mug is away and locks nothing then.
 #include <cstdint>
 #include <functional>
 #include <string>

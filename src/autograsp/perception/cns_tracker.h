@@ -57,7 +57,8 @@ struct TrackerUpdate {
   double score = 0;              ///< this frame's score (0 while a spread search is running)
   /// Tracking: the pose passed IsPlausiblePose (or implausible_is_bad is off).
   bool plausible = true;
-  int bad_frames = 0;     ///< consecutive tracking frames below lost_threshold
+  /// Consecutive bad tracking frames (below lost_threshold, or implausible).
+  int bad_frames = 0;
   double elapsed_ms = 0;  ///< wall time of this Update, ms
 };
 

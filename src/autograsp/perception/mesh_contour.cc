@@ -17,10 +17,12 @@ Status CheckInputs(const CameraIntrinsics& cam, const Pose& X_CO, const RasterOp
   if (!(cam.K(0, 0) > 0) || !(cam.K(1, 1) > 0) || !cam.K.allFinite() || !cam.dist.allFinite()) {
     return InvalidInput("RasterizeContour: intrinsics need finite K with fx, fy > 0");
   }
-  if (options.skip_outside_image && (cam.width <= 0 || cam.height <= 0)) {
+  const bool needs_size =
+      options.skip_outside_image || options.point_spacing_px > 0 || options.remove_hidden;
+  if (needs_size && (cam.width <= 0 || cam.height <= 0)) {
     return InvalidInput(
-        "RasterizeContour: skip_outside_image needs the intrinsics' width and height > 0 "
-        "(got " +
+        "RasterizeContour: skip_outside_image, point_spacing_px > 0 and remove_hidden need the "
+        "intrinsics' width and height > 0 (got " +
         std::to_string(cam.width) + "x" + std::to_string(cam.height) + ")");
   }
   return Status::Ok();
@@ -55,10 +57,17 @@ void FillDepthBuffer(const TriangleMesh& mesh, const CameraIntrinsics& cam, cons
     if (A.z() == 0 || B.z() == 0 || C.z() == 0) continue;
     const double area = (B.x() - A.x()) * (C.y() - A.y()) - (B.y() - A.y()) * (C.x() - A.x());
     if (std::abs(area) < 1e-12) continue;
-    const int bu0 = std::max(u0, static_cast<int>(std::ceil(std::min({A.x(), B.x(), C.x()}))));
-    const int bu1 = std::min(u1, static_cast<int>(std::floor(std::max({A.x(), B.x(), C.x()}))));
-    const int bv0 = std::max(v0, static_cast<int>(std::ceil(std::min({A.y(), B.y(), C.y()}))));
-    const int bv1 = std::min(v1, static_cast<int>(std::floor(std::max({A.y(), B.y(), C.y()}))));
+    // The triangle's pixel box within the buffer, clamped before the casts
+    // (a vertex near the camera projects far beyond int).
+    const auto lo = [](double a, double b, double c, int limit) {
+      return static_cast<int>(std::max<double>(limit, std::ceil(std::min({a, b, c}))));
+    };
+    const auto hi = [](double a, double b, double c, int limit) {
+      return static_cast<int>(std::min<double>(limit, std::floor(std::max({a, b, c}))));
+    };
+    const int bu0 = lo(A.x(), B.x(), C.x(), u0), bu1 = hi(A.x(), B.x(), C.x(), u1);
+    const int bv0 = lo(A.y(), B.y(), C.y(), v0), bv1 = hi(A.y(), B.y(), C.y(), v1);
+    if (bu0 > bu1 || bv0 > bv1) continue;
     const double inv_area = 1.0 / area;
     for (int v = bv0; v <= bv1; ++v) {
       for (int u = bu0; u <= bu1; ++u) {
@@ -80,18 +89,21 @@ void RemoveSelfHidden(const TriangleMesh& mesh, const CameraIntrinsics& cam, con
                       double tolerance_m, double min_depth_m,
                       std::vector<MeshContourPoint>* points) {
   if (points->empty()) return;
-  int u0 = INT32_MAX, v0 = INT32_MAX, u1 = INT32_MIN, v1 = INT32_MIN;
+  // The points' pixel box (points are within the emission bounds, but the
+  // arithmetic stays in 64 bits and in range whatever the image size).
+  constexpr double kFar = 1 << 30;
+  int64_t u0 = INT64_MAX, v0 = INT64_MAX, u1 = INT64_MIN, v1 = INT64_MIN;
   for (const auto& p : *points) {
-    const int u = static_cast<int>(std::lround(p.px.x()));
-    const int v = static_cast<int>(std::lround(p.px.y()));
+    if (!(std::abs(p.px.x()) < kFar) || !(std::abs(p.px.y()) < kFar)) continue;
+    const int64_t u = std::llround(p.px.x()), v = std::llround(p.px.y());
     u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
   }
+  if (u0 > u1 || (u1 - u0 + 1) * (v1 - v0 + 1) > (int64_t{1} << 24)) return;
   DepthBuffer buf;
-  buf.u0 = u0;
-  buf.v0 = v0;
-  buf.width = u1 - u0 + 1;
-  buf.height = v1 - v0 + 1;
-  if (static_cast<int64_t>(buf.width) * buf.height > (int64_t{1} << 24)) return;
+  buf.u0 = static_cast<int>(u0);
+  buf.v0 = static_cast<int>(v0);
+  buf.width = static_cast<int>(u1 - u0 + 1);
+  buf.height = static_cast<int>(v1 - v0 + 1);
   FillDepthBuffer(mesh, cam, X_CO, min_depth_m, &buf);
   RemoveHiddenPoints(buf, tolerance_m, points);
 }
@@ -120,9 +132,14 @@ internal::ContourKernelParams KernelParams(const CameraIntrinsics& cam, const Po
   for (int i = 0; i < 5; ++i) p.dist[i] = cam.dist[i];
   p.distort = options.apply_distortion;
   p.min_depth_m = options.min_depth_m;
-  p.width = cam.width;
-  p.height = cam.height;
-  p.skip_outside = options.skip_outside_image;
+  // Bounds (CheckInputs: an image size whenever spacing or skipping needs it).
+  const double w = cam.width, h = cam.height;
+  p.bounded = cam.width > 0 && cam.height > 0;
+  const double margin = options.skip_outside_image ? 0.0 : std::max(w, h);
+  p.u_min = -margin;
+  p.v_min = -margin;
+  p.u_max = w + margin;
+  p.v_max = h + margin;
   p.normal_angles = options.normal_angles;
   p.spacing_px = options.point_spacing_px;
   return p;
@@ -270,7 +287,12 @@ Result<DepthBuffer> RenderDepthBuffer(const TriangleMesh& mesh, const CameraIntr
 void RemoveHiddenPoints(const DepthBuffer& buffer, double tolerance_m,
                         std::vector<MeshContourPoint>* points) {
   auto keep = points->begin();
+  constexpr double kFar = 1 << 30;  // beyond any buffer (and int)
   for (const auto& p : *points) {
+    if (!(std::abs(p.px.x()) < kFar) || !(std::abs(p.px.y()) < kFar)) {
+      *keep++ = p;
+      continue;
+    }
     const float z =
         buffer.At(static_cast<int>(std::lround(p.px.x())), static_cast<int>(std::lround(p.px.y())));
     if (!(z < p.depth_m() - tolerance_m)) *keep++ = p;

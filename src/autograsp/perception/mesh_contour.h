@@ -46,7 +46,8 @@ struct MeshContourPoint {
 struct RasterOptions {
   /// 0: one point per contour edge at the midpoint of its projected
   /// endpoints (the paper). > 0: ceil(length / spacing) points evenly spaced
-  /// along each projected edge (at fractions (k + 1/2) / count), px.
+  /// along each projected edge (at fractions (k + 1/2) / count), px; needs
+  /// the intrinsics' width and height > 0.
   double point_spacing_px = 0;
   /// Apply the calibration's distortion (k1, k2, p1, p2, k3) when projecting
   /// the endpoints. Off by default: the paper projects with the pinhole only.
@@ -57,7 +58,12 @@ struct RasterOptions {
   /// Add label edges (faces of different labels, both front-facing).
   bool label_edges = true;
   /// Skip points outside [0, width) x [0, height) (the paper skips midpoints
-  /// outside the image); needs the intrinsics' width and height > 0.
+  /// outside the image); needs the intrinsics' width and height > 0. If
+  /// false, points outside the image are kept up to max(width, height) px
+  /// beyond each border (farther ones are dropped, so that an edge with an
+  /// endpoint just beyond min_depth_m, which projects arbitrarily far, adds
+  /// a bounded number of points); without an image size only midpoints can
+  /// be made, and all are kept.
   bool skip_outside_image = true;
   /// Edges with an endpoint at depth z_C below this are skipped, m, > 0.
   double min_depth_m = 1e-3;
@@ -66,6 +72,7 @@ struct RasterOptions {
   /// hidden_tolerance_m at their pixel of a z-buffer of the mesh, are dropped.
   /// Costs a z-buffer rasterization of the mesh per call (about 0.1 ms for
   /// the mug), so it is meant for scoring a final pose, not for searching.
+  /// Needs the intrinsics' width and height > 0.
   bool remove_hidden = false;
   double hidden_tolerance_m = 0.003;  ///< m, > 0
   /// InvalidInput if a field is out of range (spacing < 0 or not finite,
@@ -104,8 +111,10 @@ void RemoveHiddenPoints(const DepthBuffer& buffer, double tolerance_m,
 /// camera is nearer than the table covers), projected, one or more points
 /// per edge in edge order. The result equals RasterizeContourBruteForce.
 /// Errors: InvalidInput if `options` fail Check(), X_CO is not finite, K's
-/// fx or fy is not positive, skip_outside_image is set without an image size,
-/// or `lut` was built for another mesh.
+/// fx or fy is not positive, skip_outside_image, point_spacing_px > 0 or
+/// remove_hidden is set without an image size, or `lut` was built for another
+/// mesh (EdgeLut::Matches: the same edge and triangle counts; a different
+/// mesh with equal counts is not detected).
 Result<std::vector<MeshContourPoint>> RasterizeContour(const TriangleMesh& mesh, const EdgeLut& lut,
                                                        const CameraIntrinsics& intrinsics,
                                                        const Pose& X_CO,

@@ -34,7 +34,7 @@ inline bool FacesCamera(double nx, double ny, double nz, double offset, const do
 /// facings differ, or both front with different labels and label_edges).
 /// Bit 1: its image normal must point to the positive side of the plane
 /// through the camera centre and the edge (normal m = a x b, frame C): see
-/// ContourDecision in mesh_contour.cc.
+/// ContourDecision in mesh_contour_kernels.cc.
 const std::array<uint8_t, 256>& ContourDecisionTable();
 constexpr int kFacing0Shift = 5, kFacing1Shift = 6, kLabelEdgesShift = 7;
 
@@ -46,8 +46,12 @@ struct ContourKernelParams {
   double dist[5] = {};                              ///< k1, k2, p1, p2, k3 (used if distort)
   bool distort = false;
   double min_depth_m = 0;
-  double width = 0, height = 0;  ///< image size, px
-  bool skip_outside = false;
+  /// Points are emitted only inside [u_min, u_max) x [v_min, v_max) if
+  /// `bounded` (the image with skip_outside_image; else the image widened by
+  /// its larger side on every side; unbounded only for midpoints without an
+  /// image size), px.
+  bool bounded = false;
+  double u_min = 0, v_min = 0, u_max = 0, v_max = 0;
   bool normal_angles = false;
   double spacing_px = 0;  ///< RasterOptions::point_spacing_px
 };
@@ -79,26 +83,50 @@ struct ProjectedEdge {
 };
 
 /// Appends the points of one valid projected edge (both endpoints deeper
-/// than min_depth_m): its midpoint (spacing 0) or points spaced along it.
+/// than min_depth_m): its midpoint (spacing 0) or points spaced along it,
+/// those inside the bounds. Spaced points are looked for only where the edge
+/// crosses the bounds, so an edge that projects millions of pixels long (an
+/// endpoint just beyond min_depth_m) costs what its visible part costs.
 inline void EmitEdgePoints(const ContourKernelParams& p, const ProjectedEdge& e,
                            std::vector<MeshContourPoint>* out) {
   const auto inside = [&p](double u, double v) {
-    return u >= 0 && v >= 0 && u < p.width && v < p.height;
+    return !p.bounded || (u >= p.u_min && v >= p.v_min && u < p.u_max && v < p.v_max);
   };
   if (p.spacing_px <= 0) {
     const double u = 0.5 * (e.ua + e.ub), v = 0.5 * (e.va + e.vb);
-    if (!p.skip_outside || inside(u, v)) {
+    if (inside(u, v)) {
       out->push_back({{u, v}, e.angle, {e.nx, e.ny}, 0.5 * e.iza + 0.5 * e.izb});
     }
     return;
   }
   const double du = e.ub - e.ua, dv = e.vb - e.va;
   const double length = std::sqrt(du * du + dv * dv);
-  const int count = std::max(1, static_cast<int>(std::ceil(length / p.spacing_px)));
-  for (int k = 0; k < count; ++k) {
+  // Points at fractions s_k = (k + 1/2) / count; count may exceed int.
+  const double count = std::max(1.0, std::ceil(length / p.spacing_px));
+  // The fractions where the edge is within the bounds (Liang-Barsky; spacing
+  // needs bounds: CheckInputs), widened by one point each way: the loop then
+  // visits every point the bounds keep, and the test below decides.
+  double s0 = 0, s1 = 1;
+  const auto clip = [&s0, &s1](double q, double r) {  // keep s with q s <= r
+    if (q == 0) {
+      if (r < 0) s1 = -1;
+    } else if (q > 0) {
+      s1 = std::min(s1, r / q);
+    } else {
+      s0 = std::max(s0, r / q);
+    }
+  };
+  clip(-du, e.ua - p.u_min);
+  clip(du, p.u_max - e.ua);
+  clip(-dv, e.va - p.v_min);
+  clip(dv, p.v_max - e.va);
+  if (!(s0 <= s1)) return;
+  const double k0 = std::max(0.0, std::floor(s0 * count - 0.5) - 1);
+  const double k1 = std::min(count - 1, std::ceil(s1 * count - 0.5) + 1);
+  for (double k = k0; k <= k1; ++k) {
     const double s = (k + 0.5) / count;
     const double u = e.ua + du * s, v = e.va + dv * s;
-    if (!p.skip_outside || inside(u, v)) {
+    if (inside(u, v)) {
       out->push_back({{u, v}, e.angle, {e.nx, e.ny}, (1 - s) * e.iza + s * e.izb});
     }
   }

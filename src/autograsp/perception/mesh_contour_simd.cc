@@ -110,7 +110,8 @@ AG_AVX2 void EmitContourPointsAvx2(const ContourKernelParams& p, const double* v
                                    const SelectedEdges& edges, std::vector<MeshContourPoint>* out) {
   const __m256d sign = Set(-0.0), zero = _mm256_setzero_pd(), one = Set(1.0);
   const __m256d fx = Set(p.fx), fy = Set(p.fy), skew = Set(p.skew), cx = Set(p.cx), cy = Set(p.cy),
-                min_depth = Set(p.min_depth_m), width = Set(p.width), height = Set(p.height);
+                min_depth = Set(p.min_depth_m), u_min = Set(p.u_min), v_min = Set(p.v_min),
+                u_max = Set(p.u_max), v_max = Set(p.v_max);
   // Midpoints are written in place: at most one per edge.
   const size_t first = out->size();
   if (p.spacing_px <= 0) out->resize(first + edges.n);
@@ -156,11 +157,11 @@ AG_AVX2 void EmitContourPointsAvx2(const ContourKernelParams& p, const double* v
       const __m256d u = Mul(half, Add(ua, ub)), v = Mul(half, Add(va, vb));
       const __m256d iz = Add(Mul(half, iza), Mul(half, izb));
       int keep = valid;
-      if (p.skip_outside) {
+      if (p.bounded) {
         const __m256d inside = _mm256_and_pd(
-            _mm256_and_pd(_mm256_cmp_pd(u, zero, _CMP_GE_OQ), _mm256_cmp_pd(v, zero, _CMP_GE_OQ)),
-            _mm256_and_pd(_mm256_cmp_pd(u, width, _CMP_LT_OQ),
-                          _mm256_cmp_pd(v, height, _CMP_LT_OQ)));
+            _mm256_and_pd(_mm256_cmp_pd(u, u_min, _CMP_GE_OQ), _mm256_cmp_pd(v, v_min, _CMP_GE_OQ)),
+            _mm256_and_pd(_mm256_cmp_pd(u, u_max, _CMP_LT_OQ),
+                          _mm256_cmp_pd(v, v_max, _CMP_LT_OQ)));
         keep &= _mm256_movemask_pd(inside);
       }
       alignas(32) double lane[6][4];

@@ -1,8 +1,9 @@
+#include "autograsp/perception/box_localizer.h"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 
-#include "autograsp/perception/box_localizer.h"
 #include "autograsp/perception/color_blob.h"
 #include "autograsp/perception/stereo.h"
 #include "autograsp/perception/stereo_box_locator.h"

@@ -7,9 +7,8 @@
 #include <functional>
 #include <random>
 
-#include "autograsp/perception/test/synthetic_images.h"
-
 #include "autograsp/perception/test/gray_images.h"
+#include "autograsp/perception/test/synthetic_images.h"
 
 namespace autograsp::perception {
 namespace {

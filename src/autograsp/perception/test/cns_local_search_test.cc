@@ -1,4 +1,3 @@
-#include "autograsp/perception/test/mug_fixture.h"
 #include "autograsp/perception/cns_local_search.h"
 
 #include <gtest/gtest.h>
@@ -11,12 +10,12 @@
 
 #include "autograsp/common/rng.h"
 #include "autograsp/perception/cns_image.h"
+#include "autograsp/perception/test/mug_fixture.h"
 
 namespace ag = autograsp;
 namespace pc = autograsp::perception;
 
 namespace {
-
 
 using autograsp::perception::testing::Mug;
 using autograsp::perception::testing::MugLut;

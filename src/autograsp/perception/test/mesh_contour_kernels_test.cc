@@ -97,9 +97,13 @@ TEST(MeshContourKernels, EmitAvx2EqualsScalar) {
     p.distort = k % 5 == 0;
     for (double& d : p.dist) d = 0.05 * u(rng);
     p.min_depth_m = 0.04;
-    p.width = 640;
-    p.height = 480;
-    p.skip_outside = bit(rng);
+    // The image, or the image widened by 640 px (skip_outside_image false).
+    const bool skip = bit(rng);
+    p.bounded = true;
+    p.u_min = skip ? 0 : -640;
+    p.v_min = skip ? 0 : -640;
+    p.u_max = skip ? 640 : 1280;
+    p.v_max = skip ? 480 : 1120;
     p.normal_angles = bit(rng);
     p.spacing_px = (k % 4 == 0) ? 0.0 : (k % 4) * 1.5;
     const size_t n = 1 + k % 67;  // every length mod 4
@@ -116,7 +120,7 @@ TEST(MeshContourKernels, EmitAvx2EqualsScalar) {
     in::EmitContourPointsAvx2(p, mug.vertices[0].data(), edges, &b);
     ExpectSamePoints(a, b, "case " + std::to_string(k));
     points += static_cast<int>(a.size()) - 3;
-    if (p.spacing_px == 0 && !p.skip_outside && a.size() - 3 < n) ++near_skipped;
+    if (p.spacing_px == 0 && !skip && a.size() - 3 < n) ++near_skipped;
   }
   EXPECT_GT(points, 2000);
   EXPECT_GT(near_skipped, 0) << "some edges must be nearer than min_depth_m";
@@ -139,6 +143,19 @@ TEST(MeshContourKernels, DecisionTableFollowsTheContourRule) {
   EXPECT_EQ(table[silhouette], 1 | 2);
   // Its mirror (face 0 runs v[1] -> v[0]): the other side.
   EXPECT_EQ(table[1 << in::kFacing0Shift], 1);
+  // A label edge (both faces front, face 1's label larger): the normal
+  // points towards face 1, which lies on the positive side of m if it runs
+  // v[1] -> v[0] (forward1 unset), else on the negative side.
+  const int label = pc::EdgeRecord::kLabelsDiffer | pc::EdgeRecord::kLabel1Larger |
+                    (1 << in::kFacing0Shift) | (1 << in::kFacing1Shift) |
+                    (1 << in::kLabelEdgesShift);
+  EXPECT_EQ(table[label], 1 | 2);
+  EXPECT_EQ(table[label | pc::EdgeRecord::kForward1], 1);
+  EXPECT_EQ(table[label & ~(1 << in::kLabelEdgesShift)] & 1, 0) << "label edges off";
+  // A boundary edge is always in the contour; its only face is the reference.
+  EXPECT_EQ(table[pc::EdgeRecord::kBoundary | pc::EdgeRecord::kForward0], 1);
+  EXPECT_EQ(table[pc::EdgeRecord::kBoundary | pc::EdgeRecord::kForward0 | (1 << in::kFacing0Shift)],
+            1 | 2);
 }
 
 }  // namespace

@@ -330,4 +330,51 @@ TEST(MeshContour, DistortionMovesPointsAsTheModelSays) {
   }
 }
 
+TEST(MeshContour, AnEdgeProjectingFarOutsideCostsOnlyItsVisiblePoints) {
+  // One triangle in the camera frame; C just beyond min_depth_m (1 mm) and
+  // 10 m to the side: edges AC and BC project ~5e6 px long.
+  auto tri = pc::BuildTriangleMesh({{0, 0, 0.5}, {0.05, 0, 0.5}, {10, 0.2, 0.00105}}, {{0, 1, 2}},
+                                   {}, {}, "triangle");
+  ASSERT_TRUE(tri.ok()) << tri.status().ToString();
+  const ag::Pose X_CO = ag::Pose::Identity();
+  pc::RasterOptions o;
+  o.point_spacing_px = 2;
+  auto in = pc::RasterizeContourBruteForce(*tri, Camera(), X_CO, o);
+  ASSERT_TRUE(in.ok()) << in.status().ToString();
+  // The points the unclipped rule gives: every (k + 1/2) / count of every
+  // edge, kept if inside the image.
+  const auto project = [](const Eigen::Vector3d& p) {
+    return Eigen::Vector2d(500 * p.x() / p.z() + 320, 500 * p.y() / p.z() + 240);
+  };
+  size_t expected = 0;
+  for (const auto& e : tri->edges) {
+    const Eigen::Vector2d a = project(tri->vertices[e.v[0]]), b = project(tri->vertices[e.v[1]]);
+    const double count = std::max(1.0, std::ceil((b - a).norm() / 2));
+    for (double k = 0; k < count; ++k) {
+      const Eigen::Vector2d q = a + (b - a) * ((k + 0.5) / count);
+      expected += (q.x() >= 0 && q.y() >= 0 && q.x() < 640 && q.y() < 480) ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(in->size(), expected);
+  EXPECT_GT(expected, 100u);
+  for (const auto& p : *in) EXPECT_TRUE(p.px.x() >= 0 && p.px.x() < 640) << p.px.x();
+  // Kept outside the image: only within 640 px of it, not millions of points.
+  o.skip_outside_image = false;
+  auto all = pc::RasterizeContourBruteForce(*tri, Camera(), X_CO, o);
+  ASSERT_TRUE(all.ok());
+  EXPECT_GT(all->size(), in->size());
+  EXPECT_LT(all->size(), 3000u);
+  for (const auto& p : *all) {
+    EXPECT_TRUE(p.px.x() >= -640 && p.px.x() < 1280 && p.px.y() >= -640 && p.px.y() < 1120);
+  }
+  // Spacing, skipping and hidden-line removal need an image size.
+  pc::CameraIntrinsics no_size = Camera();
+  no_size.width = 0;
+  EXPECT_FALSE(pc::RasterizeContourBruteForce(*tri, no_size, X_CO, o).ok());
+  o.point_spacing_px = 0;
+  EXPECT_TRUE(pc::RasterizeContourBruteForce(*tri, no_size, X_CO, o).ok()) << "midpoints need none";
+  o.remove_hidden = true;
+  EXPECT_FALSE(pc::RasterizeContourBruteForce(*tri, no_size, X_CO, o).ok());
+}
+
 }  // namespace

@@ -1,13 +1,11 @@
 // The orientation CNN: periodic loss and error (eq. 6-7), preprocessing, weights files,
 // data set parsing, and a short training run whose loss must fall.
 #include "autograsp/perception/orientation_cnn.h"
-#include "autograsp/perception/orientation_cnn_internal.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cctype>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "autograsp/perception/orientation_cnn_internal.h"
 #include "autograsp/perception/orientation_cnn_training.h"
 
 namespace autograsp::perception {
@@ -54,9 +53,9 @@ fs::path TempDir(const std::string& name) {
       if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     }
   }
-  const fs::path d = fs::temp_directory_path() /
-                     ("autograsp_orientation_cnn_test_" + std::to_string(::getpid()) + "_" +
-                      test + "_" + name);
+  const fs::path d =
+      fs::temp_directory_path() /
+      ("autograsp_orientation_cnn_test_" + std::to_string(::getpid()) + "_" + test + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
