@@ -106,23 +106,26 @@ inline void EmitEdgePoints(const ContourKernelParams& p, const ProjectedEdge& e,
   // The fractions where the edge is within the bounds (Liang-Barsky; spacing
   // needs bounds: CheckInputs), widened by one point each way: the loop then
   // visits every point the bounds keep, and the test below decides.
-  double s0 = 0, s1 = 1;
-  const auto clip = [&s0, &s1](double q, double r) {  // keep s with q s <= r
-    if (q == 0) {
-      if (r < 0) s1 = -1;
-    } else if (q > 0) {
-      s1 = std::min(s1, r / q);
-    } else {
-      s0 = std::max(s0, r / q);
-    }
-  };
-  clip(-du, e.ua - p.u_min);
-  clip(du, p.u_max - e.ua);
-  clip(-dv, e.va - p.v_min);
-  clip(dv, p.v_max - e.va);
-  if (!(s0 <= s1)) return;
-  const double k0 = std::max(0.0, std::floor(s0 * count - 0.5) - 1);
-  const double k1 = std::min(count - 1, std::ceil(s1 * count - 0.5) + 1);
+  double k0 = 0, k1 = count - 1;
+  if (!inside(e.ua, e.va) || !inside(e.ub, e.vb)) {  // (both inside: the whole edge is)
+    double s0 = 0, s1 = 1;
+    const auto clip = [&s0, &s1](double q, double r) {  // keep s with q s <= r
+      if (q == 0) {
+        if (r < 0) s1 = -1;
+      } else if (q > 0) {
+        s1 = std::min(s1, r / q);
+      } else {
+        s0 = std::max(s0, r / q);
+      }
+    };
+    clip(-du, e.ua - p.u_min);
+    clip(du, p.u_max - e.ua);
+    clip(-dv, e.va - p.v_min);
+    clip(dv, p.v_max - e.va);
+    if (!(s0 <= s1)) return;
+    k0 = std::max(0.0, std::floor(s0 * count - 0.5) - 1);
+    k1 = std::min(count - 1, std::ceil(s1 * count - 0.5) + 1);
+  }
   for (double k = k0; k <= k1; ++k) {
     const double s = (k + 0.5) / count;
     const double u = e.ua + du * s, v = e.va + dv * s;
