@@ -81,12 +81,18 @@ Result<std::vector<PrPoint>> PrecisionRecallCurve(const std::vector<double>& sco
   return curve;
 }
 
+Result<perception::CnsObjectModel> LoadDetectorModel(const std::string& root_dir,
+                                                     const std::string& mesh,
+                                                     const std::string& asymmetric_label) {
+  auto loaded = perception::LoadObjMesh(ResolvePath(root_dir, mesh));
+  if (!loaded.ok()) return loaded.status();
+  return perception::CnsObjectModel::Build(std::move(loaded).value(), asymmetric_label);
+}
+
 Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
                                      const MugDetectProgress& progress) {
   AG_RETURN_IF_ERROR(options.Check());
-  auto mesh = perception::LoadObjMesh(ResolvePath(options.root_dir, options.mesh));
-  if (!mesh.ok()) return mesh.status();
-  auto model = perception::CnsObjectModel::Build(std::move(mesh).value(), options.asymmetric_label);
+  auto model = LoadDetectorModel(options.root_dir, options.mesh, options.asymmetric_label);
   if (!model.ok()) return model.status();
   ClutterSceneOptions scene_options = options.scene;
   scene_options.root_dir = options.root_dir;

@@ -29,6 +29,13 @@
 
 namespace autograsp::eval {
 
+/// The detector's model of the mug: the OBJ mesh at `mesh` (relative to
+/// root_dir) and its symmetric part without `asymmetric_label`. Errors:
+/// those of LoadObjMesh and CnsObjectModel::Build (naming the file).
+Result<perception::CnsObjectModel> LoadDetectorModel(const std::string& root_dir,
+                                                     const std::string& mesh,
+                                                     const std::string& asymmetric_label);
+
 /// Choices for RunMugDetect.
 struct MugDetectOptions {
   uint64_t seed = 1;                            ///< all random choices

@@ -6,7 +6,7 @@
 
 #include "autograsp/common/rng.h"
 #include "autograsp/common/timer.h"
-#include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/eval/mug_detect.h"
 #include "autograsp/perception/cns_image.h"
 
 namespace autograsp::eval {
@@ -65,9 +65,7 @@ Status MugTrackOptions::Check() const {
 
 Result<SuiteReport> RunMugTrack(const MugTrackOptions& options, const MugTrackProgress& progress) {
   AG_RETURN_IF_ERROR(options.Check());
-  auto mesh = perception::LoadObjMesh(ResolvePath(options.root_dir, options.mesh));
-  if (!mesh.ok()) return mesh.status();
-  auto model = perception::CnsObjectModel::Build(std::move(mesh).value(), options.asymmetric_label);
+  auto model = LoadDetectorModel(options.root_dir, options.mesh, options.asymmetric_label);
   if (!model.ok()) return model.status();
   ClutterSceneOptions scene_options = options.scene;
   scene_options.root_dir = options.root_dir;
