@@ -13,7 +13,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 
 #include "autograsp/common/log.h"
@@ -385,11 +384,8 @@ int main(int argc, char** argv) {
 
   if (*ev_mt) {
     mt.root_dir = root;
-    {  // Fail before the run, not after it, if the output cannot be written.
-      std::error_code ec;
-      std::filesystem::create_directories(mt_out, ec);
-      if (ec) return Fail(ag::InvalidInput(mt_out + ": cannot create directory: " + ec.message()));
-    }
+    // Fail before the run, not after it, if the output cannot be written.
+    if (const ag::Status s = ag::eval::CreateDirectories(mt_out); !s.ok()) return Fail(s);
     const bool tty = isatty(fileno(stderr));
     auto r = ag::eval::RunMugTrack(mt, [&](int done, int total) {
       if (tty) std::fprintf(stderr, "[%d/%d]\n", done, total);
@@ -407,11 +403,8 @@ int main(int argc, char** argv) {
 
   if (*ev_md) {
     md.root_dir = root;
-    {  // Fail before the run, not after it, if the output cannot be written.
-      std::error_code ec;
-      std::filesystem::create_directories(md_out, ec);
-      if (ec) return Fail(ag::InvalidInput(md_out + ": cannot create directory: " + ec.message()));
-    }
+    // Fail before the run, not after it, if the output cannot be written.
+    if (const ag::Status s = ag::eval::CreateDirectories(md_out); !s.ok()) return Fail(s);
     if (md_images) md.image_dir = md_out + "/images";
     const bool tty = isatty(fileno(stderr));
     auto r = ag::eval::RunMugDetect(md, [&](int done, int total) {

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -227,9 +226,7 @@ Result<MugConvergenceResult> RunMugConvergence(const MugConvergenceOptions& opti
 
 Status WriteMugConvergence(const std::string& dir, const MugConvergenceResult& result,
                            double cup_diameter_m) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return InvalidInput(dir + ": cannot create directory: " + ec.message());
+  AG_RETURN_IF_ERROR(CreateDirectories(dir));
   std::ostringstream csv;
   csv << "angle_deg,offset_diameter,offset_m,tries,converged,probability\n";
   for (const auto& c : result.cells) {

@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -123,11 +122,7 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
                          {"occluded", "bool"},
                          {"distractors", "count"},
                          {"candidates", "count"}};
-  if (!options.image_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(options.image_dir, ec);
-    if (ec) return InvalidInput(options.image_dir + ": cannot create directory: " + ec.message());
-  }
+  if (!options.image_dir.empty()) AG_RETURN_IF_ERROR(CreateDirectories(options.image_dir));
   Rng suite_rng(options.seed);
   std::vector<double> scores;
   std::vector<bool> has_mugs, corrects;
@@ -295,9 +290,7 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
 }
 
 Status WriteMugDetect(const std::string& dir, const MugDetectResult& result) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return InvalidInput(dir + ": cannot create directory: " + ec.message());
+  AG_RETURN_IF_ERROR(CreateDirectories(dir));
   std::ostringstream csv;
   csv << "threshold,precision,recall\n";
   for (const auto& p : result.curve) {

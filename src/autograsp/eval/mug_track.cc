@@ -14,8 +14,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-std::string Num(double v, int digits = 3) { return FormatFixed(v, digits); }
-
 // The mug at frame f of a sequence: slid along d by A sin(2 pi f / period)
 // (world frame, on the table) and turned about its own axis through c_O.
 Pose MugAt(const Pose& X_WO0, const Vec3& d, double amplitude_m, int period, double turn_rad,
@@ -178,7 +176,7 @@ Result<SuiteReport> RunMugTrack(const MugTrackOptions& options, const MugTrackPr
     if (lock < 0) {
       t.failure_reason = "never locked in " + std::to_string(options.frames) + " frames";
     } else if (on_target_fraction < 0.9) {
-      t.failure_reason = "on target in " + Num(on_target_fraction, 2) +
+      t.failure_reason = "on target in " + FormatFixed(on_target_fraction, 2) +
                          " of the frames after the lock (" + std::to_string(losses) + " losses, " +
                          std::to_string(off_target) + " frames off target)";
     } else if (!gave_up) {

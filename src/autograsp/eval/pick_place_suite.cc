@@ -30,9 +30,7 @@ Result<CalibrationSessionResult> CalibrateAndSave(const std::string& scene_path,
   if (!r.ok()) return r.status();
   const std::filesystem::path parent = std::filesystem::path(out_path).parent_path();
   if (!parent.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(parent, ec);
-    if (ec) return InvalidInput(parent.string() + ": cannot create directory: " + ec.message());
+    AG_RETURN_IF_ERROR(CreateDirectories(parent.string()));
   }
   AG_RETURN_IF_ERROR(perception::SaveStereoCalibration(out_path, r->calibration));
   return r;
@@ -41,9 +39,7 @@ Result<CalibrationSessionResult> CalibrateAndSave(const std::string& scene_path,
 Result<SuiteReport> RunPickPlaceSuite(const PickPlaceSuiteOptions& o,
                                       const std::function<void(const TrialRecord&)>& progress) {
   AG_RETURN_IF_ERROR(o.Check());
-  std::error_code ec;
-  std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) return InvalidInput(o.out_dir + ": cannot create output directory: " + ec.message());
+  AG_RETURN_IF_ERROR(CreateDirectories(o.out_dir, "output directory"));
   const std::string cal_path =
       std::filesystem::absolute(std::filesystem::path(o.out_dir) / "calibration.yml").string();
   const std::string scene = ResolvePath(o.trial.root_dir, o.trial.scene);

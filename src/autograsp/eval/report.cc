@@ -98,10 +98,15 @@ Status WriteFileAtomic(const std::string& path, const std::string& text) {
   return Status::Ok();
 }
 
-Status WriteSuiteReport(const std::string& dir, const SuiteReport& r) {
+Status CreateDirectories(const std::string& dir, const std::string& what) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) return InvalidInput(dir + ": cannot create output directory: " + ec.message());
+  if (ec) return InvalidInput(dir + ": cannot create " + what + ": " + ec.message());
+  return Status::Ok();
+}
+
+Status WriteSuiteReport(const std::string& dir, const SuiteReport& r) {
+  AG_RETURN_IF_ERROR(CreateDirectories(dir, "output directory"));
   std::string lines;
   for (const auto& t : r.trials) lines += TrialToJsonLine(t) + "\n";
   AG_RETURN_IF_ERROR(WriteFileAtomic(dir + "/trials.jsonl", lines));

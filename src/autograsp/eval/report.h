@@ -50,6 +50,9 @@ std::string SummaryJson(const SuiteReport& r);
 Status WriteSuiteReport(const std::string& dir, const SuiteReport& r);
 /// `v` in fixed notation with `digits` decimals ("%.*f"), for reports and messages.
 std::string FormatFixed(double v, int digits);
+/// Creates `dir` and its parents (nothing if they exist). Errors:
+/// InvalidInput "<dir>: cannot create <what>: <reason>".
+Status CreateDirectories(const std::string& dir, const std::string& what = "directory");
 /// Writes `text` to `path` atomically (temp file + rename).
 Status WriteFileAtomic(const std::string& path, const std::string& text);
 

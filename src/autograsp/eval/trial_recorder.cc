@@ -1,9 +1,10 @@
 #include "autograsp/eval/trial_recorder.h"
 
-#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "autograsp/eval/report.h"
 
 namespace autograsp::eval {
 namespace {
@@ -96,9 +97,7 @@ cv::Mat PlotPaths(const std::vector<Vec3>& planned, const std::vector<Vec3>& exe
 }  // namespace
 
 Result<std::string> RecordTrial(const std::string& dir, const PickPlaceTrialResult& r) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return InvalidInput(dir + ": cannot create record directory: " + ec.message());
+  AG_RETURN_IF_ERROR(CreateDirectories(dir, "record directory"));
   std::string written;
   const task::Diagnostics& d = r.diagnostics;
   cv::Mat a = ToBgr(d.image1), b = ToBgr(d.image2);

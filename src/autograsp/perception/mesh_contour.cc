@@ -6,10 +6,13 @@
 #include <cstdint>
 #include <limits>
 
+#include "autograsp/perception/cns_image.h"
 #include "autograsp/perception/mesh_contour_internal.h"
 
 namespace autograsp::perception {
 namespace {
+
+constexpr double kFar = 1 << 30;  // px: beyond any depth buffer (and int)
 
 Status CheckInputs(const CameraIntrinsics& cam, const Pose& X_CO, const RasterOptions& options) {
   AG_RETURN_IF_ERROR(options.Check());
@@ -91,7 +94,6 @@ void RemoveSelfHidden(const TriangleMesh& mesh, const CameraIntrinsics& cam, con
   if (points->empty()) return;
   // The points' pixel box (points are within the emission bounds, but the
   // arithmetic stays in 64 bits and in range whatever the image size).
-  constexpr double kFar = 1 << 30;
   int64_t u0 = INT64_MAX, v0 = INT64_MAX, u1 = INT64_MIN, v1 = INT64_MIN;
   for (const auto& p : *points) {
     if (!(std::abs(p.px.x()) < kFar) || !(std::abs(p.px.y()) < kFar)) continue;
@@ -106,14 +108,6 @@ void RemoveSelfHidden(const TriangleMesh& mesh, const CameraIntrinsics& cam, con
   buf.height = static_cast<int>(v1 - v0 + 1);
   FillDepthBuffer(mesh, cam, X_CO, min_depth_m, &buf);
   RemoveHiddenPoints(buf, tolerance_m, points);
-}
-
-bool HaveAvx2() {
-  static const bool have = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") != 0;
-  }();
-  return have;
 }
 
 internal::ContourKernelParams KernelParams(const CameraIntrinsics& cam, const Pose& X_CO,
@@ -194,7 +188,7 @@ Result<std::vector<MeshContourPoint>> Rasterize(const TriangleMesh& mesh, const 
   const double camera_O[3] = {p_OC.x(), p_OC.y(), p_OC.z()};
   thread_local RasterScratch scratch;
   scratch.Reserve(mesh.triangles.size(), mesh.edges.size());
-  const bool avx2 = HaveAvx2();
+  const bool avx2 = CnsHaveAvx2();  // the CNS code's probe
   uint8_t* facing = scratch.facing.data();
   const Selector select{facing,
                         internal::ContourDecisionTable().data(),
@@ -287,7 +281,6 @@ Result<DepthBuffer> RenderDepthBuffer(const TriangleMesh& mesh, const CameraIntr
 void RemoveHiddenPoints(const DepthBuffer& buffer, double tolerance_m,
                         std::vector<MeshContourPoint>* points) {
   auto keep = points->begin();
-  constexpr double kFar = 1 << 30;  // beyond any buffer (and int)
   for (const auto& p : *points) {
     if (!(std::abs(p.px.x()) < kFar) || !(std::abs(p.px.y()) < kFar)) {
       *keep++ = p;

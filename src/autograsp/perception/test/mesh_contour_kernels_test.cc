@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "autograsp/perception/cns_image.h"
 #include "autograsp/perception/mesh_contour_internal.h"
 #include "autograsp/perception/test/mug_fixture.h"
 
@@ -16,13 +17,8 @@ namespace in = autograsp::perception::internal;
 
 namespace {
 
-bool HaveAvx2() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") != 0;
-}
-
 TEST(MeshContourKernels, FacingAvx2EqualsScalar) {
-  if (!HaveAvx2()) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar kernel runs";
+  if (!pc::CnsHaveAvx2()) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar kernel runs";
   const pc::FacePlanes& planes = pc::testing::MugLut().face_planes();
   const size_t n = planes.offset.size();
   ASSERT_EQ(n % 4, 0u) << "the mug's face count; the tail is tested below";
@@ -65,7 +61,7 @@ void ExpectSamePoints(const std::vector<pc::MeshContourPoint>& a,
 }
 
 TEST(MeshContourKernels, EmitAvx2EqualsScalar) {
-  if (!HaveAvx2()) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar kernel runs";
+  if (!pc::CnsHaveAvx2()) GTEST_SKIP() << "no AVX2 on this CPU: only the scalar kernel runs";
   const pc::TriangleMesh& mug = pc::testing::Mug();
   const int nv = static_cast<int>(mug.vertices.size());
   std::mt19937 rng(11);
