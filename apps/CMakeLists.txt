@@ -1,2 +1,5 @@
-add_executable(autograsp autograsp_main.cc)
+# The `autograsp` command line: main plus one file per subcommand moved out of it.
+file(GLOB autograsp_app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_executable(autograsp ${autograsp_app_srcs})
+target_include_directories(autograsp PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(autograsp PRIVATE autograsp::eval CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,4 +1,5 @@
 // The autograsp command line:
+//   autograsp robots [--dir DIR]
 //   autograsp calibrate stereo --seed S --out FILE
 //   autograsp run pick-place --seed S [--record DIR] [--calibration FILE]
 //   autograsp eval pick-place --trials N --seed S --out DIR
@@ -15,6 +16,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "apps/commands.h"
 #include "autograsp/common/log.h"
 #include "autograsp/eval/mug_convergence.h"
 #include "autograsp/eval/mug_detect.h"
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string root = AUTOGRASP_SOURCE_DIR;
   app.add_option("--root", root, "project directory (models/, tasks/, data/)");
+  const ag::apps::Command robots = ag::apps::AddRobotsCommand(app);
 
   // calibrate stereo
   CLI::App* calibrate = app.add_subcommand("calibrate", "calibrate sensors");
@@ -202,6 +205,7 @@ int main(int argc, char** argv) {
   tr_or->add_option("--max-steps", tr_steps, "steps per epoch at most (0 = all)");
 
   CLI11_PARSE(app, argc, argv);
+  if (*robots.app) return robots.run(root);
   // Stage timings are one core's CPU time: keep OpenCV on this thread.
   ag::perception::SetImageThreads(1);
   ag::perception::SetCnnThreads(1);

@@ -19,7 +19,7 @@ namespace {
 const ag::robot::ArmKinematics& Arm() {
   static const ag::robot::ArmKinematics arm = [] {
     auto model = ag::robot::RobotModel::LoadMjcf(std::string(AUTOGRASP_SOURCE_DIR) +
-                                                 "/models/robots/baxter_like.xml");
+                                                 "/models/robots/baxter_like/model.xml");
     return ag::robot::ArmKinematics::Create(model.value(), "base", "r_grip").value();
   }();
   return arm;

@@ -2,7 +2,7 @@
      red object on the table, for `autograsp dataset orientation` and
      `autograsp eval orientation` (src/autograsp/eval/orientation_dataset.h).
      The camera "right_hand_camera" has the robot's hand camera's intrinsics (fovy 60 deg,
-     rendered 640x480, models/robots/baxter_like.xml) and sits at the world origin looking
+     rendered 640x480, models/robots/baxter_like/model.xml) and sits at the world origin looking
      down (-z); the table and the object are free bodies the generator places below it
      (distance, offset, tilt), and it sets the object's box size per sample.
      Lights and materials as models/scenes/pick_place.xml (the generator scales the lights). -->

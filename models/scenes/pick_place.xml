@@ -32,7 +32,7 @@
     <material name="board_black" rgba="0 0 0 1" specular="0" shininess="0"/>
   </asset>
 
-  <include file="../robots/baxter_like.xml"/>
+  <include file="../robots/baxter_like/model.xml"/>
 
   <worldbody>
     <light name="overhead" directional="true" pos="0.7 -0.2 3" dir="0 0 -1"

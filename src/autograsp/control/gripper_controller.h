@@ -31,8 +31,9 @@ const char* GraspStateName(GraspState s);
 /// What was last commanded.
 enum class GripperMode { kIdle, kOpening, kClosing };
 
-/// Options of GripperController. Defaults fit models/robots/baxter_like.xml:
-/// pad gap 0.01 m closed, 0.10 m open, 40 N finger actuators.
+/// Options of GripperController. The task sets the widths and the force limit
+/// from the robot package's hand; the defaults are those of the Baxter-like
+/// gripper (pad gap 0.01 m closed, 0.10 m open, 40 N finger actuators).
 struct GripperControllerOptions {
   double open_width_m = 0.10;           ///< pad gap when fully open, m
   double closed_width_m = 0.01;         ///< pad gap when fully closed on nothing, m

@@ -4,6 +4,7 @@
 
 #include "autograsp/common/rng.h"
 #include "autograsp/perception/calibration.h"
+#include "autograsp/robot/robot_description.h"
 #include "autograsp/sim/sim_world.h"
 
 namespace autograsp::eval {
@@ -41,8 +42,21 @@ Status CalibrationSessionOptions::Check() const {
 }
 
 Result<CalibrationSessionResult> RunCalibrationSession(sim::SimWorld& world,
-                                                       const CalibrationSessionOptions& o) {
-  AG_RETURN_IF_ERROR(o.Check());
+                                                       const CalibrationSessionOptions& options) {
+  AG_RETURN_IF_ERROR(options.Check());
+  CalibrationSessionOptions o = options;
+  if (o.camera1.empty() || o.camera2.empty()) {
+    Result<robot::RobotDescription> d =
+        robot::LoadRobotDescription(world.scene().robot_package + "/robot.json");
+    if (!d.ok()) return d.status();
+    for (auto [role, name] : {std::pair{"stereo_reference", &o.camera1},
+                              std::pair{"stereo_second", &o.camera2}}) {
+      if (!name->empty()) continue;
+      Result<robot::CameraDescription> cam = d->CameraForRole(role);
+      if (!cam.ok()) return InvalidInput("calibration: " + cam.status().message());
+      *name = cam->name;
+    }
+  }
   const sim::CameraTruth cam1 = world.ReadCameraTruth(o.camera1);
   const sim::CameraTruth cam2 = world.ReadCameraTruth(o.camera2);
   const sim::ChessboardSpec& board = world.chessboard_spec();

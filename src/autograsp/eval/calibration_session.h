@@ -17,8 +17,10 @@ class SimWorld;
 namespace autograsp::eval {
 
 struct CalibrationSessionOptions {
-  std::string camera1 = "head_camera";
-  std::string camera2 = "left_hand_camera";
+  /// The stereo pair; empty: the cameras of the scene's robot package with the
+  /// roles "stereo_reference" and "stereo_second".
+  std::string camera1;
+  std::string camera2;
   int num_views = 24;              ///< board poses shown to both cameras
   double min_distance_m = 0.45;    ///< board centre distance from the cameras, m
   double max_distance_m = 0.85;

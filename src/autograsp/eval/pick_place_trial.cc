@@ -46,6 +46,8 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
 
   task::TaskSettings settings;
   settings.root_dir = o.root_dir;
+  // Which robot this is (its own description), not anything about the world.
+  settings.robot_package = sim.scene().robot_package;
   settings.calibration_file = o.calibration_file;
   settings.keep_diagnostics = o.keep_diagnostics;
   settings.orientation_estimator = o.orientation_estimator;

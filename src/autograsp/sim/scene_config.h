@@ -1,7 +1,7 @@
 #pragma once
 /// Scene description for the sim (models/scenes/*.json): which MJCF to load, the
-/// names of the items and robot parts in it, where the sim may place the items,
-/// and the robot's start configuration. Units: metres, radians, seconds; world
+/// robot package it holds, the names of the items in it and where the sim may
+/// place them. Units: metres, radians, seconds; world
 /// frame W (the scene's MJCF world, which is the robot base frame B).
 #include <string>
 #include <vector>
@@ -36,19 +36,6 @@ struct ChessboardSpec {
   double square_m = 0;  ///< side of one square, m
 };
 
-/// Names of the right (manipulating) arm and gripper parts in the MJCF.
-struct RobotNames {
-  std::string base_body;                     ///< frame B
-  std::vector<std::string> arm_joints;       ///< 7 hinge joints, proximal first
-  std::vector<std::string> arm_motors;       ///< one torque motor per arm joint (gear 1)
-  std::string grip_site;                     ///< frame G
-  std::vector<std::string> finger_joints;    ///< 2 slide joints, positive opens
-  std::vector<std::string> finger_motors;    ///< 2 motors along the opening axis, N
-  std::vector<std::string> finger_pads;      ///< 2 box geoms whose inner faces grip
-  std::vector<std::string> left_arm_joints;  ///< 7 joints of the camera-holding arm
-  std::vector<std::string> left_arm_servos;  ///< one position servo per left-arm joint
-};
-
 /// The whole scene description (see models/scenes/pick_place.json).
 struct SceneConfig {
   std::string json_path;                  ///< the file this was read from
@@ -65,12 +52,13 @@ struct SceneConfig {
   PlanarRegion pad_region;       ///< where the pad's centre and yaw are sampled
   double obstacle_jitter_m = 0;  ///< obstacle = midpoint(object, pad) + U(+-jitter) in x, y
 
-  RobotNames robot;                   ///< arm, gripper and left-arm part names
-  std::vector<double> home_q;         ///< right arm start, rad (size 7)
-  double gripper_home_opening_m = 0;  ///< each finger joint at start, m
-  std::vector<double> left_hold_q;    ///< left arm hold, rad (size 7)
-
-  std::vector<std::string> cameras;  ///< MJCF camera names, in camera_names() order
+  /// The robot package (folder holding robot.json), resolved against json_path's
+  /// directory. Its model must be part of the scene's MJCF (an <include>); its
+  /// chains, hand and cameras are looked up by the names its description gives.
+  std::string robot_package;
+  /// Cameras fixed in the world that the scene adds to the robot's own (MJCF
+  /// camera names); camera_names() lists the robot's, then these.
+  std::vector<std::string> world_cameras;
   ChessboardSpec chessboard;         ///< the calibration board
 };
 

@@ -81,11 +81,11 @@ Status SimWorld::Impl::CheckWarnings() {
 }
 
 int SimWorld::Impl::CameraIndex(const std::string& camera) const {
-  for (size_t i = 0; i < scene.cameras.size(); ++i) {
-    if (scene.cameras[i] == camera) return static_cast<int>(i);
+  for (size_t i = 0; i < camera_names.size(); ++i) {
+    if (camera_names[i] == camera) return static_cast<int>(i);
   }
   std::string known;
-  for (const std::string& c : scene.cameras) known += (known.empty() ? "" : ", ") + c;
+  for (const std::string& c : camera_names) known += (known.empty() ? "" : ", ") + c;
   throw UsageError("SimWorld: unknown camera '" + camera + "'; expected one of: " + known);
 }
 
@@ -147,7 +147,8 @@ void SimWorld::CommandArmTorques(const Eigen::VectorXd& tau_Nm) {
   Impl& w = *impl_;
   if (tau_Nm.size() != num_arm_joints()) {
     throw UsageError("SimWorld::CommandArmTorques: expected " + std::to_string(num_arm_joints()) +
-                     " torques (r_s0..r_w2), got " + std::to_string(tau_Nm.size()) +
+                     " torques (chain " +
+                     w.robot->description.manipulator + "), got " + std::to_string(tau_Nm.size()) +
                      "; hint: size the vector with num_arm_joints()");
   }
   if (!tau_Nm.allFinite()) {
@@ -177,7 +178,7 @@ Status SimWorld::Advance() {
   return Status::Ok();
 }
 
-std::vector<std::string> SimWorld::camera_names() const { return impl_->scene.cameras; }
+std::vector<std::string> SimWorld::camera_names() const { return impl_->camera_names; }
 
 const SceneConfig& SimWorld::scene() const { return impl_->scene; }
 

@@ -4,9 +4,15 @@
 /// stays out of this header (pimpl). Only sim/, eval/ and apps/ use this class;
 /// the autonomy stack sees it only as a RobotInterface.
 ///
+/// The robot is the scene's robot package (robot/robot_package.h): its
+/// manipulator chain is the arm of RobotInterface (joint torques), its hand the
+/// gripper (a parallel jaw), its other chains are held at their home_q by their
+/// position servos, its cameras (then the scene's world cameras) are
+/// camera_names().
+///
 /// Frames: world W = robot base B (identity X_WB for the scenes we ship); the
-/// right gripper frame G is site r_grip; camera frames C are OpenCV optical
-/// frames (z forward, x right, y down). Units: SI, radians.
+/// gripper frame G is the package's tool frame; camera frames C are OpenCV
+/// optical frames (z forward, x right, y down). Units: SI, radians.
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,15 +37,17 @@ struct RenderStats {
 
 class SimWorld final : public robot::RobotInterface {
  public:
-  /// Loads the scene JSON and its MJCF, places the items from options.seed (same
-  /// seed, same scene), puts the right arm at home_q with the gripper open at
-  /// gripper_home_opening_m, sets the left arm's servos to hold left_hold_q (with
-  /// gravity feed-forward, so it rests exactly there), and lets the items settle
-  /// for settle_s with the arms held in place. The clock then starts at 0 and the
-  /// right arm is limp: with no torque command it falls under gravity.
-  /// Errors: kInvalidInput for bad options, a malformed scene file or a name or
-  /// geometry the MJCF lacks (message names file and field); kNotFound for a
-  /// missing file; kInternal if physics diverges while settling.
+  /// Loads the scene JSON, its robot package and its MJCF, places the items from
+  /// options.seed (same seed, same scene), puts the manipulator chain at its
+  /// home_q with the hand open at home_opening_m, sets the other chains' servos
+  /// to hold their home_q (with gravity feed-forward, so they rest exactly
+  /// there), and lets the items settle for settle_s with the arms held in place.
+  /// The clock then starts at 0 and the manipulator is limp: with no torque
+  /// command it falls under gravity.
+  /// Errors: kInvalidInput for bad options, a malformed scene file or robot
+  /// package, or a name or geometry the MJCF lacks (message names file and
+  /// field); kNotFound for a missing file; kInternal if physics diverges while
+  /// settling.
   static Result<std::unique_ptr<SimWorld>> Create(const SimOptions& options);
   ~SimWorld() override;
   SimWorld(const SimWorld&) = delete;
@@ -47,19 +55,19 @@ class SimWorld final : public robot::RobotInterface {
 
   // ---- RobotInterface --------------------------------------------------------
 
-  /// 7 (the right arm).
+  /// Joints of the manipulator chain.
   int num_arm_joints() const override;
   /// SimOptions::control_period_s, s.
   double control_period_s() const override;
   /// Sim clock, s since Create() finished settling.
   double time_s() const override;
-  /// q (rad), qd (rad/s) of r_s0..r_w2; tau (N m) = the actuator torque applied
+  /// q (rad), qd (rad/s) of the manipulator chain, base to tip; tau (N m) = the actuator torque applied
   /// during the last physics step (the clipped command).
   robot::ArmState ReadArmState() const override;
   /// width_m = gap between the finger pads' inner faces, m; width_rate_mps its
   /// rate; force_N = mean closing force of the two finger motors, N (positive closes).
   robot::GripperState ReadGripperState() const override;
-  /// Torques for r_s0..r_w2, N m, clipped to the motors' ctrlrange; held until
+  /// Torques for the manipulator chain's joints, N m, clipped to the motors' ctrlrange; held until
   /// the next command. Wrong size or a non-finite entry: throws UsageError.
   void CommandArmTorques(const Eigen::VectorXd& tau_Nm) override;
   /// Closing force per finger, N (negative opens), clipped to the finger motors'
@@ -69,7 +77,7 @@ class SimWorld final : public robot::RobotInterface {
   /// kInternal if the physics diverged (MuJoCo's bad qpos/qvel/qacc warnings,
   /// or a full contact/constraint buffer); once diverged, every later call fails.
   Status Advance() override;
-  /// The scene's cameras: head_camera, left_hand_camera, right_hand_camera.
+  /// The robot package's cameras, then the scene's world cameras.
   std::vector<std::string> camera_names() const override;
   /// Renders `camera` now: RGB (and depth along the optical axis, m; 0 where
   /// nothing is within the far plane), rows top-down, stamp = time_s(), with the

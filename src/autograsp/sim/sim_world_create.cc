@@ -44,6 +44,19 @@ class Resolver {
     return g;
   }
 
+  /// An element the robot description names; `field` is its field there.
+  int RobotId(mjtObj type, const std::string& name, const std::string& description,
+              const std::string& field) {
+    const int id = mj_name2id(m_, type, name.c_str());
+    if (id < 0 && status_.ok()) {
+      status_ = InvalidInput("scene file " + s_.json_path + ": field 'robot': " + s_.mjcf_path +
+                             " has no " + mju_type2Str(type) + " named '" + name +
+                             "' (robot description " + description + ", field '" + field +
+                             "'); does the scene's MJCF include the package's model?");
+    }
+    return id;
+  }
+
   void Fail(const std::string& field, const std::string& problem) {
     if (status_.ok()) {
       status_ = InvalidInput("scene file " + s_.json_path + ": field '" + field + "': " + problem);
@@ -77,21 +90,34 @@ ItemIds ResolveItem(Resolver& r, const mjModel* m, const ItemNames& names,
   return ids;
 }
 
+/// Resolves joints and the actuators driving them, named by the robot
+/// description at `field` (e.g. "chains[0]").
 void ResolveJoints(Resolver& r, const mjModel* m, const std::vector<std::string>& joints,
-                   const std::vector<std::string>& actuators, const std::string& field,
-                   std::vector<int>& qadr, std::vector<int>& dadr, std::vector<int>& act) {
+                   const std::vector<std::string>& actuators, const std::string& description,
+                   const std::string& field, std::vector<int>& qadr, std::vector<int>& dadr,
+                   std::vector<int>& act) {
   for (size_t i = 0; i < joints.size(); ++i) {
-    const int j = r.Id(mjOBJ_JOINT, joints[i], field + "_joints");
-    const int a = r.Id(mjOBJ_ACTUATOR, actuators[i], field + "_actuators");
+    const std::string k = "[" + std::to_string(i) + "]";
+    const int j = r.RobotId(mjOBJ_JOINT, joints[i], description, field + ".joints" + k);
+    const int a = r.RobotId(mjOBJ_ACTUATOR, actuators[i], description, field + ".actuators" + k);
     if (j < 0 || a < 0) return;
     if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != j) {
-      r.Fail(field, "actuator " + actuators[i] + " does not drive joint " + joints[i]);
+      r.Fail("robot", "actuator " + actuators[i] + " does not drive joint " + joints[i] +
+                          " (robot description " + description + ")");
       return;
     }
     qadr.push_back(m->jnt_qposadr[j]);
     dadr.push_back(m->jnt_dofadr[j]);
     act.push_back(a);
   }
+}
+
+/// Index of the named chain in the description.
+size_t ChainIndex(const robot::RobotDescription& d, const std::string& name) {
+  for (size_t i = 0; i < d.chains.size(); ++i) {
+    if (d.chains[i].name == name) return i;
+  }
+  return d.chains.size();
 }
 
 Mat3 RowMajor(const mjtNum* xmat) {
@@ -159,10 +185,32 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   mjData* d = impl->d;
   Impl& w = *impl;
 
+  // ---- the robot package ----
+  Result<robot::RobotPackage> package = robot::LoadRobotPackage(s.robot_package);
+  if (!package.ok()) {
+    return Status(package.status().code(), "scene file " + s.json_path + ": field 'robot': " +
+                                               package.status().message());
+  }
+  w.robot = std::make_unique<robot::RobotPackage>(std::move(package).value());
+  const robot::RobotDescription& rd = w.robot->description;
+  const std::string& rpath = rd.path;
+  const robot::ChainDescription& arm = rd.manipulator_chain();
+  const robot::HandDescription& hand = rd.manipulator_hand();
+  if (arm.control != robot::ControlMode::kTorque) {
+    return InvalidInput("robot description " + rpath + ": the sim drives the manipulator chain " +
+                        arm.name + " by joint torques only; its control is '" +
+                        robot::ControlModeName(arm.control) + "'");
+  }
+  if (hand.kind != robot::HandKind::kParallelJaw) {
+    return InvalidInput("robot description " + rpath + ": the sim drives parallel-jaw hands only; hand " +
+                        hand.name + " is '" + robot::HandKindName(hand.kind) + "'");
+  }
+
   // ---- names -> ids ----
   Resolver r(m, s);
-  w.base_body = r.Id(mjOBJ_BODY, s.robot.base_body, "robot.base_body");
-  w.grip_site = r.Id(mjOBJ_SITE, s.robot.grip_site, "robot.grip_site");
+  w.base_body = r.RobotId(mjOBJ_BODY, rd.base, rpath, "base");
+  const int tool = r.RobotId(mjOBJ_SITE, rd.tool_frame, rpath, "manipulator.tool_frame");
+  w.grip_site = tool;
   w.table_body = r.Id(mjOBJ_BODY, s.table_body, "table.body");
   w.table_top_geom = r.BoxGeom(s.table_top_geom, "table.top_geom");
   w.object = ResolveItem(r, m, s.object, "items.object");
@@ -174,21 +222,65 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
     if (w.board_mocap < 0)
       r.Fail("chessboard.body", "body " + s.chessboard.body + " must be mocap");
   }
-  ResolveJoints(r, m, s.robot.arm_joints, s.robot.arm_motors, "robot.arm", w.arm_qadr, w.arm_dadr,
-                w.arm_act);
+  const size_t arm_index = ChainIndex(rd, arm.name);
+  ResolveJoints(r, m, arm.joints, arm.actuators, rpath,
+                "chains[" + std::to_string(arm_index) + "]", w.arm_qadr, w.arm_dadr, w.arm_act);
+  w.arm_home_q = arm.home_q;
+  for (size_t c = 0; c < rd.chains.size(); ++c) {
+    const robot::ChainDescription& chain = rd.chains[c];
+    if (c == arm_index) continue;
+    if (chain.control != robot::ControlMode::kPosition) {
+      return InvalidInput("robot description " + rpath + ": field 'chains[" + std::to_string(c) +
+                          "].control': the sim holds chains other than the manipulator with "
+                          "position servos only; chain " + chain.name + " is '" +
+                          robot::ControlModeName(chain.control) + "'");
+    }
+    HeldChain held;
+    ResolveJoints(r, m, chain.joints, chain.actuators, rpath, "chains[" + std::to_string(c) + "]",
+                  held.qadr, held.dadr, held.act);
+    held.hold_q = chain.home_q;
+    w.held.push_back(std::move(held));
+  }
+  const size_t hand_index = static_cast<size_t>(
+      std::find_if(rd.hands.begin(), rd.hands.end(),
+                   [&](const robot::HandDescription& h) { return h.name == hand.name; }) -
+      rd.hands.begin());
+  const std::string hand_field = "hands[" + std::to_string(hand_index) + "]";
   std::vector<int> fq, fd, fa;
-  ResolveJoints(r, m, s.robot.finger_joints, s.robot.finger_motors, "robot.gripper", fq, fd, fa);
-  ResolveJoints(r, m, s.robot.left_arm_joints, s.robot.left_arm_servos, "robot.left_arm",
-                w.left_qadr, w.left_dadr, w.left_act);
+  ResolveJoints(r, m, hand.joints, hand.actuators, rpath, hand_field, fq, fd, fa);
+  w.finger_home_m = hand.home_opening_m;
   std::array<int, 2> pads{};
-  for (int i = 0; i < 2; ++i) pads[i] = r.BoxGeom(s.robot.finger_pads[i], "robot.gripper.pads");
-  for (const std::string& cam : s.cameras)
-    w.camera_ids.push_back(r.Id(mjOBJ_CAMERA, cam, "cameras"));
+  for (int i = 0; i < 2; ++i) {
+    pads[i] = r.RobotId(mjOBJ_GEOM, hand.pads[i], rpath, hand_field + ".pads[" + std::to_string(i) + "]");
+    if (pads[i] >= 0 && m->geom_type[pads[i]] != mjGEOM_BOX) {
+      r.Fail("robot", "finger pad " + hand.pads[i] + " must be a box geom (robot description " +
+                          rpath + ")");
+    }
+  }
+  for (size_t i = 0; i < rd.cameras.size(); ++i) {
+    w.camera_names.push_back(rd.cameras[i].name);
+    w.camera_ids.push_back(
+        r.RobotId(mjOBJ_CAMERA, rd.cameras[i].name, rpath, "cameras[" + std::to_string(i) + "].name"));
+  }
+  for (const std::string& cam : s.world_cameras) {
+    w.camera_names.push_back(cam);
+    w.camera_ids.push_back(r.Id(mjOBJ_CAMERA, cam, "world_cameras"));
+  }
   AG_RETURN_IF_ERROR(r.status());
   for (int i = 0; i < 2; ++i) {
     w.finger_qadr[i] = fq[i];
     w.finger_dadr[i] = fd[i];
     w.finger_act[i] = fa[i];
+  }
+  for (size_t i = 0; i < rd.cameras.size(); ++i) {
+    const robot::CameraDescription& cam = rd.cameras[i];
+    if (cam.width != s.image_width || cam.height != s.image_height) {
+      return InvalidInput("robot description " + rpath + ": field 'cameras[" + std::to_string(i) +
+                          "]': camera " + cam.name + " is " + std::to_string(cam.width) + "x" +
+                          std::to_string(cam.height) + " but scene file " + s.json_path +
+                          " renders " + std::to_string(s.image_width) + "x" +
+                          std::to_string(s.image_height));
+    }
   }
 
   // ---- options that depend on the model ----
@@ -231,11 +323,11 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
 
   // ---- initial state ----
   mj_resetData(m, d);
-  for (int i = 0; i < 7; ++i) {
-    d->qpos[w.arm_qadr[i]] = s.home_q[i];
-    d->qpos[w.left_qadr[i]] = s.left_hold_q[i];
+  for (size_t i = 0; i < w.arm_qadr.size(); ++i) d->qpos[w.arm_qadr[i]] = w.arm_home_q[i];
+  for (const HeldChain& held : w.held) {
+    for (size_t i = 0; i < held.qadr.size(); ++i) d->qpos[held.qadr[i]] = held.hold_q[i];
   }
-  for (int i = 0; i < 2; ++i) d->qpos[w.finger_qadr[i]] = s.gripper_home_opening_m;
+  for (int i = 0; i < 2; ++i) d->qpos[w.finger_qadr[i]] = w.finger_home_m;
   mj_forward(m, d);
   {
     const Mat3 R = RowMajor(d->geom_xmat + 9 * w.table_top_geom);
@@ -251,7 +343,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
     const Vec3 axis_l(d->xaxis + 3 * m->actuator_trnid[2 * w.finger_act[0]]);
     const Vec3 axis_r(d->xaxis + 3 * m->actuator_trnid[2 * w.finger_act[1]]);
     if (axis_l.dot(a) < 0.999 || axis_r.dot(a) > -0.999) {
-      r.Fail("robot.gripper.joints", "finger joints must slide apart along the pad-to-pad axis");
+      r.Fail("robot", "the finger joints of hand " + hand.name + " must slide apart along the pad-to-pad axis");
     }
     const double gap_now =
         (pl - pr).dot(a) - HalfExtentAlong(m, d, pads[0], a) - HalfExtentAlong(m, d, pads[1], a);
@@ -264,31 +356,33 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   PlaceItem(m, d, w.pad, w.placements.pad, w.table_top_z_m);
   mj_forward(m, d);
 
-  // Left arm: hold servos with gravity feed-forward, ctrl = q_hold + g(q_hold) / kp,
+  // Held chains: servos with gravity feed-forward, ctrl = q_hold + g(q_hold) / kp,
   // so that at rest kp (ctrl - q) balances gravity exactly at q_hold.
-  for (int i = 0; i < 7; ++i) {
-    const int a = w.left_act[i];
-    const double kp = m->actuator_gainprm[a * mjNGAIN];
-    double ctrl = s.left_hold_q[i] + (kp > 0 ? d->qfrc_bias[w.left_dadr[i]] / kp : 0.0);
-    if (m->actuator_ctrllimited[a]) {
-      ctrl = std::clamp(ctrl, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+  for (const HeldChain& held : w.held) {
+    for (size_t i = 0; i < held.act.size(); ++i) {
+      const int a = held.act[i];
+      const double kp = m->actuator_gainprm[a * mjNGAIN];
+      double ctrl = held.hold_q[i] + (kp > 0 ? d->qfrc_bias[held.dadr[i]] / kp : 0.0);
+      if (m->actuator_ctrllimited[a]) {
+        ctrl = std::clamp(ctrl, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+      }
+      d->ctrl[a] = ctrl;
     }
-    d->ctrl[a] = ctrl;
   }
 
   std::unique_ptr<SimWorld> world(new SimWorld(std::move(impl)));
   world->HideChessboard();
 
-  // ---- settle: items come to rest; the right arm and fingers are held at home ----
+  // ---- settle: items come to rest; the manipulator and fingers are held at home ----
   const int settle_steps = static_cast<int>(std::lround(s.settle_s / m->opt.timestep));
   for (int k = 0; k < settle_steps; ++k) {
     AG_RETURN_IF_ERROR(w.Step());
-    for (int i = 0; i < 7; ++i) {
-      d->qpos[w.arm_qadr[i]] = s.home_q[i];
+    for (size_t i = 0; i < w.arm_qadr.size(); ++i) {
+      d->qpos[w.arm_qadr[i]] = w.arm_home_q[i];
       d->qvel[w.arm_dadr[i]] = 0;
     }
     for (int i = 0; i < 2; ++i) {
-      d->qpos[w.finger_qadr[i]] = s.gripper_home_opening_m;
+      d->qpos[w.finger_qadr[i]] = w.finger_home_m;
       d->qvel[w.finger_dadr[i]] = 0;
     }
   }

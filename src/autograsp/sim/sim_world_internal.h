@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "autograsp/common/rng.h"
+#include "autograsp/robot/robot_package.h"
 #include "autograsp/sim/offscreen_renderer_internal.h"
 #include "autograsp/sim/sim_world.h"
 
@@ -23,9 +24,18 @@ struct ItemIds {
   int mocap = -1;     ///< mocap index, or -1
 };
 
+/// A chain the sim holds still with its position servos (gravity feed-forward).
+struct HeldChain {
+  std::vector<int> qadr, dadr, act;
+  Eigen::VectorXd hold_q;  ///< rad
+};
+
 struct SimWorld::Impl {
   SimOptions options;
   SceneConfig scene;
+  /// The robot package the scene names: which MJCF parts are the manipulator
+  /// chain, its hand, the held chains and the cameras.
+  std::unique_ptr<robot::RobotPackage> robot;
   ItemPlacements placements;
 
   mjModel* m = nullptr;
@@ -38,11 +48,14 @@ struct SimWorld::Impl {
   int board_body = -1, board_mocap = -1;
   bool board_visible = false;
 
-  std::vector<int> arm_qadr, arm_dadr, arm_act;
+  std::vector<int> arm_qadr, arm_dadr, arm_act;  ///< the manipulator chain, base to tip
+  Eigen::VectorXd arm_home_q;                    ///< rad
   std::array<int, 2> finger_qadr{}, finger_dadr{}, finger_act{};
-  double finger_gap0_m = 0;  ///< pad gap with both finger joints at 0, m
-  std::vector<int> left_qadr, left_dadr, left_act;
-  std::vector<int> camera_ids;  ///< MJCF camera id per scene.cameras entry
+  double finger_gap0_m = 0;     ///< pad gap with both finger joints at 0, m
+  double finger_home_m = 0;     ///< each finger joint at start, m
+  std::vector<HeldChain> held;  ///< the other chains, held at their home_q
+  std::vector<std::string> camera_names;  ///< the robot's cameras, then the scene's
+  std::vector<int> camera_ids;            ///< MJCF camera id per camera_names entry
 
   /// Actuator efforts applied during the last physics step (mj_forward on a
   /// later read would recompute them from a command not yet applied).
@@ -73,7 +86,7 @@ struct SimWorld::Impl {
   void UpdateContactFlags();
   /// kInternal if MuJoCo raised a divergence warning since the last call.
   Status CheckWarnings();
-  /// Index into scene.cameras of `camera`; throws UsageError if unknown.
+  /// Index into camera_names of `camera`; throws UsageError if unknown.
   int CameraIndex(const std::string& camera) const;
   /// Whether bodies body_a and body_b touch in the current contact list.
   bool Touching(int body_a, int body_b) const;

@@ -9,7 +9,7 @@
 #include "autograsp/perception/orientation_cnn.h"
 #include "autograsp/perception/orientation_estimator.h"
 #include "autograsp/robot/arm_kinematics.h"
-#include "autograsp/robot/robot_model.h"
+#include "autograsp/robot/robot_package.h"
 
 namespace autograsp::task {
 namespace {
@@ -41,6 +41,32 @@ Result<std::unique_ptr<perception::OrientationEstimator>> MakeOrientationEstimat
   return InvalidInput("unknown orientation estimator '" + name + "' (known: cnn, moments)");
 }
 
+/// Fills the empty part names of `s` from the package.
+Status FillPartNames(const robot::RobotDescription& d, TaskSettings& s) {
+  const auto camera_for = [&](const std::string& role, std::string& name,
+                              std::string* frame) -> Status {
+    if (!name.empty() && (frame == nullptr || !frame->empty())) return Status::Ok();
+    Result<robot::CameraDescription> cam = d.CameraForRole(role);
+    if (!cam.ok()) return InvalidInput(cam.status().message());
+    if (name.empty()) name = cam->name;
+    if (frame && frame->empty()) {
+      if (cam->optical_frame.empty()) {
+        return InvalidInput("robot description " + d.path + ": camera " + cam->name + " (role " +
+                            role + ") needs an optical_frame: the task locates it by the robot's "
+                            "kinematics");
+      }
+      *frame = cam->optical_frame;
+    }
+    return Status::Ok();
+  };
+  AG_RETURN_IF_ERROR(camera_for("stereo_reference", s.camera1, &s.camera1_frame));
+  AG_RETURN_IF_ERROR(camera_for("stereo_second", s.camera2, nullptr));
+  AG_RETURN_IF_ERROR(camera_for("hand_eye", s.hand_camera, &s.hand_camera_frame));
+  if (s.arm_root.empty()) s.arm_root = d.manipulator_chain().base;
+  if (s.arm_tip.empty()) s.arm_tip = d.tool_frame;
+  return Status::Ok();
+}
+
 }  // namespace
 
 std::string TaskSettings::Resolve(const std::string& path) const {
@@ -53,22 +79,30 @@ TaskContext::TaskContext(robot::RobotInterface& robot, TaskSettings settings)
 
 TaskContext::~TaskContext() = default;
 
+const robot::RobotModel& TaskContext::model() const { return package_->model; }
+
 Status TaskContext::Initialize() {
-  Result<robot::RobotModel> model = robot::RobotModel::LoadMjcf(settings_.Resolve(settings_.robot_model));
-  if (!model.ok()) return model.status();
-  model_ = std::make_unique<robot::RobotModel>(std::move(model).value());
+  if (settings_.robot_package.empty()) {
+    return InvalidInput("TaskSettings.robot_package: empty (the folder of the robot's robot.json)");
+  }
+  Result<robot::RobotPackage> package =
+      robot::LoadRobotPackage(settings_.Resolve(settings_.robot_package));
+  if (!package.ok()) return package.status();
+  package_ = std::make_unique<robot::RobotPackage>(std::move(package).value());
+  const robot::RobotDescription& d = package_->description;
+  AG_RETURN_IF_ERROR(FillPartNames(d, settings_));
   Result<robot::ArmKinematics> arm =
-      robot::ArmKinematics::Create(*model_, settings_.arm_root, settings_.arm_tip);
+      robot::ArmKinematics::Create(package_->model, settings_.arm_root, settings_.arm_tip);
   if (!arm.ok()) return arm.status();
   arm_ = std::make_unique<robot::ArmKinematics>(std::move(arm).value());
   if (arm_->num_joints() != robot_.num_arm_joints()) {
-    return InvalidInput(settings_.robot_model + ": the chain " + settings_.arm_root + " -> " +
+    return InvalidInput(d.model_path + ": the chain " + settings_.arm_root + " -> " +
                         settings_.arm_tip + " has " + std::to_string(arm_->num_joints()) +
                         " joints but the robot reports " + std::to_string(robot_.num_arm_joints()));
   }
   for (const std::string& f : {settings_.camera1_frame, settings_.hand_camera_frame}) {
     if (!arm_->HasFrame(f)) {
-      return InvalidInput(settings_.robot_model + ": no frame '" + f + "' fixed to the arm or base");
+      return InvalidInput(d.model_path + ": no frame '" + f + "' fixed to the arm or base");
     }
   }
   Result<world::ObjectLibrary> lib = world::LoadObjectLibrary(settings_.Resolve(settings_.object_library));
@@ -84,7 +118,17 @@ Status TaskContext::Initialize() {
   Result<control::JointTrackingController> ctrl = control::JointTrackingController::Create(*arm_, *gains);
   if (!ctrl.ok()) return ctrl.status();
   controller_ = std::make_unique<control::JointTrackingController>(std::move(ctrl).value());
-  Result<control::GripperController> gripper = control::GripperController::Create();
+  const robot::HandDescription& hand = d.manipulator_hand();
+  if (hand.kind != robot::HandKind::kParallelJaw) {
+    return InvalidInput("robot description " + d.path + ": the task's gripper control needs a "
+                        "parallel-jaw hand; hand " + hand.name + " is " +
+                        robot::HandKindName(hand.kind));
+  }
+  control::GripperControllerOptions gripper_options;
+  gripper_options.open_width_m = hand.max_opening_m;
+  gripper_options.closed_width_m = hand.min_opening_m;
+  gripper_options.max_force_N = hand.max_force_N;
+  Result<control::GripperController> gripper = control::GripperController::Create(gripper_options);
   if (!gripper.ok()) return gripper.status();
   gripper_ = std::make_unique<control::GripperController>(std::move(gripper).value());
   q_target = robot_.ReadArmState().q;  // hold where the arm starts

@@ -18,6 +18,7 @@
 namespace autograsp::robot {
 class RobotModel;
 class ArmKinematics;
+struct RobotPackage;
 }  // namespace autograsp::robot
 namespace autograsp::perception {
 struct StereoCalibration;
@@ -31,18 +32,23 @@ class GripperController;
 namespace autograsp::task {
 
 /// Fixed settings of a task run (paths are absolute or relative to root_dir).
+/// The robot's part names are empty by default: TaskContext::Initialize fills
+/// them from the robot package (its camera roles "stereo_reference",
+/// "stereo_second" and "hand_eye", their optical frames, and the manipulator
+/// chain); a non-empty value overrides the package.
 struct TaskSettings {
   std::string root_dir = ".";                ///< resolves relative paths
-  std::string robot_model = "models/robots/baxter_like.xml";
+  /// The robot package (folder holding robot.json); required.
+  std::string robot_package;
   std::string object_library = "models/objects/pick_place_items.json";
   std::string calibration_file = "data/calibration/stereo.yml";  ///< LoadCalibration's default
-  std::string camera1 = "head_camera";       ///< stereo reference camera (fixed on the robot)
-  std::string camera2 = "left_hand_camera";  ///< second stereo camera
-  std::string hand_camera = "right_hand_camera";
-  std::string camera1_frame = "head_camera_optical";         ///< its optical frame in the description
-  std::string hand_camera_frame = "right_hand_camera_optical";
-  std::string arm_root = "base";             ///< frame B
-  std::string arm_tip = "r_grip";            ///< frame G
+  std::string camera1;            ///< stereo reference camera (fixed to the robot)
+  std::string camera2;            ///< second stereo camera
+  std::string hand_camera;        ///< camera on the hand
+  std::string camera1_frame;      ///< camera1's optical frame in the model
+  std::string hand_camera_frame;  ///< hand_camera's optical frame in the model
+  std::string arm_root;           ///< frame B: the manipulator chain's base
+  std::string arm_tip;            ///< frame G: the manipulator's tool frame
   /// "cnn" (paper 002's network, falling back to "moments" with a logged
   /// reason in diagnostics.events when orientation_weights cannot be loaded)
   /// or "moments".
@@ -86,14 +92,16 @@ class TaskContext {
   TaskContext(const TaskContext&) = delete;
   TaskContext& operator=(const TaskContext&) = delete;
 
-  /// Loads the robot description, builds the arm kinematics and the object
-  /// library, and creates the orientation estimator named in the settings
-  /// (see TaskSettings::orientation_estimator for the CNN's fallback).
+  /// Loads the robot package, fills the settings' part names from it, builds
+  /// the arm kinematics, the controllers and the object library, and creates
+  /// the orientation estimator named in the settings (see
+  /// TaskSettings::orientation_estimator for the CNN's fallback).
   Status Initialize();
 
   MeteredRobot& robot() { return robot_; }
   const TaskSettings& settings() const { return settings_; }
-  const robot::RobotModel& model() const { return *model_; }
+  const robot::RobotPackage& robot_package() const { return *package_; }
+  const robot::RobotModel& model() const;
   const robot::ArmKinematics& arm() const { return *arm_; }
   const world::ObjectLibrary& library() const { return library_; }
   perception::OrientationEstimator& orientation_estimator() { return *orientation_; }
@@ -114,7 +122,7 @@ class TaskContext {
  private:
   MeteredRobot robot_;
   TaskSettings settings_;
-  std::unique_ptr<robot::RobotModel> model_;
+  std::unique_ptr<robot::RobotPackage> package_;
   std::unique_ptr<robot::ArmKinematics> arm_;
   world::ObjectLibrary library_;
   std::unique_ptr<perception::OrientationEstimator> orientation_;

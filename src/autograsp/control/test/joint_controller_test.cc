@@ -17,7 +17,7 @@ using testing::ArmPlant;
 const robot::ArmKinematics& RightArm() {
   static const robot::RobotModel model =
       robot::RobotModel::LoadMjcf(std::string(AUTOGRASP_SOURCE_DIR) +
-                                  "/models/robots/baxter_like.xml")
+                                  "/models/robots/baxter_like/model.xml")
           .value();
   static const robot::ArmKinematics arm =
       robot::ArmKinematics::Create(model, "base", "r_grip").value();

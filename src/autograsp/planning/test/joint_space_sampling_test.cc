@@ -19,7 +19,7 @@ namespace sn = segment_names;
 const robot::ArmKinematics& RightArm() {
   static const robot::ArmKinematics arm = [] {
     auto model = robot::RobotModel::LoadMjcf(std::string(AUTOGRASP_SOURCE_DIR) +
-                                             "/models/robots/baxter_like.xml");
+                                             "/models/robots/baxter_like/model.xml");
     if (!model.ok()) throw std::runtime_error(model.status().ToString());
     auto a = robot::ArmKinematics::Create(model.value(), "base", "r_grip");
     if (!a.ok()) throw std::runtime_error(a.status().ToString());

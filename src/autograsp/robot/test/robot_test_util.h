@@ -16,7 +16,7 @@
 namespace autograsp::robot::testing {
 
 inline std::string BaxterPath() {
-  return std::string(AUTOGRASP_SOURCE_DIR) + "/models/robots/baxter_like.xml";
+  return std::string(AUTOGRASP_SOURCE_DIR) + "/models/robots/baxter_like/model.xml";
 }
 
 /// The robot model, loaded once per test binary.

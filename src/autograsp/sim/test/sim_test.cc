@@ -82,6 +82,13 @@ std::string ReadText(const std::string& path) {
   return ss.str();
 }
 
+/// The manipulator's home configuration from the scene's robot package, rad.
+Eigen::VectorXd HomeQ() {
+  nlohmann::json r = ReadJson(kSourceDir + "/models/robots/baxter_like/robot.json");
+  const std::vector<double> q = r["chains"][0]["home_q"].get<std::vector<double>>();
+  return Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
+}
+
 // ---- scene description ---------------------------------------------------------
 
 TEST(SceneConfig, LoadsShippedScene) {
@@ -89,8 +96,8 @@ TEST(SceneConfig, LoadsShippedScene) {
   ASSERT_TRUE(c.ok()) << c.status().ToString();
   EXPECT_EQ(c->image_width, 640);
   EXPECT_EQ(c->image_height, 480);
-  EXPECT_EQ(c->home_q.size(), 7u);
-  EXPECT_EQ(c->cameras.size(), 3u);
+  EXPECT_TRUE(fs::exists(fs::path(c->robot_package) / "robot.json")) << c->robot_package;
+  EXPECT_TRUE(c->world_cameras.empty());
   EXPECT_GT(c->chessboard.square_m, 0);
   EXPECT_TRUE(fs::exists(c->mjcf_path)) << c->mjcf_path;
 }
@@ -109,11 +116,11 @@ TEST(SceneConfig, MalformedFileNamesFileAndField) {
       << c.status().message();
 
   j = ReadJson(kScene);
-  j["robot"]["home_q"] = {1, 2, 3};
+  j["world_cameras"] = {"overhead", 3};
   WriteText(bad, j.dump());
   c = LoadSceneConfig(bad.string());
   ASSERT_FALSE(c.ok());
-  EXPECT_NE(c.status().message().find("robot.home_q"), std::string::npos) << c.status().message();
+  EXPECT_NE(c.status().message().find("world_cameras"), std::string::npos) << c.status().message();
 
   WriteText(bad, "{ \"mjcf\": ");
   c = LoadSceneConfig(bad.string());
@@ -129,6 +136,7 @@ TEST(SimWorld, UnknownNameInSceneIsAnError) {
   TempDir dir;
   nlohmann::json j = ReadJson(kScene);
   j["mjcf"] = kSourceDir + "/models/scenes/pick_place.xml";
+  j["robot"] = kSourceDir + "/models/robots/baxter_like";
   j["items"]["pad"]["geom"] = "no_such_geom";
   const fs::path bad = dir.path() / "scene.json";
   WriteText(bad, j.dump());
@@ -138,6 +146,36 @@ TEST(SimWorld, UnknownNameInSceneIsAnError) {
   ASSERT_FALSE(w.ok());
   EXPECT_NE(w.status().message().find("items.pad.geom"), std::string::npos) << w.status().message();
   EXPECT_NE(w.status().message().find("no_such_geom"), std::string::npos);
+}
+
+TEST(SimWorld, RobotPackageErrorsNameTheSceneAndTheDescription) {
+  TempDir dir;
+  nlohmann::json j = ReadJson(kScene);
+  j["mjcf"] = kSourceDir + "/models/scenes/pick_place.xml";
+  j["robot"] = (dir.path() / "no_robot").string();
+  const fs::path bad = dir.path() / "scene.json";
+  WriteText(bad, j.dump());
+  SimOptions o;
+  o.scene_path = bad.string();
+  auto w = SimWorld::Create(o);
+  ASSERT_FALSE(w.ok());
+  EXPECT_EQ(w.status().code(), StatusCode::kNotFound);
+  EXPECT_NE(w.status().message().find("field 'robot'"), std::string::npos) << w.status().message();
+
+  // A package whose names the scene's MJCF lacks (a camera the model does not have).
+  fs::create_directories(dir.path() / "robot");
+  nlohmann::json r = ReadJson(kSourceDir + "/models/robots/baxter_like/robot.json");
+  r["model"] = kSourceDir + "/models/robots/baxter_like/model.xml";
+  r["cameras"][1]["name"] = "wrist_camera";
+  r["camera_roles"]["stereo_second"] = "wrist_camera";
+  WriteText(dir.path() / "robot/robot.json", r.dump());
+  j["robot"] = (dir.path() / "robot").string();
+  WriteText(bad, j.dump());
+  w = SimWorld::Create(o);
+  ASSERT_FALSE(w.ok());
+  EXPECT_NE(w.status().message().find("no camera named 'wrist_camera'"), std::string::npos)
+      << w.status().message();
+  EXPECT_NE(w.status().message().find("cameras[1].name"), std::string::npos) << w.status().message();
 }
 
 TEST(SimOptions, CheckRejectsBadValues) {
@@ -493,7 +531,7 @@ TEST(SimWorld, LimpArmFallsAndTorquesAreClipped) {
   ASSERT_TRUE(w);
   ASSERT_EQ(w->num_arm_joints(), 7);
   const robot::ArmState s0 = w->ReadArmState();
-  ASSERT_TRUE(s0.q.isApprox(Eigen::Map<const Eigen::VectorXd>(w->scene().home_q.data(), 7), 1e-9));
+  ASSERT_TRUE(s0.q.isApprox(HomeQ(), 1e-9));
   EXPECT_EQ(w->time_s(), 0.0);
   for (int k = 0; k < 100; ++k) ASSERT_TRUE(w->Advance().ok());
   EXPECT_NEAR(w->time_s(), 0.2, 1e-9);
@@ -521,7 +559,7 @@ TEST(SimWorld, GripperClosesUnderPositiveForce) {
   const robot::GripperState g0 = w->ReadGripperState();
   // Two fingers at 0.04 m each plus the pads' gap at zero travel.
   EXPECT_NEAR(g0.width_m, 0.08 + 0.01, 1e-6);
-  const Eigen::VectorXd q_home = Eigen::Map<const Eigen::VectorXd>(w->scene().home_q.data(), 7);
+  const Eigen::VectorXd q_home = HomeQ();
   w->CommandGripperForce(10.0);
   double min_rate = 0;
   for (int k = 0; k < 150; ++k) {
@@ -546,8 +584,7 @@ TEST(SimWorld, DivergedPhysicsIsAnErrorNotACrash) {
   TempDir dir;
   fs::create_directories(dir.path() / "robots");
   fs::create_directories(dir.path() / "scenes");
-  fs::copy_file(kSourceDir + "/models/robots/baxter_like.xml",
-                dir.path() / "robots/baxter_like.xml");
+  fs::copy(kSourceDir + "/models/robots/baxter_like", dir.path() / "robots/baxter_like");
   std::string xml = ReadText(kSourceDir + "/models/scenes/pick_place.xml");
   const std::string spring =
       "<body name=\"spring\" pos=\"2 2 0.5\">"
