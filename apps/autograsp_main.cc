@@ -14,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "apps/commands.h"
@@ -52,15 +53,31 @@ int main(int argc, char** argv) {
   CLI::App* calibrate = app.add_subcommand("calibrate", "calibrate sensors");
   CLI::App* cal_stereo =
       calibrate->add_subcommand("stereo", "chessboard stereo calibration + table PnP");
+  CLI::App* cal_hand_eye = calibrate->add_subcommand(
+      "hand-eye",
+      "stereo calibration, then the robot measures its camera mounts itself (hand camera over "
+      "a board on the table, robot-world-hand-eye; the fixed camera from the same board)");
   calibrate->require_subcommand(1);
   uint64_t cal_seed = 1;
   int cal_views = 24;
   std::string cal_out = "data/calibration/stereo.yml";
   std::string scene = "models/scenes/pick_place.json";
-  cal_stereo->add_option("--seed", cal_seed, "seed of the board poses");
-  cal_stereo->add_option("--views", cal_views, "board poses");
-  cal_stereo->add_option("--out", cal_out, "calibration file (OpenCV YAML)");
-  cal_stereo->add_option("--scene", scene, "scene description");
+  // Robot-instance errors (camera mounts, encoder offsets, object mass and
+  // friction), drawn from the world's seed; on by default.
+  std::string instance_errors = "on";
+  const auto add_instance_option = [&](CLI::App* cmd) {
+    cmd->add_option("--instance-errors", instance_errors,
+                    "robot-instance errors drawn from the seed (camera mounts, encoder offsets, "
+                    "object mass and friction): on, or off for the ideal robot")
+        ->check(CLI::IsMember({"on", "off"}));
+  };
+  for (CLI::App* cmd : {cal_stereo, cal_hand_eye}) {
+    cmd->add_option("--seed", cal_seed, "seed of the world (robot instance) and the board poses");
+    cmd->add_option("--views", cal_views, "board poses");
+    cmd->add_option("--out", cal_out, "calibration file (OpenCV YAML)");
+    cmd->add_option("--scene", scene, "scene description");
+    add_instance_option(cmd);
+  }
 
   // run pick-place
   CLI::App* run = app.add_subcommand("run", "run one trial");
@@ -86,8 +103,12 @@ int main(int argc, char** argv) {
   };
   run_pp->add_option("--seed", run_seed, "trial seed (item placement, noise)");
   run_pp->add_option("--record", record_dir, "save pictures and the trial's JSON here");
-  run_pp->add_option("--calibration", calibration, "stereo calibration file");
+  CLI::Option* calibration_option = run_pp->add_option(
+      "--calibration", calibration,
+      "calibration file to use instead of calibrating at start-up (the default with "
+      "--instance-errors on; with off the default is data/calibration/stereo.yml)");
   add_world_options(run_pp);
+  add_instance_option(run_pp);
 
   // eval pick-place
   CLI::App* ev = app.add_subcommand("eval", "run a scored suite of trials");
@@ -100,6 +121,7 @@ int main(int argc, char** argv) {
   ev_pp->add_option("--seed", ev_seed, "suite seed (trial i uses seed + 1 + i)");
   ev_pp->add_option("--out", out_dir, "output directory")->required();
   add_world_options(ev_pp);
+  add_instance_option(ev_pp);
 
   // eval mug-convergence (paper 000, Fig. 9)
   CLI::App* ev_mc = ev->add_subcommand(
@@ -210,11 +232,16 @@ int main(int argc, char** argv) {
   ag::perception::SetImageThreads(1);
   ag::perception::SetCnnThreads(1);
 
-  if (*cal_stereo) {
+  ag::sim::InstanceErrorOptions instance;
+  instance.enabled = instance_errors == "on";
+  if (*cal_stereo || *cal_hand_eye) {
     ag::eval::CalibrationSessionOptions co;
     co.num_views = cal_views;
+    co.root_dir = root;
+    co.calibrate_mounts = cal_hand_eye->parsed();
     const std::string out = ag::eval::ResolvePath(root, cal_out);
-    auto r = ag::eval::CalibrateAndSave(ag::eval::ResolvePath(root, scene), cal_seed, co, out);
+    auto r = ag::eval::CalibrateAndSave(ag::eval::ResolvePath(root, scene), cal_seed, co, out, 0,
+                                        instance);
     if (!r.ok()) return Fail(r.status());
     std::printf(
         "calibration: %d views used (%zu skipped), stereo RMS %.3f px (cam1 %.3f, cam2 %.3f)\n",
@@ -223,6 +250,11 @@ int main(int argc, char** argv) {
     std::printf("baseline: %.2f mm estimated, %.2f mm true, error %.3f mm; table PnP RMS %.3f px\n",
                 r->baseline_estimated_m * 1e3, r->baseline_true_m * 1e3, r->baseline_error_mm,
                 r->calibration.table_rms_px);
+    for (const ag::eval::MountError& e : r->mount_errors) {
+      std::printf("mount of %s: error %.3f mm, %.3f deg against the truth\n", e.camera.c_str(),
+                  e.position_mm, e.rotation_deg);
+    }
+    for (const std::string& e : r->events) std::printf("  %s\n", e.c_str());
     std::printf("wrote %s\n", out.c_str());
     return 0;
   }
@@ -231,6 +263,22 @@ int main(int argc, char** argv) {
     ag::eval::PickPlaceTrialOptions to;
     to.root_dir = root;
     to.calibration_file = calibration;
+    to.instance_errors = instance;
+    to.calibration.root_dir = root;
+    if (instance.enabled && calibration_option->count() == 0) {
+      // This robot instance calibrates itself at start-up.
+      to.calibrate_to = record_dir.empty()
+                            ? (std::filesystem::temp_directory_path() /
+                               ("autograsp_run_" + std::to_string(::getpid()) + "_calibration.yml"))
+                                  .string()
+                            : (std::filesystem::path(record_dir) / "calibration.yml").string();
+      if (!record_dir.empty()) {
+        ag::Status made = ag::eval::CreateDirectories(record_dir, "record directory");
+        if (!made.ok()) return Fail(made);
+      }
+      std::printf("calibrating this robot instance (stereo, then camera mounts) into %s\n",
+                  to.calibrate_to.c_str());
+    }
     to.pixel_noise_sigma = noise;
     to.randomize_lighting = lighting;
     to.frame_drop_probability = drop;
@@ -275,6 +323,8 @@ int main(int argc, char** argv) {
     so.seed = ev_seed;
     so.out_dir = out_dir;
     so.trial.root_dir = root;
+    so.trial.instance_errors = instance;
+    so.calibration.root_dir = root;
     so.trial.pixel_noise_sigma = noise;
     so.trial.randomize_lighting = lighting;
     so.trial.frame_drop_probability = drop;
@@ -294,7 +344,7 @@ int main(int argc, char** argv) {
     if (!r.ok()) return Fail(r.status());
     std::printf("%s\n", ag::eval::SummaryJson(*r).c_str());
     std::printf("wrote %s/summary.json and %s/trials.jsonl\n", out_dir.c_str(), out_dir.c_str());
-    return 0;
+    return ok == done ? 0 : 3;
   }
 
   if (*ev_or) {

@@ -4,8 +4,10 @@
 
 #include "autograsp/common/rng.h"
 #include "autograsp/perception/calibration.h"
+#include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_description.h"
 #include "autograsp/sim/sim_world.h"
+#include "autograsp/task/task_context.h"
 
 namespace autograsp::eval {
 namespace {
@@ -38,6 +40,7 @@ Status CalibrationSessionOptions::Check() const {
   if (!(max_tilt_rad >= 0 && max_tilt_rad < 1.2) || !(max_roll_rad >= 0 && max_roll_rad < 1.2)) {
     return InvalidInput("calibration: tilt and roll limits must be in [0, 1.2) rad");
   }
+  if (calibrate_mounts) AG_RETURN_IF_ERROR(mounts.Check());
   return Status::Ok();
 }
 
@@ -128,9 +131,47 @@ Result<CalibrationSessionResult> RunCalibrationSession(sim::SimWorld& world,
   Result<robot::CameraImage> table_view = world.Capture(o.camera1, false);
   if (!table_view.ok()) return table_view.status();
   AG_RETURN_IF_ERROR(perception::AddTableFrame(&cal.value(), *table_view, spec));
-  world.HideChessboard();
 
   CalibrationSessionResult r;
+  if (o.calibrate_mounts) {
+    // The robot's own start-up calibration of its camera mounts, with the
+    // board still on the table: the stack sees images and encoders only.
+    task::TaskSettings settings;
+    settings.root_dir = o.root_dir;
+    settings.robot_package = world.scene().robot_package;
+    settings.orientation_estimator = "moments";  // not used here
+    task::TaskContext ctx(world, settings);
+    AG_RETURN_IF_ERROR(ctx.Initialize());
+    ctx.calibration = std::make_unique<perception::StereoCalibration>(*cal);
+    Result<task::CameraMountCalibrationResult> mounts =
+        task::CalibrateCameraMounts(ctx, spec, o.mounts);
+    if (!mounts.ok()) return mounts.status();
+    cal->mounts = ctx.calibration->mounts;
+    cal->encoder_offsets_rad = ctx.calibration->encoder_offsets_rad;
+    r.events = mounts->events;
+    // Scoring against the truth (eval only): the fixed camera in B, the hand
+    // camera in G (the encoders' offsets are the arm's error, not the mount's).
+    const sim::GroundTruth truth = world.ReadGroundTruth();
+    const Eigen::VectorXd q = ctx.robot().ReadArmState().q;
+    const auto error = [&](const std::string& camera, const Pose& X_est, const Pose& X_true) {
+      MountError e;
+      e.camera = camera;
+      e.position_mm = (X_est.translation() - X_true.translation()).norm() * 1e3;
+      e.rotation_deg = RotationAngle(X_est.linear(), X_true.linear()) * 180 / M_PI;
+      r.mount_errors.push_back(e);
+    };
+    const std::string& fixed = mounts->fixed_camera.camera;
+    const std::string& hand = mounts->hand_camera.camera;
+    Result<Pose> X_BC1 = ctx.CameraPose(q, fixed);
+    Result<Pose> X_BCh = ctx.CameraPose(q, hand);
+    if (!X_BC1.ok()) return X_BC1.status();
+    if (!X_BCh.ok()) return X_BCh.status();
+    error(fixed, *X_BC1, truth.X_WB.inverse() * world.ReadCameraTruth(fixed).X_WC);
+    error(hand, ctx.arm().ForwardKinematics(q).inverse() * *X_BCh,
+          truth.X_WG.inverse() * world.ReadCameraTruth(hand).X_WC);
+  }
+  world.HideChessboard();
+
   r.calibration = std::move(cal).value();
   r.baseline_true_m = (cam1.X_WC.translation() - cam2.X_WC.translation()).norm();
   r.baseline_estimated_m = r.calibration.t_21_m.norm();

@@ -9,6 +9,7 @@
 
 #include "autograsp/common/status.h"
 #include "autograsp/perception/calibration.h"
+#include "autograsp/task/camera_mount_calibration.h"
 
 namespace autograsp::sim {
 class SimWorld;
@@ -27,7 +28,20 @@ struct CalibrationSessionOptions {
   double max_tilt_rad = 0.45;      ///< board tilt about its x and y axes, rad
   double max_roll_rad = 0.3;       ///< board rotation in its plane, rad
   uint64_t seed = 1;               ///< board poses
+  /// After the stereo views, with the board on the table: the robot
+  /// calibrates its camera mounts itself (task::CalibrateCameraMounts), and
+  /// the mounts go into the calibration.
+  bool calibrate_mounts = true;
+  task::CameraMountCalibrationOptions mounts;
+  std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< resolves the robot stack's data files
   Status Check() const;
+};
+
+/// How far a calibrated mount is from the camera's true mount (EVAL ONLY truth).
+struct MountError {
+  std::string camera;
+  double position_mm = 0;   ///< |p_est - p_true| of the optical centre, mm
+  double rotation_deg = 0;  ///< angle between the estimated and true optical frames, deg
 };
 
 /// What the session produced and how it compares with the truth.
@@ -38,6 +52,10 @@ struct CalibrationSessionResult {
   double baseline_error_mm = 0;    ///< |estimated - true|, mm
   double fx_error_px = 0;          ///< camera 1 fx error, px
   double table_height_error_mm = 0;  ///< height of the estimated table origin above the true table top, mm
+  /// Per calibrated mount: the fixed camera's pose in B and the hand camera's
+  /// pose in G against the truth (empty without calibrate_mounts).
+  std::vector<MountError> mount_errors;
+  std::vector<std::string> events;  ///< the mount calibration's skipped views
 };
 
 /// Runs the session in `world` (its table is cleared for the table view and

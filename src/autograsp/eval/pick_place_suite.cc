@@ -17,11 +17,13 @@ Status PickPlaceSuiteOptions::Check() const {
 Result<CalibrationSessionResult> CalibrateAndSave(const std::string& scene_path, uint64_t seed,
                                                   const CalibrationSessionOptions& options,
                                                   const std::string& out_path,
-                                                  double pixel_noise_sigma) {
+                                                  double pixel_noise_sigma,
+                                                  const sim::InstanceErrorOptions& instance_errors) {
   sim::SimOptions so;
   so.scene_path = scene_path;
   so.seed = seed;
   so.noise.pixel_sigma = pixel_noise_sigma;
+  so.instance_errors = instance_errors;
   Result<std::unique_ptr<sim::SimWorld>> world = sim::SimWorld::Create(so);
   if (!world.ok()) return world.status();
   CalibrationSessionOptions co = options;
@@ -40,21 +42,30 @@ Result<SuiteReport> RunPickPlaceSuite(const PickPlaceSuiteOptions& o,
                                       const std::function<void(const TrialRecord&)>& progress) {
   AG_RETURN_IF_ERROR(o.Check());
   AG_RETURN_IF_ERROR(CreateDirectories(o.out_dir, "output directory"));
-  const std::string cal_path =
-      std::filesystem::absolute(std::filesystem::path(o.out_dir) / "calibration.yml").string();
-  const std::string scene = ResolvePath(o.trial.root_dir, o.trial.scene);
-  Result<CalibrationSessionResult> cal = CalibrateAndSave(scene, o.seed, o.calibration, cal_path, o.trial.pixel_noise_sigma);
-  if (!cal.ok()) return cal.status();
-
   SuiteReport report;
   report.suite = "pick-place";
   report.seed = o.seed;
   report.metric_units = PickPlaceMetricUnits();
-  report.suite_metrics["calibration_rms_px"] = {"px", cal->calibration.rms_px};
-  report.suite_metrics["baseline_error_mm"] = {"mm", cal->baseline_error_mm};
   PickPlaceTrialOptions to = o.trial;
-  to.calibration_file = cal_path;
+  to.calibration = o.calibration;
+  const std::filesystem::path out = std::filesystem::absolute(o.out_dir);
+  if (!o.trial.instance_errors.enabled) {
+    // The ideal robot: one stereo calibration for every trial, nominal mounts.
+    const std::string cal_path = (out / "calibration.yml").string();
+    CalibrationSessionOptions co = o.calibration;
+    co.calibrate_mounts = false;
+    const std::string scene = ResolvePath(o.trial.root_dir, o.trial.scene);
+    Result<CalibrationSessionResult> cal = CalibrateAndSave(
+        scene, o.seed, co, cal_path, o.trial.pixel_noise_sigma, o.trial.instance_errors);
+    if (!cal.ok()) return cal.status();
+    report.suite_metrics["calibration_rms_px"] = {"px", cal->calibration.rms_px};
+    report.suite_metrics["baseline_error_mm"] = {"mm", cal->baseline_error_mm};
+    to.calibration_file = cal_path;
+  }
   for (int i = 0; i < o.trials; ++i) {
+    if (o.trial.instance_errors.enabled) {
+      to.calibrate_to = (out / "calibration" / ("trial_" + std::to_string(i) + ".yml")).string();
+    }
     Result<PickPlaceTrialResult> r = RunPickPlaceTrial(i, o.seed + 1 + i, to);
     if (!r.ok()) return r.status();
     report.trials.push_back(r->record);

@@ -1,7 +1,10 @@
 #pragma once
-/// `autograsp eval pick-place`: one calibration session, then N seeded
-/// trials, written in DESIGN.md's schema. Trial i runs with seed + 1 + i; the
-/// calibration world uses `seed` itself.
+/// `autograsp eval pick-place`: N seeded trials, written in the eval schema of
+/// docs/design.md. Trial i runs with seed + 1 + i. With robot-instance errors
+/// on (the default) every trial is another robot instance, which calibrates
+/// itself first (stereo, then its camera mounts) on a world with the trial's
+/// seed; with them off one stereo calibration on a world with `seed` itself
+/// serves every trial (the ideal robot's nominal mounts are exact).
 #include <cstdint>
 #include <string>
 
@@ -9,6 +12,7 @@
 #include "autograsp/eval/calibration_session.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/report.h"
+#include "autograsp/sim/sim_options.h"
 
 namespace autograsp::eval {
 
@@ -21,13 +25,15 @@ struct PickPlaceSuiteOptions {
   Status Check() const;
 };
 
-/// Calibrates a world built from `scene_path` with `seed` (and the trials'
-/// camera noise, `pixel_noise_sigma`) and saves the result to `out_path`
-/// (OpenCV YAML, written atomically).
+/// Calibrates a world built from `scene_path` with `seed` (the robot instance
+/// that seed draws under `instance_errors`, and the trials' camera noise,
+/// `pixel_noise_sigma`) and saves the result to `out_path` (OpenCV YAML,
+/// written atomically).
 Result<CalibrationSessionResult> CalibrateAndSave(const std::string& scene_path, uint64_t seed,
                                                   const CalibrationSessionOptions& options,
                                                   const std::string& out_path,
-                                                  double pixel_noise_sigma = 0);
+                                                  double pixel_noise_sigma,
+                                                  const sim::InstanceErrorOptions& instance_errors);
 
 /// Runs the suite and writes its report. `progress` is told each finished trial.
 Result<SuiteReport> RunPickPlaceSuite(const PickPlaceSuiteOptions& options,

@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include <optional>
+
 #include "autograsp/common/timer.h"
+#include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/math/pose.h"
 #include "autograsp/sim/sim_world.h"
 #include "autograsp/task/pick_place_actions.h"
@@ -21,7 +24,8 @@ Status PickPlaceTrialOptions::Check() const {
 std::map<std::string, std::string> PickPlaceMetricUnits() {
   return {{"position_error_mm", "mm"},     {"orientation_error_deg", "deg"},
           {"place_error_mm", "mm"},        {"calibration_rms_px", "px"},
-          {"baseline_error_mm", "mm"},     {"object_position_error_mm", "mm"}};
+          {"baseline_error_mm", "mm"},     {"object_position_error_mm", "mm"},
+          {"hand_eye_error_mm", "mm"},     {"hand_eye_error_deg", "deg"}};
 }
 
 std::string ResolvePath(const std::string& root, const std::string& p) {
@@ -34,12 +38,25 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
                                                const ProgressFn& progress) {
   AG_RETURN_IF_ERROR(o.Check());
   WallTimer wall;
+  std::string calibration_file = o.calibration_file;
+  std::optional<CalibrationSessionResult> calibrated;
+  if (!o.calibrate_to.empty()) {
+    // Start-up calibration of this robot instance (its own world: the
+    // session clears the table).
+    Result<CalibrationSessionResult> cal =
+        CalibrateAndSave(ResolvePath(o.root_dir, o.scene), seed, o.calibration, o.calibrate_to,
+                         o.pixel_noise_sigma, o.instance_errors);
+    if (!cal.ok()) return cal.status();
+    calibrated = std::move(cal).value();
+    calibration_file = o.calibrate_to;
+  }
   sim::SimOptions so;
   so.scene_path = ResolvePath(o.root_dir, o.scene);
   so.seed = seed;
   so.noise.pixel_sigma = o.pixel_noise_sigma;
   so.randomize_lighting = o.randomize_lighting;
   so.frame_drop_probability = o.frame_drop_probability;
+  so.instance_errors = o.instance_errors;
   Result<std::unique_ptr<sim::SimWorld>> world = sim::SimWorld::Create(so);
   if (!world.ok()) return world.status();
   sim::SimWorld& sim = **world;
@@ -48,7 +65,7 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   settings.root_dir = o.root_dir;
   // Which robot this is (its own description), not anything about the world.
   settings.robot_package = sim.scene().robot_package;
-  settings.calibration_file = o.calibration_file;
+  settings.calibration_file = calibration_file;
   settings.keep_diagnostics = o.keep_diagnostics;
   settings.orientation_estimator = o.orientation_estimator;
   settings.orientation_weights = o.orientation_weights;
@@ -70,6 +87,14 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   TrialRecord& rec = result.record;
   rec.trial = trial;
   rec.seed = seed;
+  if (calibrated) {
+    rec.metrics["calibration_rms_px"].push_back(calibrated->calibration.rms_px);
+    rec.metrics["baseline_error_mm"].push_back(calibrated->baseline_error_mm);
+    for (const MountError& e : calibrated->mount_errors) {
+      rec.metrics["hand_eye_error_mm"].push_back(e.position_mm);
+      rec.metrics["hand_eye_error_deg"].push_back(e.rotation_deg);
+    }
+  }
   const Pose& X_WB = truth.X_WB;
   // Perception: each item's estimate against its true centre. The object is
   // scored against where it stood when perceived (it has moved since).

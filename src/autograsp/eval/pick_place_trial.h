@@ -8,7 +8,9 @@
 #include <string>
 
 #include "autograsp/common/status.h"
+#include "autograsp/eval/calibration_session.h"
 #include "autograsp/eval/report.h"
+#include "autograsp/sim/sim_options.h"
 #include "autograsp/task/executor.h"
 #include "autograsp/task/task_context.h"
 
@@ -19,6 +21,14 @@ struct PickPlaceTrialOptions {
   std::string scene = "models/scenes/pick_place.json";
   std::string task = "tasks/pick_place.xml";
   std::string calibration_file = "data/calibration/stereo.yml";
+  /// Robot-instance errors of the trial's world (on by default).
+  sim::InstanceErrorOptions instance_errors;
+  /// If set, the robot first calibrates itself (stereo pair, then its camera
+  /// mounts: `calibration`) on a world with the trial's seed, so the same
+  /// robot instance, writes the result here and runs the task with it instead
+  /// of calibration_file. The trial's record gets the calibration's metrics.
+  std::string calibrate_to;
+  CalibrationSessionOptions calibration;
   double pixel_noise_sigma = 0;   ///< camera noise, intensity units (0 = off)
   bool randomize_lighting = false;
   double frame_drop_probability = 0;  ///< injected lost camera frames, [0, 1]

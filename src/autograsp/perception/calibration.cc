@@ -234,6 +234,13 @@ Result<StereoCalibration> CalibrateStereo(const std::vector<robot::CameraImage>&
   return calib;
 }
 
+const CameraMount* StereoCalibration::FindMount(const std::string& camera) const {
+  for (const CameraMount& m : mounts) {
+    if (m.camera == camera) return &m;
+  }
+  return nullptr;
+}
+
 Pose Camera2InCamera1(const StereoCalibration& calib) {
   return MakePose(calib.R_21.transpose(), -calib.R_21.transpose() * calib.t_21_m);
 }

@@ -70,6 +70,17 @@ struct StereoCalibrationOptions {
   Status Check() const;
 };
 
+/// A camera's mount on the robot as the robot's own hand-eye calibration
+/// measured it: the optical frame C in the frame of the body M it is fixed to
+/// (a body of the robot's model, "world" for a camera fixed in the world).
+struct CameraMount {
+  std::string camera;            ///< camera name (CameraImage::camera)
+  std::string body;              ///< mount body M
+  Pose X_MC = Pose::Identity();  ///< C in M, m
+  CameraIntrinsics intrinsics;   ///< the camera's intrinsics (as calibrated with the mount)
+  double rms_px = 0;             ///< reprojection RMS of the calibration that gave it, px
+};
+
 /// A calibrated, rectified stereo pair, optionally with the table frame.
 struct StereoCalibration {
   std::string camera1, camera2;                        ///< camera names (CameraImage::camera)
@@ -97,6 +108,14 @@ struct StereoCalibration {
   bool has_table = false;         ///< X_C1T and table_rms_px are set
   Pose X_C1T = Pose::Identity();  ///< table frame in camera 1, from PnP
   double table_rms_px = 0;        ///< PnP RMS reprojection error of the table view, px
+  /// Camera mounts from hand-eye calibration (empty: the robot uses its
+  /// nominal mounts). Files without them load with none.
+  std::vector<CameraMount> mounts;
+  /// The manipulator's encoder offsets found with the mounts (reading = true
+  /// angle + offset), rad, base to tip; empty: none measured.
+  Eigen::VectorXd encoder_offsets_rad;
+  /// The mount of `camera`, or nullptr.
+  const CameraMount* FindMount(const std::string& camera) const;
 };
 
 /// Fills R1, R2, P1, P2 and Q of `calib` from cam1, cam2, R_21 and t_21_m

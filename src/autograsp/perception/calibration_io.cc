@@ -1,6 +1,7 @@
 /// SaveStereoCalibration / LoadStereoCalibration: OpenCV FileStorage YAML.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -129,7 +130,11 @@ bool AllFinite(const StereoCalibration& c) {
          c.cam2.dist.allFinite() && c.R_21.allFinite() && c.t_21_m.allFinite() &&
          c.R1.allFinite() && c.R2.allFinite() && c.P1.allFinite() && c.P2.allFinite() &&
          c.Q.allFinite() && std::isfinite(c.rms_px) && std::isfinite(c.rms1_px) &&
-         std::isfinite(c.rms2_px) && c.X_C1T.matrix().allFinite() && std::isfinite(c.table_rms_px);
+         std::isfinite(c.rms2_px) && c.X_C1T.matrix().allFinite() && std::isfinite(c.table_rms_px) &&
+         c.encoder_offsets_rad.allFinite() && std::all_of(c.mounts.begin(), c.mounts.end(), [](const CameraMount& m) {
+           return m.X_MC.matrix().allFinite() && m.intrinsics.K.allFinite() &&
+                  m.intrinsics.dist.allFinite() && std::isfinite(m.rms_px);
+         });
 }
 
 void WriteIntrinsics(cv::FileStorage& fs, const std::string& prefix, const CameraIntrinsics& in) {
@@ -160,6 +165,17 @@ Status SaveStereoCalibration(const std::string& path, const StereoCalibration& c
     fs << "reordered_views" << c.reordered_views;
     fs << "has_table" << static_cast<int>(c.has_table);
     fs << "X_C1T" << ToCvMat(c.X_C1T.matrix()) << "table_rms_px" << c.table_rms_px;
+    fs << "num_mounts" << static_cast<int>(c.mounts.size());
+    for (size_t i = 0; i < c.mounts.size(); ++i) {
+      const CameraMount& m = c.mounts[i];
+      const std::string k = "mount" + std::to_string(i);
+      fs << k + "_camera" << m.camera << k + "_body" << m.body;
+      fs << k + "_X_MC" << ToCvMat(m.X_MC.matrix()) << k + "_rms_px" << m.rms_px;
+      WriteIntrinsics(fs, k, m.intrinsics);
+    }
+    fs << "encoder_offsets_rad" << "[";
+    for (Eigen::Index i = 0; i < c.encoder_offsets_rad.size(); ++i) fs << c.encoder_offsets_rad[i];
+    fs << "]";
     text = fs.releaseAndGetString();
   } catch (const cv::Exception& e) {
     return Internal("SaveStereoCalibration: " + path + ": OpenCV FileStorage failed: " + e.what());
@@ -265,6 +281,44 @@ Result<StereoCalibration> LoadStereoCalibrationUnguarded(const std::string& path
     return r.Error("X_C1T", "is not a rigid transform");
   c.X_C1T.matrix() = X;
   AG_RETURN_IF_ERROR(r.Real("table_rms_px", &c.table_rms_px));
+  // Encoder offsets and camera mounts (hand-eye calibration); older files have none.
+  if (!fs["encoder_offsets_rad"].empty()) {
+    const cv::FileNode node = fs["encoder_offsets_rad"];
+    if (!node.isSeq()) return r.Error("encoder_offsets_rad", "is not a sequence");
+    if (node.size() > 64) return r.Error("encoder_offsets_rad", "has more than 64 entries");
+    std::vector<double> v;
+    for (cv::FileNodeIterator it = node.begin(); it != node.end(); ++it) {
+      if (!(*it).isReal() && !(*it).isInt()) return r.Error("encoder_offsets_rad", "has a non-number");
+      const double x = (*it).real();
+      if (!std::isfinite(x) || std::fabs(x) > 0.5) {
+        return r.Error("encoder_offsets_rad", "has an entry that is not finite or beyond 0.5 rad");
+      }
+      v.push_back(x);
+    }
+    c.encoder_offsets_rad = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  }
+  if (!fs["num_mounts"].empty()) {
+    int n = 0;
+    AG_RETURN_IF_ERROR(r.Int("num_mounts", &n));
+    if (n < 0 || n > 64) return r.Error("num_mounts", "must be in [0, 64]");
+    for (int i = 0; i < n; ++i) {
+      const std::string k = "mount" + std::to_string(i);
+      CameraMount m;
+      AG_RETURN_IF_ERROR(r.String(k + "_camera", &m.camera));
+      AG_RETURN_IF_ERROR(r.String(k + "_body", &m.body));
+      Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+      AG_RETURN_IF_ERROR(r.Mat(k + "_X_MC", &M));
+      if (!IsRotation(M.topLeftCorner<3, 3>()) ||
+          (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9) {
+        return r.Error(k + "_X_MC", "is not a rigid transform");
+      }
+      m.X_MC.matrix() = M;
+      AG_RETURN_IF_ERROR(r.Real(k + "_rms_px", &m.rms_px));
+      AG_RETURN_IF_ERROR(r.Intrinsics(k, &m.intrinsics));
+      if (c.FindMount(m.camera)) return r.Error(k + "_camera", "names camera " + m.camera + " twice");
+      c.mounts.push_back(std::move(m));
+    }
+  }
   return c;
 }
 }  // namespace

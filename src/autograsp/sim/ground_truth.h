@@ -3,6 +3,7 @@
 /// (DESIGN.md, "the one rule of honesty"); only sim/ and eval/ include this file,
 /// to score a trial or to check the sim itself. Units: metres, radians, seconds.
 #include <string>
+#include <vector>
 
 #include "autograsp/math/pose.h"
 
@@ -24,6 +25,17 @@ struct CameraTruth {
   int width = 0, height = 0;     ///< pixels
   double fx = 0, fy = 0;         ///< focal lengths, px: (height / 2) / tan(fovy / 2)
   double cx = 0, cy = 0;         ///< principal point, px: (width / 2 - 0.5, height / 2 - 0.5)
+};
+
+/// The robot instance a world was built with (see InstanceErrorOptions).
+struct InstanceTruth {
+  bool enabled = false;
+  /// Per camera (camera_names() order): true mount = nominal mount * error,
+  /// both as poses of the optical frame in the mount body's frame.
+  std::vector<std::string> cameras;
+  std::vector<Pose> camera_mount_error;
+  Eigen::VectorXd encoder_offset_rad;  ///< per manipulator joint, rad
+  double object_mass_scale = 1, object_friction_scale = 1;  ///< the item to pick
 };
 
 /// Sticky contact flags: set once a contact of that kind exists after any physics

@@ -26,6 +26,30 @@ Status SimOptions::Check() const {
     return InvalidInput("SimOptions.frame_drop_probability: expected in [0, 1], got " +
                         std::to_string(frame_drop_probability));
   }
+  return instance_errors.Check();
+}
+
+Status InstanceErrorOptions::Check() const {
+  const auto bad = [](const std::string& field, const std::string& problem) {
+    return InvalidInput("SimOptions.instance_errors." + field + ": " + problem);
+  };
+  const auto sigma_ok = [](double s) { return std::isfinite(s) && s >= 0; };
+  if (!sigma_ok(camera_position_sigma_m) || camera_position_sigma_m > 0.1) {
+    return bad("camera_position_sigma_m", "expected in [0, 0.1] m");
+  }
+  if (!sigma_ok(camera_rotation_sigma_rad) || camera_rotation_sigma_rad > 0.2) {
+    return bad("camera_rotation_sigma_rad", "expected in [0, 0.2] rad");
+  }
+  if (!sigma_ok(encoder_offset_sigma_rad) || encoder_offset_sigma_rad > 0.1) {
+    return bad("encoder_offset_sigma_rad", "expected in [0, 0.1] rad");
+  }
+  if (!(mass_scale_min > 0 && mass_scale_min <= mass_scale_max && std::isfinite(mass_scale_max))) {
+    return bad("mass_scale_min/max", "expected 0 < min <= max");
+  }
+  if (!(friction_scale_min > 0 && friction_scale_min <= friction_scale_max &&
+        std::isfinite(friction_scale_max))) {
+    return bad("friction_scale_min/max", "expected 0 < min <= max");
+  }
   return Status::Ok();
 }
 

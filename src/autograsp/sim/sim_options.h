@@ -14,6 +14,28 @@ struct CameraNoiseOptions {
   double depth_sigma_m = 0;  ///< Gaussian noise on each depth pixel, m
 };
 
+/// Robot-instance errors: how this particular robot and these particular items
+/// differ from their nominal descriptions (what a robot's drawings and an
+/// object library say). Drawn once per world from SimOptions::seed, from a
+/// stream of their own (the other streams, and so the scene, are the same with
+/// them on or off). On by default: evals measure the robot a lab would have.
+struct InstanceErrorOptions {
+  bool enabled = true;
+  /// Each camera's true mount = nominal mount * (rotation, translation) error
+  /// in the camera's frame, each axis N(0, sigma).
+  double camera_position_sigma_m = 0.003;
+  double camera_rotation_sigma_rad = 0.5 * 3.14159265358979323846 / 180;
+  /// A constant offset per manipulator joint encoder, N(0, sigma): the encoder
+  /// reads q_true + offset, rad.
+  double encoder_offset_sigma_rad = 0.001;
+  /// Every free item's mass (and inertia) is scaled by U(min, max).
+  double mass_scale_min = 0.7, mass_scale_max = 1.4;
+  /// Every item geom's sliding friction is scaled by U(min, max).
+  double friction_scale_min = 0.5, friction_scale_max = 1.2;
+  /// Ok, or kInvalidInput naming the bad field.
+  Status Check() const;
+};
+
 /// How to build a SimWorld.
 struct SimOptions {
   std::string scene_path;           ///< scene JSON, e.g. models/scenes/pick_place.json
@@ -25,6 +47,7 @@ struct SimOptions {
   /// Fault injection: each Capture() fails with kSensorFailure (a lost frame)
   /// with this probability, drawn from a stream seeded by `seed`; in [0, 1].
   double frame_drop_probability = 0;
+  InstanceErrorOptions instance_errors;
 
   /// Ok, or kInvalidInput naming the bad field.
   Status Check() const;

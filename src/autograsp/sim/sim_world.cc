@@ -118,7 +118,7 @@ robot::ArmState SimWorld::ReadArmState() const {
   s.qd.resize(n);
   s.tau.resize(n);
   for (int i = 0; i < n; ++i) {
-    s.q[i] = w.d->qpos[w.arm_qadr[i]];
+    s.q[i] = w.d->qpos[w.arm_qadr[i]] + w.encoder_offset[i];
     s.qd[i] = w.d->qvel[w.arm_dadr[i]];
     s.tau[i] = w.applied_arm_tau.empty() ? 0.0 : w.applied_arm_tau[i];
   }
@@ -183,6 +183,8 @@ std::vector<std::string> SimWorld::camera_names() const { return impl_->camera_n
 const SceneConfig& SimWorld::scene() const { return impl_->scene; }
 
 const ItemPlacements& SimWorld::placements() const { return impl_->placements; }
+
+const InstanceTruth& SimWorld::ReadInstanceTruth() const { return impl_->instance; }
 
 RenderStats SimWorld::render_stats() const { return impl_->stats; }
 

@@ -61,7 +61,8 @@ class SimWorld final : public robot::RobotInterface {
   double control_period_s() const override;
   /// Sim clock, s since Create() finished settling.
   double time_s() const override;
-  /// q (rad), qd (rad/s) of the manipulator chain, base to tip; tau (N m) = the actuator torque applied
+  /// q (rad; the encoders: true angles plus this instance's offsets), qd
+  /// (rad/s) of the manipulator chain, base to tip; tau (N m) = the actuator torque applied
   /// during the last physics step (the clipped command).
   robot::ArmState ReadArmState() const override;
   /// width_m = gap between the finger pads' inner faces, m; width_rate_mps its
@@ -109,6 +110,9 @@ class SimWorld final : public robot::RobotInterface {
   /// True extrinsics and intrinsics of `camera` now. Unknown camera: throws
   /// UsageError. EVAL ONLY.
   CameraTruth ReadCameraTruth(const std::string& camera) const;
+  /// The robot instance's errors (camera mounts, encoder offsets, the object's
+  /// mass and friction). EVAL ONLY.
+  const InstanceTruth& ReadInstanceTruth() const;
   /// The item placements sampled from the seed. EVAL ONLY.
   const ItemPlacements& placements() const;
   /// The scene description this world was built from.

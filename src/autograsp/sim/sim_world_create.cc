@@ -161,6 +161,54 @@ void PlaceItem(const mjModel* m, mjData* d, const ItemIds& item, const PlanarPos
 
 }  // namespace
 
+/// Draws this robot instance and applies it to the model: camera mounts
+/// (cam_pos/cam_quat in their parent bodies), encoder offsets (kept in w, added
+/// on reading), the object's mass and friction.
+void SimWorld::Impl::ApplyInstanceErrors(const InstanceErrorOptions& o, Rng& rng) {
+  Impl& w = *this;
+  mjModel* m = w.m;
+  InstanceTruth& t = w.instance;
+  t.enabled = o.enabled;
+  t.cameras = w.camera_names;
+  const int n = static_cast<int>(w.arm_qadr.size());
+  w.encoder_offset = Eigen::VectorXd::Zero(n);
+  t.camera_mount_error.assign(w.camera_ids.size(), Pose::Identity());
+  if (!o.enabled) {
+    t.encoder_offset_rad = w.encoder_offset;
+    return;
+  }
+  // MuJoCo's camera frame (looks along -z, y up) and the optical frame C differ
+  // by F = diag(1, -1, -1): X_body_C = X_body_mj * F.
+  const Mat3 F = Vec3(1, -1, -1).asDiagonal();
+  for (size_t i = 0; i < w.camera_ids.size(); ++i) {
+    const int c = w.camera_ids[i];
+    const Vec3 dp(rng.Normal(o.camera_position_sigma_m), rng.Normal(o.camera_position_sigma_m),
+                  rng.Normal(o.camera_position_sigma_m));
+    const Vec3 dr(rng.Normal(o.camera_rotation_sigma_rad), rng.Normal(o.camera_rotation_sigma_rad),
+                  rng.Normal(o.camera_rotation_sigma_rad));
+    const Mat3 R_err = dr.norm() > 0 ? Mat3(Eigen::AngleAxisd(dr.norm(), dr.normalized())) : Mat3::Identity();
+    const Pose E = MakePose(R_err, dp);
+    t.camera_mount_error[i] = E;
+    const Quat q_nom = QuatFromWxyz({m->cam_quat[4 * c], m->cam_quat[4 * c + 1],
+                                     m->cam_quat[4 * c + 2], m->cam_quat[4 * c + 3]});
+    const Pose X_body_mj = MakePose(q_nom.normalized().toRotationMatrix(), Vec3(m->cam_pos + 3 * c));
+    const Pose X_body_C = X_body_mj * MakePose(F, Vec3::Zero()) * E;
+    const Pose X_body_mj_true = X_body_C * MakePose(F, Vec3::Zero());
+    const Quat q_true(X_body_mj_true.linear());
+    const std::array<double, 4> wxyz = QuatToWxyz(q_true.normalized());
+    for (int k = 0; k < 3; ++k) m->cam_pos[3 * c + k] = X_body_mj_true.translation()[k];
+    for (int k = 0; k < 4; ++k) m->cam_quat[4 * c + k] = wxyz[k];
+  }
+  for (int i = 0; i < n; ++i) w.encoder_offset[i] = rng.Normal(o.encoder_offset_sigma_rad);
+  t.encoder_offset_rad = w.encoder_offset;
+  t.object_mass_scale = rng.Uniform(o.mass_scale_min, o.mass_scale_max);
+  t.object_friction_scale = rng.Uniform(o.friction_scale_min, o.friction_scale_max);
+  const int b = w.object.body;
+  m->body_mass[b] *= t.object_mass_scale;
+  for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] *= t.object_mass_scale;
+  m->geom_friction[3 * w.object.geom] *= t.object_friction_scale;
+}
+
 Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   AG_RETURN_IF_ERROR(options.Check());
   Result<SceneConfig> scene = LoadSceneConfig(options.scene_path);
@@ -303,7 +351,9 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   Rng light_rng(master.NextSeed());
   w.noise_rng = Rng(master.NextSeed());
   w.fault_rng = Rng(master.NextSeed());
+  Rng instance_rng(master.NextSeed());
   w.placements = SampleItemPlacements(s, placement_seed);
+  w.ApplyInstanceErrors(options.instance_errors, instance_rng);
 
   if (options.randomize_lighting) {
     const double j = options.light_intensity_jitter;

@@ -62,6 +62,9 @@ struct SimWorld::Impl {
   std::vector<double> applied_arm_tau;           ///< N m, per arm joint
   std::array<double, 2> applied_finger_force{};  ///< N along each finger's opening axis
 
+  InstanceTruth instance;          ///< this robot instance's errors (EVAL ONLY)
+  Eigen::VectorXd encoder_offset;  ///< added to every manipulator joint reading, rad
+
   ContactFlags flags;
   std::array<int, mjNWARNING> warning_seen{};  ///< warning counts already accounted for
   Status diverged;                             ///< ok until the physics diverged
@@ -82,6 +85,10 @@ struct SimWorld::Impl {
   void EnsureForward();
   /// One mj_step plus applied efforts, contact flags and divergence checks.
   Status Step();
+  /// Draws this robot instance and applies it to the model: camera mounts
+  /// (cam_pos/cam_quat in their parent bodies), encoder offsets (kept here,
+  /// added on reading), the object's mass and friction.
+  void ApplyInstanceErrors(const InstanceErrorOptions& options, Rng& rng);
   /// Sets the sticky flags from the contacts of the last step.
   void UpdateContactFlags();
   /// kInternal if MuJoCo raised a divergence warning since the last call.

@@ -2,7 +2,8 @@
 /// A RobotInterface wrapper that measures the CPU time of this thread spent inside the
 /// robot's own calls (physics stepping and rendering in the sim, waiting on the
 /// control clock on hardware), so that stage timings report the stack's
-/// compute alone.
+/// compute alone. It also applies the robot's calibrated encoder offsets
+/// (reading = true angle + offset) to every arm state it reads.
 #include "autograsp/common/timer.h"
 #include "autograsp/robot/robot_interface.h"
 
@@ -19,7 +20,13 @@ class MeteredRobot : public robot::RobotInterface {
   int num_arm_joints() const override { return inner_.num_arm_joints(); }
   double control_period_s() const override { return inner_.control_period_s(); }
   double time_s() const override { return inner_.time_s(); }
-  robot::ArmState ReadArmState() const override { return inner_.ReadArmState(); }
+  robot::ArmState ReadArmState() const override {
+    robot::ArmState s = inner_.ReadArmState();
+    if (encoder_offsets_rad_.size() == s.q.size()) s.q -= encoder_offsets_rad_;
+    return s;
+  }
+  /// Offsets subtracted from every joint reading from now on, rad (empty: none).
+  void set_encoder_offsets(const Eigen::VectorXd& offsets_rad) { encoder_offsets_rad_ = offsets_rad; }
   robot::GripperState ReadGripperState() const override { return inner_.ReadGripperState(); }
   void CommandArmTorques(const Eigen::VectorXd& tau_Nm) override {
     inner_.CommandArmTorques(tau_Nm);
@@ -42,6 +49,7 @@ class MeteredRobot : public robot::RobotInterface {
  private:
   robot::RobotInterface& inner_;
   double busy_ms_ = 0;
+  Eigen::VectorXd encoder_offsets_rad_;
 };
 
 }  // namespace autograsp::task

@@ -57,9 +57,23 @@ class LoadCalibration : public Action {
     }
     if (!cal->has_table) return InvalidInput(path + ": calibration has no table frame (X_C1T)");
     ctx.calibration = std::make_unique<perception::StereoCalibration>(std::move(cal).value());
-    // Camera 1 is fixed to the robot: its pose in B comes from the robot's own description.
-    const Pose X_BC1 = ctx.arm().FramePose(ctx.robot().ReadArmState().q, ctx.settings().camera1_frame);
-    ctx.world.X_BT = X_BC1 * ctx.calibration->X_C1T;
+    // The encoder offsets the robot measured with its mounts: from now on the
+    // stack reads corrected joint angles (and holds where the arm is).
+    const Eigen::VectorXd& offsets = ctx.calibration->encoder_offsets_rad;
+    if (offsets.size() > 0) {
+      if (offsets.size() != ctx.robot().num_arm_joints()) {
+        return InvalidInput(path + ": field 'encoder_offsets_rad' has " +
+                            std::to_string(offsets.size()) + " entries; the arm has " +
+                            std::to_string(ctx.robot().num_arm_joints()) + " joints");
+      }
+      ctx.robot().set_encoder_offsets(offsets);
+      ctx.q_target = ctx.robot().ReadArmState().q;
+    }
+    // Camera 1 is fixed to the robot: its pose in B comes from its calibrated
+    // mount, or the robot's own description without one.
+    Result<Pose> X_BC1 = ctx.CameraPose(ctx.robot().ReadArmState().q, ctx.settings().camera1);
+    if (!X_BC1.ok()) return X_BC1.status();
+    ctx.world.X_BT = *X_BC1 * ctx.calibration->X_C1T;
     return Status::Ok();
   }
 
@@ -111,8 +125,9 @@ class Perceive : public Action {
     Result<std::vector<perception::StereoBoxLocation>> located =
         perception::LocateStereoBoxes(*ctx.calibration, img1, img2, items);
     if (!located.ok()) return located.status();
-    const Pose X_BC1 =
-        ctx.arm().FramePose(ctx.robot().ReadArmState().q, ctx.settings().camera1_frame);
+    Result<Pose> X_BC1_now = ctx.CameraPose(ctx.robot().ReadArmState().q, ctx.settings().camera1);
+    if (!X_BC1_now.ok()) return X_BC1_now.status();
+    const Pose X_BC1 = *X_BC1_now;
     const Pose X_TB = ctx.world.X_BT->inverse();
     std::vector<world::PerceivedItem> found;
     for (size_t i = 0; i < specs.size(); ++i) {
@@ -165,9 +180,11 @@ class InspectObject : public Action {
     Result<world::PerceivedItem> item = Item(ctx, item_);
     if (!item.ok()) return item.status();
     const Eigen::VectorXd q = ctx.robot().ReadArmState().q;
-    const std::string& cam = ctx.settings().hand_camera_frame;
-    // X_CG is fixed by the robot's description.
-    const Pose X_CG = ctx.arm().FramePose(q, cam).inverse() * ctx.arm().ForwardKinematics(q);
+    const std::string& cam = ctx.settings().hand_camera;
+    // X_CG is fixed: the calibrated mount, or the robot's own description.
+    Result<Pose> X_BC_q = ctx.CameraPose(q, cam);
+    if (!X_BC_q.ok()) return X_BC_q.status();
+    const Pose X_CG = X_BC_q->inverse() * ctx.arm().ForwardKinematics(q);
     // Camera looking straight down (z_C = -z_B), image x along B's -y (as the arm reaches).
     const Mat3 R_BC = (Mat3() << 0, -1, 0, -1, 0, 0, 0, 0, -1).finished();
     const Pose X_BC = MakePose(R_BC, item->p_B + Vec3(0, 0, height_m_ + item->spec.height_m() / 2));
@@ -184,8 +201,9 @@ class InspectObject : public Action {
     if (!angle.ok()) return Failed(item_ + " orientation: " + angle.status().message());
     // The image axis direction, as a direction in C, seen from B (the camera
     // looks straight down, so the table plane maps to the image by a similarity).
-    const Pose X_BC_now = ctx.arm().FramePose(ctx.robot().ReadArmState().q, cam);
-    const Vec3 d_B = X_BC_now.linear() * Vec3(std::cos(*angle), std::sin(*angle), 0);
+    Result<Pose> X_BC_now = ctx.CameraPose(ctx.robot().ReadArmState().q, cam);
+    if (!X_BC_now.ok()) return X_BC_now.status();
+    const Vec3 d_B = X_BC_now->linear() * Vec3(std::cos(*angle), std::sin(*angle), 0);
     double yaw = std::atan2(d_B.y(), d_B.x());
     yaw = std::fmod(yaw + 2 * M_PI, M_PI);
     ctx.timings_ms["orientation"].push_back(timer.ElapsedMs());

@@ -81,6 +81,28 @@ TaskContext::~TaskContext() = default;
 
 const robot::RobotModel& TaskContext::model() const { return package_->model; }
 
+Result<Pose> TaskContext::CameraPose(const Eigen::VectorXd& q, const std::string& camera) const {
+  if (calibration) {
+    if (const perception::CameraMount* m = calibration->FindMount(camera)) {
+      if (!arm_->HasFrame(m->body)) {
+        return InvalidInput("calibration: camera " + camera + " is mounted on body " + m->body +
+                            ", which is not fixed to the base or a link of chain " +
+                            package_->description.manipulator);
+      }
+      return arm_->FramePose(q, m->body) * m->X_MC;
+    }
+  }
+  for (const robot::CameraDescription& c : package_->description.cameras) {
+    if (c.name != camera) continue;
+    if (c.optical_frame.empty() || !arm_->HasFrame(c.optical_frame)) {
+      return NotFound("camera " + camera + " has no calibrated mount and no nominal optical frame "
+                      "fixed to the arm or base (robot description " + package_->description.path + ")");
+    }
+    return arm_->FramePose(q, c.optical_frame);
+  }
+  return NotFound("camera " + camera + ": not a camera of robot " + package_->description.name);
+}
+
 Status TaskContext::Initialize() {
   if (settings_.robot_package.empty()) {
     return InvalidInput("TaskSettings.robot_package: empty (the folder of the robot's robot.json)");

@@ -98,6 +98,13 @@ class TaskContext {
   /// TaskSettings::orientation_estimator for the CNN's fallback).
   Status Initialize();
 
+  /// Pose in B of `camera`'s optical frame at joint angles q: its calibrated
+  /// mount (calibration->mounts, from hand-eye calibration) when the loaded
+  /// calibration has one, else the nominal optical frame of the robot
+  /// description. kNotFound for a camera with neither; kInvalidInput if the
+  /// mount body is not rigidly attached to the arm or the base.
+  Result<Pose> CameraPose(const Eigen::VectorXd& q, const std::string& camera) const;
+
   MeteredRobot& robot() { return robot_; }
   const TaskSettings& settings() const { return settings_; }
   const robot::RobotPackage& robot_package() const { return *package_; }

@@ -9,6 +9,7 @@
 
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/perception/calibration.h"
 #include "autograsp/sim/sim_world.h"
 #include "autograsp/world/object_library.h"
 
@@ -17,12 +18,21 @@ namespace {
 
 const std::string kRoot = AUTOGRASP_SOURCE_DIR;
 
-/// One calibration for the whole test binary (a few seconds).
+/// The ideal robot (no instance errors): its nominal mounts are exact, so one
+/// stereo calibration serves every trial.
+sim::InstanceErrorOptions Ideal() {
+  sim::InstanceErrorOptions e;
+  e.enabled = false;
+  return e;
+}
+
+/// One calibration of the ideal robot for the whole test binary (a few seconds).
 const std::string& CalibrationFile() {
   static const std::string path = [] {
     const std::string p = ::testing::TempDir() + "/pick_place_trial_test_calibration.yml";
     CalibrationSessionOptions o;
-    auto r = CalibrateAndSave(kRoot + "/models/scenes/pick_place.json", 3, o, p);
+    o.calibrate_mounts = false;
+    auto r = CalibrateAndSave(kRoot + "/models/scenes/pick_place.json", 3, o, p, 0, Ideal());
     if (!r.ok()) throw std::runtime_error(r.status().ToString());
     return p;
   }();
@@ -33,6 +43,7 @@ PickPlaceTrialOptions Options() {
   PickPlaceTrialOptions o;
   o.root_dir = kRoot;
   o.calibration_file = CalibrationFile();
+  o.instance_errors = Ideal();
   return o;
 }
 
@@ -72,14 +83,38 @@ TEST(PickPlaceTrialTest, OrientationCnnByDefaultAndMomentsFallbackWithAReason) {
 }
 
 TEST(PickPlaceTrialTest, CalibrationMeetsItsTargets) {
+  // A robot instance with its camera mounts off the drawing: the stereo pair,
+  // then the mounts, which the robot measures itself.
   CalibrationSessionOptions o;
   const std::string p = ::testing::TempDir() + "/cal_targets.yml";
-  auto r = CalibrateAndSave(kRoot + "/models/scenes/pick_place.json", 11, o, p);
+  auto r = CalibrateAndSave(kRoot + "/models/scenes/pick_place.json", 11, o, p, 0,
+                            sim::InstanceErrorOptions{});
   ASSERT_TRUE(r.ok()) << r.status().ToString();
   EXPECT_LE(r->calibration.rms_px, 0.3);
   EXPECT_LE(r->baseline_error_mm, 1.0);
   EXPECT_LE(r->table_height_error_mm, 2.0);
   EXPECT_GE(r->calibration.num_views, 8);
+  ASSERT_EQ(r->mount_errors.size(), 2u);
+  for (const MountError& e : r->mount_errors) {
+    EXPECT_LT(e.position_mm, 2.0) << e.camera;
+    EXPECT_LT(e.rotation_deg, 0.3) << e.camera;
+  }
+  // The mounts are in the file and come back from it.
+  auto loaded = perception::LoadStereoCalibration(p);
+  ASSERT_TRUE(loaded.ok()) << loaded.status().ToString();
+  ASSERT_EQ(loaded->mounts.size(), 2u);
+  EXPECT_TRUE(loaded->mounts[0].X_MC.isApprox(r->calibration.mounts[0].X_MC, 1e-9));
+}
+
+TEST(PickPlaceTrialTest, ARobotInstanceCalibratesItselfThenSucceeds) {
+  PickPlaceTrialOptions o = Options();
+  o.instance_errors = sim::InstanceErrorOptions{};
+  o.calibrate_to = ::testing::TempDir() + "/instance_calibration.yml";
+  auto r = RunPickPlaceTrial(0, 7, o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_TRUE(r->record.success) << r->record.failure_reason;
+  ASSERT_EQ(r->record.metrics.at("hand_eye_error_mm").size(), 2u);
+  for (double e : r->record.metrics.at("position_error_mm")) EXPECT_LT(e, 6.0);
 }
 
 TEST(PickPlaceTrialTest, OneSeededTrialSucceedsAndIsDeterministic) {
@@ -113,6 +148,7 @@ TEST(PickPlaceTrialTest, ObjectLibraryMatchesTheScene) {
   ASSERT_TRUE(lib.ok()) << lib.status().ToString();
   sim::SimOptions so;
   so.scene_path = kRoot + "/models/scenes/pick_place.json";
+  so.instance_errors = Ideal();
   auto w = sim::SimWorld::Create(so);
   ASSERT_TRUE(w.ok());
   const sim::GroundTruth t = (*w)->ReadGroundTruth();

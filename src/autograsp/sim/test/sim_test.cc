@@ -526,8 +526,52 @@ TEST(SimWorld, BoardLaidExactlyOnTheClearedTableIsDetected) {
 
 // ---- physics -----------------------------------------------------------------------------
 
+/// The ideal robot: nominal camera mounts, exact encoders, nominal items.
+SimOptions Ideal() {
+  SimOptions o;
+  o.instance_errors.enabled = false;
+  return o;
+}
+
+TEST(SimWorld, InstanceErrorsAreOnByDefaultSeededAndWhatTheyClaim) {
+  ASSERT_TRUE(SimOptions{}.instance_errors.enabled);
+  auto a = MakeWorld(5), b = MakeWorld(5), c = MakeWorld(6), ideal = MakeWorld(5, Ideal());
+  ASSERT_TRUE(a && b && c && ideal);
+  const InstanceTruth& ta = a->ReadInstanceTruth();
+  const InstanceTruth& tb = b->ReadInstanceTruth();
+  const InstanceTruth& tc = c->ReadInstanceTruth();
+  ASSERT_TRUE(ta.enabled);
+  ASSERT_EQ(ta.cameras.size(), 3u);
+  EXPECT_TRUE(ta.encoder_offset_rad.isApprox(tb.encoder_offset_rad, 0)) << "same seed, same robot";
+  EXPECT_FALSE(ta.encoder_offset_rad.isApprox(tc.encoder_offset_rad, 1e-6)) << "another seed";
+  EXPECT_DOUBLE_EQ(ta.object_mass_scale, tb.object_mass_scale);
+  EXPECT_GE(ta.object_mass_scale, 0.7);
+  EXPECT_LE(ta.object_mass_scale, 1.4);
+  EXPECT_GE(ta.object_friction_scale, 0.5);
+  EXPECT_LE(ta.object_friction_scale, 1.2);
+  EXPECT_FALSE(ideal->ReadInstanceTruth().enabled);
+  // The scene itself does not change with the instance (its own stream).
+  EXPECT_EQ(a->placements().object.x_m, ideal->placements().object.x_m);
+  // Encoders read the true angle plus the offset (both arms rest at home).
+  EXPECT_TRUE((a->ReadArmState().q - ideal->ReadArmState().q).isApprox(ta.encoder_offset_rad, 1e-9));
+  for (size_t i = 0; i < ta.cameras.size(); ++i) {
+    const Pose& E = ta.camera_mount_error[i];
+    EXPECT_GT(E.translation().norm(), 0) << ta.cameras[i];
+    EXPECT_LT(E.translation().norm(), 0.02) << ta.cameras[i];  // 3 mm sigma per axis
+    // The rendered camera is the nominal one times the error (same mount body pose).
+    const Pose X_true = a->ReadCameraTruth(ta.cameras[i]).X_WC;
+    const Pose X_nominal = ideal->ReadCameraTruth(ta.cameras[i]).X_WC;
+    EXPECT_TRUE((X_nominal * E).isApprox(X_true, 1e-9)) << ta.cameras[i];
+  }
+  SimOptions bad;
+  bad.instance_errors.mass_scale_min = 2;
+  bad.instance_errors.mass_scale_max = 1;
+  bad.scene_path = kScene;
+  EXPECT_NE(bad.Check().message().find("instance_errors.mass_scale"), std::string::npos);
+}
+
 TEST(SimWorld, LimpArmFallsAndTorquesAreClipped) {
-  auto w = MakeWorld(1);
+  auto w = MakeWorld(1, Ideal());
   ASSERT_TRUE(w);
   ASSERT_EQ(w->num_arm_joints(), 7);
   const robot::ArmState s0 = w->ReadArmState();
@@ -554,7 +598,7 @@ TEST(SimWorld, LimpArmFallsAndTorquesAreClipped) {
 }
 
 TEST(SimWorld, GripperClosesUnderPositiveForce) {
-  auto w = MakeWorld(1);
+  auto w = MakeWorld(1, Ideal());
   ASSERT_TRUE(w);
   const robot::GripperState g0 = w->ReadGripperState();
   // Two fingers at 0.04 m each plus the pads' gap at zero travel.
