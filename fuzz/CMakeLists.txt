@@ -1,4 +1,4 @@
-# libFuzzer harnesses for every parser autograsp owns (DESIGN.md convention 12).
+# libFuzzer harnesses for every parser autograsp owns (docs/design.md convention 12).
 # Build with clang: `make fuzz` (configures build-fuzz with AUTOGRASP_BUILD_FUZZ=ON).
 function(autograsp_fuzzer name)
   add_executable(${name} ${name}.cc)

@@ -1,5 +1,5 @@
 #pragma once
-/// Always-on invariant checks and caller-bug errors (DESIGN.md convention 4).
+/// Always-on invariant checks and caller-bug errors (docs/design.md convention 4).
 #include <sstream>
 #include <stdexcept>
 #include <string>

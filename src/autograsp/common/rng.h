@@ -1,6 +1,6 @@
 #pragma once
 /// Seeded random numbers. Every random choice in autograsp draws from an Rng
-/// built from a seed in its options (DESIGN.md convention 8).
+/// built from a seed in its options (docs/design.md convention 8).
 #include <cstdint>
 #include <random>
 

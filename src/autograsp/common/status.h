@@ -1,5 +1,5 @@
 #pragma once
-/// Expected-failure values (DESIGN.md convention 4): a Status says whether an
+/// Expected-failure values (docs/design.md convention 4): a Status says whether an
 /// operation succeeded and, if not, which kind of failure and why. Result<T>
 /// carries a payload on success. Callers' bugs throw instead (see check.h).
 #include <optional>

@@ -2,7 +2,7 @@
 /// `autograsp eval orientation`: the orientation estimators side by side on
 /// freshly rendered images (orientation_dataset.h's scene; sample i uses
 /// OrientationSampleSeed(seed, i), so a seed never used for a training set
-/// gives images the network has not seen). Written in DESIGN.md's schema:
+/// gives images the network has not seen). Written in the schema of docs/design.md:
 /// one trial per image with metrics `<name>_orientation_error_deg` (eq. 7's
 /// periodic distance to the label, deg) and timings `<name>_inference` (one
 /// core's CPU time per image, ms, mask included) for name = moments and each

@@ -1,6 +1,6 @@
 #pragma once
 /// `autograsp eval pick-place`: one calibration session, then N seeded
-/// trials, written in DESIGN.md's schema. Trial i runs with seed + 1 + i; the
+/// trials, written in the schema of docs/design.md. Trial i runs with seed + 1 + i; the
 /// calibration world uses `seed` itself.
 #include <cstdint>
 #include <string>

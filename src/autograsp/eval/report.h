@@ -1,5 +1,5 @@
 #pragma once
-/// The eval output schema of DESIGN.md (other tools read it: extend, never rename).
+/// The eval output schema of docs/design.md (other tools read it: extend, never rename).
 ///   DIR/summary.json: {"suite", "seed", "trials", "successes", "success_rate",
 ///     "wilson95": [lo, hi], "metrics": {NAME: {"unit", "mean", "median", "p95", "max", "n"}},
 ///     "timings_ms": {STAGE: {"mean", "median", "p95", "max", "n"}}}

@@ -1,7 +1,7 @@
 #pragma once
 /// Estimators of an object's in-image orientation (paper 002 uses a CNN,
 /// Sec. 3.3; the moments estimator is the model-free baseline). Implementations
-/// are chosen by name() from a task or config file (DESIGN.md convention 10).
+/// are chosen by name() from a task or config file (docs/design.md convention 10).
 #include <string>
 
 #include "autograsp/common/status.h"

@@ -1,7 +1,7 @@
 #pragma once
 /// RobotModel: the robot's own description (kinematic tree, joints, inertials,
 /// sites, actuators) read from an MJCF file with tinyxml2. This is the model the
-/// autonomy stack reasons with; it never comes from the simulator (DESIGN.md,
+/// autonomy stack reasons with; it never comes from the simulator (docs/design.md,
 /// the honesty rule). Const after loading and cheap to share by const reference.
 ///
 /// Supported MJCF subset (anything outside it that would change kinematics or

@@ -1,6 +1,6 @@
 #pragma once
 /// Simulator ground truth. EVAL ONLY: the autonomy stack never sees these values
-/// (DESIGN.md, "the one rule of honesty"); only sim/ and eval/ include this file,
+/// (docs/design.md, "the one rule of honesty"); only sim/ and eval/ include this file,
 /// to score a trial or to check the sim itself. Units: metres, radians, seconds.
 #include <string>
 

@@ -5,7 +5,7 @@
 /// stepped; SetFreeBodyPose + Render only run MuJoCo's forward kinematics.
 /// Images and camera frames leave in OpenCV's optical convention (z forward,
 /// x right, y down; row 0 at the top). Camera truth is ground truth: EVAL ONLY
-/// (DESIGN.md, the rule of honesty). Metres, radians.
+/// (docs/design.md, the rule of honesty). Metres, radians.
 #include <array>
 #include <memory>
 #include <string>

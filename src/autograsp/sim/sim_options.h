@@ -1,5 +1,5 @@
 #pragma once
-/// Options of a simulated world (DESIGN.md convention 4: FooOptions with Check()).
+/// Options of a simulated world (docs/design.md convention 4: FooOptions with Check()).
 #include <cstdint>
 #include <string>
 

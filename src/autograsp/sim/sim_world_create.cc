@@ -10,7 +10,7 @@ namespace autograsp::sim {
 namespace {
 
 /// MuJoCo prints warnings (and writes MUJOCO_LOG.TXT) by default; libraries do
-/// not print (DESIGN.md convention 9). SimWorld reads the warning counters in
+/// not print (docs/design.md convention 9). SimWorld reads the warning counters in
 /// mjData instead, so the global hook only has to stay quiet.
 void QuietWarning(const char*) {}
 

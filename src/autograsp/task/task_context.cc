@@ -14,7 +14,7 @@
 namespace autograsp::task {
 namespace {
 
-/// Orientation estimators by name (DESIGN.md convention 10). "cnn" falls back
+/// Orientation estimators by name (docs/design.md convention 10). "cnn" falls back
 /// to "moments" when its weights do not load; the reason goes to `events`.
 Result<std::unique_ptr<perception::OrientationEstimator>> MakeOrientationEstimator(
     const TaskSettings& settings, std::vector<std::string>* events) {
