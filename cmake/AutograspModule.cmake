@@ -1,22 +1,43 @@
-# autograsp_module(NAME <name> [DEPS <targets...>] [PRIVATE_DEPS <targets...>])
+# autograsp_module(NAME <name> [DEPS <targets...>] [PRIVATE_DEPS <targets...>]
+#                  [TEST_DEPS <targets...>])
 #
 # One static library per module, built from every *.cc directly in the module
 # folder, plus one GoogleTest binary `autograsp_<name>_test` from test/*_test.cc.
 # New files need no CMake edit (CONFIGURE_DEPENDS re-globs on build).
+#
+# The honesty rule (docs/design.md): only sim/ and eval/ may include sim/
+# headers. The edge modules (AUTOGRASP_EDGE_MODULES) get src/ as their include
+# root. Every other module, an autonomy module, gets AUTOGRASP_AUTONOMY_INCLUDE_DIR
+# instead: a folder in the build tree holding autograsp/<module> as a symbolic
+# link to src/autograsp/<module> for the autonomy modules only, so that a
+# sim/ or eval/ header cannot be found from an autonomy target or its tests.
+# A target that links sim or eval inherits src/ from it (apps/, bench/, fuzz/).
+# An autonomy module's test that needs sim/ must say so: autograsp::sim in its
+# TEST_DEPS, with the reason in a comment there (no test needs it today).
+set(AUTOGRASP_EDGE_MODULES sim eval)
+set(AUTOGRASP_AUTONOMY_INCLUDE_DIR ${CMAKE_BINARY_DIR}/include_autonomy)
+
 function(autograsp_module)
   cmake_parse_arguments(M "" "NAME" "DEPS;PRIVATE_DEPS;TEST_DEPS" ${ARGN})
   set(target autograsp_${M_NAME})
+  if(M_NAME IN_LIST AUTOGRASP_EDGE_MODULES)
+    set(include_root ${PROJECT_SOURCE_DIR}/src)
+  else()
+    set(include_root ${AUTOGRASP_AUTONOMY_INCLUDE_DIR})
+    file(MAKE_DIRECTORY ${include_root}/autograsp)
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${include_root}/autograsp/${M_NAME} SYMBOLIC)
+  endif()
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
   if(NOT srcs)
     # A module with headers only so far.
     add_library(${target} INTERFACE)
     add_library(autograsp::${M_NAME} ALIAS ${target})
-    target_include_directories(${target} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    target_include_directories(${target} INTERFACE ${include_root})
     target_link_libraries(${target} INTERFACE ${M_DEPS})
   else()
     add_library(${target} STATIC ${srcs})
     add_library(autograsp::${M_NAME} ALIAS ${target})
-    target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_include_directories(${target} PUBLIC ${include_root})
     target_link_libraries(${target} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
   endif()
   if(AUTOGRASP_BUILD_TESTS)
