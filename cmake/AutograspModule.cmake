@@ -1,9 +1,10 @@
 # autograsp_module(NAME <name> [DEPS <targets...>] [PRIVATE_DEPS <targets...>]
-#                  [TEST_DEPS <targets...>])
+#                  [TEST_DEPS <targets...>] [EXCLUDE_SOURCES <file names...>])
 #
 # One static library per module, built from every *.cc directly in the module
-# folder, plus one GoogleTest binary `autograsp_<name>_test` from test/*_test.cc.
-# New files need no CMake edit (CONFIGURE_DEPENDS re-globs on build).
+# folder (except EXCLUDE_SOURCES, names without the folder), plus one GoogleTest
+# binary `autograsp_<name>_test` from test/*_test.cc. New files need no CMake
+# edit (CONFIGURE_DEPENDS re-globs on build).
 #
 # The honesty rule (docs/design.md): only sim/ and eval/ may include sim/
 # headers. The edge modules (AUTOGRASP_EDGE_MODULES) get src/ as their include
@@ -18,7 +19,7 @@ set(AUTOGRASP_EDGE_MODULES sim eval)
 set(AUTOGRASP_AUTONOMY_INCLUDE_DIR ${CMAKE_BINARY_DIR}/include_autonomy)
 
 function(autograsp_module)
-  cmake_parse_arguments(M "" "NAME" "DEPS;PRIVATE_DEPS;TEST_DEPS" ${ARGN})
+  cmake_parse_arguments(M "" "NAME" "DEPS;PRIVATE_DEPS;TEST_DEPS;EXCLUDE_SOURCES" ${ARGN})
   set(target autograsp_${M_NAME})
   if(M_NAME IN_LIST AUTOGRASP_EDGE_MODULES)
     set(include_root ${PROJECT_SOURCE_DIR}/src)
@@ -28,6 +29,9 @@ function(autograsp_module)
     file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${include_root}/autograsp/${M_NAME} SYMBOLIC)
   endif()
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+  foreach(name IN LISTS M_EXCLUDE_SOURCES)
+    list(REMOVE_ITEM srcs ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+  endforeach()
   if(NOT srcs)
     # A module with headers only so far.
     add_library(${target} INTERFACE)

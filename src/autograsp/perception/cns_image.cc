@@ -129,11 +129,15 @@ Status CnsOptions::Check() const {
 }
 
 bool CnsHaveAvx2() {
+#if AUTOGRASP_X86_SIMD
   static const bool have = [] {
     __builtin_cpu_init();
     return __builtin_cpu_supports("avx2") != 0;
   }();
   return have;
+#else
+  return false;  // not x86-64: the build has no AVX2 kernels
+#endif
 }
 
 Result<GrayImage> GrayFromRgb(const robot::CameraImage& image) {

@@ -1,6 +1,7 @@
 #pragma once
 /// Row kernels of the fast CNS path (cns_image.cc drives them; the AVX2
-/// versions live in cns_image_simd.cc, compiled with target("avx2") only).
+/// versions live in cns_image_simd.cc, compiled with target("avx2") only, and
+/// only on x86-64: see simd_internal.h).
 ///
 /// Horizontal pass of one input row X, for x in [1, w-2]:
 ///   h[x]  = X[x-1] + 2 X[x] + X[x+1]            (int16, <= 1020)
@@ -11,6 +12,8 @@
 ///   q = hq0 + 2 hq1 + hq2,   d = 16 q - s^2 (exact in float: < 2^24),
 ///   c = sqrt(2) (gx, gy) / sqrt(d + r).
 #include <cstdint>
+
+#include "autograsp/perception/simd_internal.h"
 
 namespace autograsp::perception::internal {
 
@@ -29,8 +32,22 @@ void CnsVerticalFloatScalar(const CnsRows& rows, int w, float reg, float* cx, fl
 /// Writes interleaved (x, y) int8 for pixels [1, w-2] to out (pixel 0 of the row).
 void CnsVerticalInt8Scalar(const CnsRows& rows, int w, float reg, int8_t* out);
 
+#if AUTOGRASP_X86_SIMD
 void CnsHorizontalAvx2(const uint8_t* src, int w, int16_t* h, int16_t* hd, int32_t* hq);
 void CnsVerticalFloatAvx2(const CnsRows& rows, int w, float reg, float* cx, float* cy);
 void CnsVerticalInt8Avx2(const CnsRows& rows, int w, float reg, int8_t* out);
+#else
+// No AVX2 kernels in this build: CnsHaveAvx2() is false, so the dispatch never
+// takes these; they forward to the scalar kernels so that it compiles unchanged.
+inline void CnsHorizontalAvx2(const uint8_t* src, int w, int16_t* h, int16_t* hd, int32_t* hq) {
+  CnsHorizontalScalar(src, w, h, hd, hq);
+}
+inline void CnsVerticalFloatAvx2(const CnsRows& rows, int w, float reg, float* cx, float* cy) {
+  CnsVerticalFloatScalar(rows, w, reg, cx, cy);
+}
+inline void CnsVerticalInt8Avx2(const CnsRows& rows, int w, float reg, int8_t* out) {
+  CnsVerticalInt8Scalar(rows, w, reg, out);
+}
+#endif
 
 }  // namespace autograsp::perception::internal

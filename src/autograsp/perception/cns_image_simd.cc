@@ -2,6 +2,12 @@
 // with a target attribute (no global -mavx2); cns_image.cc calls them only
 // after __builtin_cpu_supports("avx2"). Tails fall back to the scalar kernels'
 // per-pixel arithmetic, so results do not depend on the image width.
+#include "autograsp/perception/simd_internal.h"
+
+#if !AUTOGRASP_X86_SIMD
+#error "x86-64 only: src/autograsp/perception/CMakeLists.txt leaves this file out elsewhere"
+#endif
+
 #include <immintrin.h>
 
 #include "autograsp/perception/cns_image.h"

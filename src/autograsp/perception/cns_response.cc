@@ -1,9 +1,13 @@
 #include "autograsp/perception/cns_response.h"
 
-#include <immintrin.h>
-
 #include <cmath>
 #include <string>
+
+#include "autograsp/perception/simd_internal.h"
+
+#if AUTOGRASP_X86_SIMD
+#include <immintrin.h>
+#endif
 
 namespace autograsp::perception {
 namespace {
@@ -46,6 +50,7 @@ void BlockScalar(const CnsImage& cns, const Contour& c, int x0, int y0, int32_t*
   }
 }
 
+#if AUTOGRASP_X86_SIMD
 struct PointSimd {
   __m256i coef, corr;
 };
@@ -138,6 +143,17 @@ __attribute__((target("avx2"))) void Block16Avx2(const CnsImage& cns, const Cont
     }
   }
 }
+
+#else
+// No AVX2 kernels in this build (CnsHaveAvx2() is false): the dispatch below
+// never takes these; they are the scalar blocks so that it compiles unchanged.
+void Block8Avx2(const CnsImage& cns, const Contour& c, int x0, int y0, int32_t* out) {
+  BlockScalar<8>(cns, c, x0, y0, out);
+}
+void Block16Avx2(const CnsImage& cns, const Contour& c, int x0, int y0, int32_t* out) {
+  BlockScalar<16>(cns, c, x0, y0, out);
+}
+#endif  // AUTOGRASP_X86_SIMD
 
 bool HaveAvx2() { return CnsHaveAvx2(); }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// Kernels of the contour rasterizer (mesh_contour.cc drives them; the AVX2
-/// versions live in mesh_contour_simd.cc, compiled with target("avx2") only,
-/// and are called only after __builtin_cpu_supports("avx2")).
+/// versions live in mesh_contour_simd.cc, compiled with target("avx2") only
+/// and only on x86-64 (simd_internal.h), and are called only when
+/// CnsHaveAvx2()).
 ///
 /// The scalar and AVX2 kernels evaluate the same expressions in the same
 /// order, without fused multiply-adds in the default x86-64 build, so their
@@ -15,13 +16,22 @@
 #include <vector>
 
 #include "autograsp/perception/mesh_contour.h"
+#include "autograsp/perception/simd_internal.h"
 
 namespace autograsp::perception::internal {
 
 /// Facing of face planes seen from camera centre p (m, frame O): out[t] = 1
 /// if ((nx[t] p0 + ny[t] p1) + nz[t] p2) - offset[t] > 0, else 0, t < n.
 void FacingScalar(const FacePlanes& planes, const double p[3], uint8_t* out);
+#if AUTOGRASP_X86_SIMD
 void FacingAvx2(const FacePlanes& planes, const double p[3], uint8_t* out);
+#else
+// No AVX2 kernels in this build (CnsHaveAvx2() is false): forwards to the
+// scalar kernel so that the dispatch compiles unchanged.
+inline void FacingAvx2(const FacePlanes& planes, const double p[3], uint8_t* out) {
+  FacingScalar(planes, p, out);
+}
+#endif
 
 /// The same test for one plane (the brute-force path's, which reads the mesh's arrays).
 inline bool FacesCamera(double nx, double ny, double nz, double offset, const double p[3]) {
@@ -69,8 +79,16 @@ struct SelectedEdges {
 /// and appends its points to `out` as RasterOptions say (see mesh_contour.h).
 void EmitContourPointsScalar(const ContourKernelParams& params, const double* vertices,
                              const SelectedEdges& edges, std::vector<MeshContourPoint>* out);
+#if AUTOGRASP_X86_SIMD
 void EmitContourPointsAvx2(const ContourKernelParams& params, const double* vertices,
                            const SelectedEdges& edges, std::vector<MeshContourPoint>* out);
+#else
+// As FacingAvx2 above: the scalar kernel, never reached through the dispatch.
+inline void EmitContourPointsAvx2(const ContourKernelParams& params, const double* vertices,
+                                  const SelectedEdges& edges, std::vector<MeshContourPoint>* out) {
+  EmitContourPointsScalar(params, vertices, edges, out);
+}
+#endif
 
 /// atan2(y, x) in (-pi, pi], |error| <= 1e-7 rad (the scalar form of the
 /// kernels' vectorized one; see mesh_contour_kernels.cc).

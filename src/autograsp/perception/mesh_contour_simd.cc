@@ -3,6 +3,12 @@
 // kernels in mesh_contour_kernels.cc (mesh_contour_internal.h). Compiled
 // with a target attribute (no global -mavx2); mesh_contour.cc calls them
 // only after __builtin_cpu_supports("avx2").
+#include "autograsp/perception/simd_internal.h"
+
+#if !AUTOGRASP_X86_SIMD
+#error "x86-64 only: src/autograsp/perception/CMakeLists.txt leaves this file out elsewhere"
+#endif
+
 #include <immintrin.h>
 
 #include <cstring>
