@@ -1,13 +1,14 @@
 #include "autograsp/task/executor.h"
 
-#include "autograsp/common/check.h"
-#include "autograsp/common/timer.h"
+#include "autograsp/task/bt_actions.h"
+#include "autograsp/task/motion.h"
 #include "autograsp/task/task_context.h"
 
 namespace autograsp::task {
 
 void ActionRegistry::Register(const std::string& tag, ActionFactory factory) {
-  if (factories_.count(tag)) throw UsageError("ActionRegistry: action '" + tag + "' registered twice");
+  if (factories_.count(tag))
+    throw UsageError("ActionRegistry: action '" + tag + "' registered twice");
   factories_[tag] = std::move(factory);
 }
 
@@ -22,86 +23,101 @@ std::string ActionRegistry::KnownTags() const {
   return s;
 }
 
-namespace {
-
-Result<ExecutableTree::Node> BuildNode(const TaskNode& n, const std::string& source,
-                                       const ActionRegistry& registry) {
-  ExecutableTree::Node out;
-  out.kind = n.kind;
-  out.name = n.name;
-  out.tag = n.tag;
-  if (n.kind == TaskNode::Kind::kAction) {
-    const ActionFactory* factory = registry.Find(n.tag);
-    if (!factory) {
-      return InvalidInput(source + ":" + std::to_string(n.line) + ": unknown action <" + n.tag +
-                          "> (known: Sequence, Fallback, " + registry.KnownTags() + ")");
+TaskOutcome RunBehaviorTree(BehaviorTree& tree, const std::function<Status()>& advance,
+                            const ActionObserver& observer) {
+  TaskOutcome outcome;
+  TreeEnvironment& env = tree.env();
+  // The latest failure that carried a reason; an action's success clears it.
+  Status last_failure;
+  auto on_change = [&](const TreeNode& node, NodeStatus from, NodeStatus to) {
+    const double now = env.now_s();
+    outcome.transitions.push_back({now, node.uid(), node.path(), node.tag(), from, to});
+    if (to == NodeStatus::kFailure && !node.failure_reason().ok()) {
+      last_failure = node.failure_reason();
+      outcome.failed_action = node.name();
     }
-    PortReader ports(n, source);
-    Result<std::unique_ptr<Action>> action = (*factory)(ports);
-    if (!action.ok()) return action.status();
-    AG_RETURN_IF_ERROR(ports.CheckAllUsed());
-    out.action = std::move(action).value();
+    if (!node.IsAction()) return;
+    const bool halted = from == NodeStatus::kRunning && to == NodeStatus::kIdle;
+    if (!IsCompleted(to) && !halted) return;
+    const auto& action = static_cast<const ActionNode&>(node);
+    ActionRecord rec;
+    rec.name = node.name();
+    rec.tag = node.tag();
+    rec.start_time_s = action.start_time_s();
+    rec.end_time_s = now;
+    rec.compute_ms = action.compute_ms();
+    rec.halted = halted;
+    if (halted) {
+      rec.status = Failed(node.name() + ": halted while running");
+    } else if (to == NodeStatus::kFailure) {
+      rec.status =
+          node.failure_reason().ok() ? Failed(node.name() + " failed") : node.failure_reason();
+      if (node.failure_reason().ok()) {
+        last_failure = rec.status;
+        outcome.failed_action = node.name();
+      }
+    } else {
+      last_failure = Status::Ok();
+      outcome.failed_action.clear();
+    }
+    outcome.records.push_back(rec);
+    if (observer) observer(rec);
+  };
+  auto previous = std::move(env.on_status_change);
+  env.on_status_change = on_change;
+
+  NodeStatus s = NodeStatus::kRunning;
+  while (true) {
+    s = tree.TickOnce();
+    ++outcome.ticks;
+    if (s != NodeStatus::kRunning) break;
+    Status advanced = advance();
+    if (!advanced.ok()) {
+      std::string running;
+      for (const TreeNode* n : tree.Nodes()) {
+        if (n->IsAction() && n->status() == NodeStatus::kRunning && running.empty()) {
+          running = n->name();
+        }
+      }
+      tree.Halt();
+      env.on_status_change = std::move(previous);
+      outcome.status = advanced;
+      outcome.failed_action = running.empty() ? tree.root().name() : running;
+      return outcome;
+    }
   }
-  for (const TaskNode& c : n.children) {
-    Result<ExecutableTree::Node> child = BuildNode(c, source, registry);
-    if (!child.ok()) return child.status();
-    out.children.push_back(std::move(child).value());
+  env.on_status_change = std::move(previous);
+  if (s == NodeStatus::kSuccess) {
+    outcome.status = Status::Ok();
+    outcome.failed_action.clear();
+  } else {
+    outcome.status = last_failure.ok()
+                         ? Failed("the tree's root <" + tree.root().tag() + "> failed")
+                         : last_failure;
+    if (outcome.failed_action.empty()) outcome.failed_action = tree.root().name();
   }
-  return out;
+  return outcome;
 }
 
-Status RunNode(const ExecutableTree::Node& n, TaskContext& ctx, TaskOutcome& outcome,
-               const ActionObserver& observer) {
-  switch (n.kind) {
-    case TaskNode::Kind::kSequence:
-      for (const auto& c : n.children) AG_RETURN_IF_ERROR(RunNode(c, ctx, outcome, observer));
-      return Status::Ok();
-    case TaskNode::Kind::kFallback: {
-      Status last = Failed("empty fallback");
-      for (const auto& c : n.children) {
-        last = RunNode(c, ctx, outcome, observer);
-        if (last.ok()) return last;
-      }
-      return last;
-    }
-    case TaskNode::Kind::kAction: {
-      ActionRecord rec;
-      rec.name = n.name;
-      rec.tag = n.tag;
-      rec.start_time_s = ctx.robot().time_s();
-      const double robot_ms_before = ctx.robot().busy_ms();
-      ThreadCpuTimer cpu;
-      try {
-        rec.status = n.action->Run(ctx);
-      } catch (const std::exception& e) {
-        rec.status = Internal(std::string("exception in ") + n.name + ": " + e.what());
-      }
-      rec.compute_ms = std::max(0.0, cpu.ElapsedMs() - (ctx.robot().busy_ms() - robot_ms_before));
-      rec.end_time_s = ctx.robot().time_s();
-      outcome.records.push_back(rec);
-      if (observer) observer(rec);
-      if (!rec.status.ok() && outcome.failed_action.empty()) outcome.failed_action = n.name;
-      if (rec.status.ok()) outcome.failed_action.clear();
-      return rec.status;
-    }
-  }
-  return Internal("unknown node kind");
-}
-
-}  // namespace
-
-Result<ExecutableTree> ExecutableTree::Build(const TaskTree& tree, const ActionRegistry& registry) {
-  Result<Node> root = BuildNode(tree.root, tree.source, registry);
-  if (!root.ok()) return root.status();
+Result<ExecutableTree> ExecutableTree::Build(const TaskTree& tree, const ActionRegistry& registry,
+                                             const NodeRegistry& nodes) {
+  Result<std::unique_ptr<BehaviorTree>> built = BuildBehaviorTree(tree, nodes, &registry);
+  if (!built.ok()) return built.status();
   ExecutableTree t;
-  t.root_ = std::move(root).value();
+  t.tree_ = std::move(built).value();
   return t;
 }
 
-TaskOutcome ExecutableTree::Run(TaskContext& ctx, const ActionObserver& observer) const {
-  TaskOutcome outcome;
-  outcome.status = RunNode(root_, ctx, outcome, observer);
-  if (outcome.status.ok()) outcome.failed_action.clear();
+TaskOutcome ExecutableTree::Run(TaskContext& ctx, const ActionObserver& observer) {
+  TreeEnvironment& env = tree_->env();
+  env.now_s = [&ctx] { return ctx.robot().time_s(); };
+  env.robot_busy_ms = [&ctx] { return ctx.robot().busy_ms(); };
+  env.task = &ctx;
+  TaskOutcome outcome = RunBehaviorTree(
+      *tree_, [&ctx] { return HoldCycle(ctx); }, observer);
+  env.task = nullptr;
+  env.now_s = [] { return 0.0; };
+  env.robot_busy_ms = [] { return 0.0; };
   return outcome;
 }
 

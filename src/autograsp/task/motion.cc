@@ -107,6 +107,11 @@ Status HoldFor(TaskContext& ctx, double duration_s, const std::string& what) {
       duration_s + 1.0, what);
 }
 
+Status HoldCycle(TaskContext& ctx) {
+  if (ctx.q_target.size() == 0) ctx.q_target = ctx.robot().ReadArmState().q;
+  return ControlCycle(ctx, control::JointTarget{ctx.q_target, {}, {}});
+}
+
 Status HoldUntil(TaskContext& ctx, const std::function<std::optional<Status>()>& done,
                  double timeout_s, const std::string& what) {
   if (ctx.q_target.size() == 0) ctx.q_target = ctx.robot().ReadArmState().q;

@@ -59,6 +59,11 @@ Status MoveLine(TaskContext& ctx, const std::string& name, const Pose& X_BG_goal
                 const MotionLimits& limits, const TrackingEnd& end = {},
                 const Watchdog& watchdog = {});
 
+/// One control period holding the arm at its last target (the measured joint
+/// angles before the first motion): what the executor runs between ticks
+/// while an action is RUNNING.
+Status HoldCycle(TaskContext& ctx);
+
 /// Holds the arm at its last target for `duration_s` of robot time (settling).
 Status HoldFor(TaskContext& ctx, double duration_s, const std::string& what);
 

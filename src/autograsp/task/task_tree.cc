@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace autograsp::task {
@@ -17,15 +18,10 @@ Result<TaskNode> ParseNode(const tinyxml2::XMLElement* e, const std::string& sou
   TaskNode node;
   node.tag = e->Name();
   node.line = e->GetLineNum();
-  if (node.tag == "Sequence") {
-    node.kind = TaskNode::Kind::kSequence;
-  } else if (node.tag == "Fallback") {
-    node.kind = TaskNode::Kind::kFallback;
-  } else if (node.tag == "BehaviorTree" || node.tag == "root") {
+  if (node.tag == "BehaviorTree" || node.tag == "root") {
     return InvalidInput(Where(source, node.line) + "<" + node.tag + "> is not allowed inside a tree");
-  } else {
-    node.kind = TaskNode::Kind::kAction;
   }
+  node.kind = KindOfTag(node.tag);
   node.name = node.tag;
   for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
     if (std::string(a->Name()) == "name") {
@@ -37,23 +33,42 @@ Result<TaskNode> ParseNode(const tinyxml2::XMLElement* e, const std::string& sou
   for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
     if (node.kind == TaskNode::Kind::kAction) {
       return InvalidInput(Where(source, c->GetLineNum()) + "action <" + node.tag +
-                          "> cannot have children (only Sequence and Fallback can)");
+                          "> cannot have children (only control nodes and decorators can)");
+    }
+    if (node.kind == TaskNode::Kind::kSubTree) {
+      return InvalidInput(Where(source, c->GetLineNum()) +
+                          "<SubTree> cannot have children; it names a <BehaviorTree> by ID");
     }
     Result<TaskNode> child = ParseNode(c, source, depth + 1);
     if (!child.ok()) return child.status();
     node.children.push_back(std::move(child).value());
   }
-  if (node.kind != TaskNode::Kind::kAction && node.children.empty()) {
+  if (node.kind == TaskNode::Kind::kControl && node.children.empty()) {
     return InvalidInput(Where(source, node.line) + "<" + node.tag + "> has no children");
   }
-  if (node.kind != TaskNode::Kind::kAction && !node.attributes.empty()) {
-    return InvalidInput(Where(source, node.line) + "<" + node.tag + "> takes no attribute but '" +
-                        node.attributes.begin()->first + "'");
+  if (node.kind == TaskNode::Kind::kDecorator && node.children.size() != 1) {
+    return InvalidInput(Where(source, node.line) + "<" + node.tag +
+                        "> needs exactly one child, has " + std::to_string(node.children.size()));
+  }
+  if (node.kind == TaskNode::Kind::kSubTree && !node.attributes.count("ID")) {
+    return InvalidInput(Where(source, node.line) + "<SubTree> needs an ID attribute");
   }
   return node;
 }
 
 }  // namespace
+
+TaskNode::Kind KindOfTag(const std::string& tag) {
+  static const std::set<std::string> kControls = {"Sequence",         "SequenceWithMemory",
+                                                  "ReactiveSequence", "Fallback",
+                                                  "ReactiveFallback", "Parallel"};
+  static const std::set<std::string> kDecorators = {
+      "Inverter", "ForceSuccess", "ForceFailure", "Repeat", "RetryUntilSuccessful", "Timeout"};
+  if (kControls.count(tag)) return TaskNode::Kind::kControl;
+  if (kDecorators.count(tag)) return TaskNode::Kind::kDecorator;
+  if (tag == "SubTree") return TaskNode::Kind::kSubTree;
+  return TaskNode::Kind::kAction;
+}
 
 Result<TaskTree> ParseTaskString(const std::string& xml, const std::string& source) {
   tinyxml2::XMLDocument doc;
@@ -98,18 +113,26 @@ Result<TaskTree> ParseTaskString(const std::string& xml, const std::string& sour
     return InvalidInput(Where(source, root->GetLineNum()) +
                         "several trees and no main_tree_to_execute attribute");
   }
-  const tinyxml2::XMLElement* top = chosen->FirstChildElement();
-  if (!top) return InvalidInput(Where(source, chosen->GetLineNum()) + "<BehaviorTree> is empty");
-  if (top->NextSiblingElement()) {
-    return InvalidInput(Where(source, top->NextSiblingElement()->GetLineNum()) +
-                        "a <BehaviorTree> has exactly one root node; wrap them in <Sequence>");
-  }
-  Result<TaskNode> node = ParseNode(top, source, 0);
-  if (!node.ok()) return node.status();
   TaskTree tree;
   tree.source = source;
   tree.tree_id = chosen->Attribute("ID");
-  tree.root = std::move(node).value();
+  for (const tinyxml2::XMLElement* t : trees) {
+    const std::string id = t->Attribute("ID");
+    if (tree.trees.count(id)) {
+      return InvalidInput(Where(source, t->GetLineNum()) + "a second <BehaviorTree ID=\"" + id +
+                          "\">");
+    }
+    const tinyxml2::XMLElement* top = t->FirstChildElement();
+    if (!top) return InvalidInput(Where(source, t->GetLineNum()) + "<BehaviorTree> is empty");
+    if (top->NextSiblingElement()) {
+      return InvalidInput(Where(source, top->NextSiblingElement()->GetLineNum()) +
+                          "a <BehaviorTree> has exactly one root node; wrap them in <Sequence>");
+    }
+    Result<TaskNode> node = ParseNode(top, source, 0);
+    if (!node.ok()) return node.status();
+    tree.trees[id] = std::move(node).value();
+  }
+  tree.root = tree.trees.at(tree.tree_id);
   return tree;
 }
 

@@ -23,13 +23,15 @@ TEST(TaskTreeTest, ParsesSequenceFallbackAndPorts) {
   ASSERT_TRUE(t.ok()) << t.status().ToString();
   EXPECT_EQ(t->tree_id, "T");
   const TaskNode& seq = t->root;
-  EXPECT_EQ(seq.kind, TaskNode::Kind::kSequence);
+  EXPECT_EQ(seq.kind, TaskNode::Kind::kControl);
+  EXPECT_EQ(seq.tag, "Sequence");
   ASSERT_EQ(seq.children.size(), 2u);
   EXPECT_EQ(seq.children[0].tag, "Perceive");
   EXPECT_EQ(seq.children[0].attributes.at("timeout_s"), "2");
   EXPECT_EQ(seq.children[0].line, 4);
   const TaskNode& fb = seq.children[1];
-  EXPECT_EQ(fb.kind, TaskNode::Kind::kFallback);
+  EXPECT_EQ(fb.kind, TaskNode::Kind::kControl);
+  EXPECT_EQ(fb.tag, "Fallback");
   EXPECT_EQ(fb.children[1].name, "gentle");
 }
 
@@ -55,6 +57,32 @@ TEST(TaskTreeTest, MalformedFilesNameFileLineAndProblem) {
   ExpectError("<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">\n<Grasp>\n<Lift/></Grasp>"
               "</BehaviorTree></root>",
               "bad.xml:3: action <Grasp> cannot have children");
+  ExpectError("<root BTCPP_format=\"4\" main_tree_to_execute=\"T\">\n<BehaviorTree ID=\"T\">"
+              "<Perceive/></BehaviorTree>\n<BehaviorTree ID=\"T\"><Lift/></BehaviorTree></root>",
+              "bad.xml:3: a second <BehaviorTree ID=\"T\">");
+  ExpectError("<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">\n<Timeout msec=\"5\"/>"
+              "</BehaviorTree></root>",
+              "bad.xml:2: <Timeout> needs exactly one child, has 0");
+  ExpectError("<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">\n<SubTree/></BehaviorTree></root>",
+              "bad.xml:2: <SubTree> needs an ID attribute");
+  ExpectError("<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\"><SubTree ID=\"T\">\n<Lift/>"
+              "</SubTree></BehaviorTree></root>",
+              "bad.xml:2: <SubTree> cannot have children");
+}
+
+TEST(TaskTreeTest, KeepsEveryTreeOfTheFile) {
+  Result<TaskTree> t = ParseTaskString(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Grip"><Grasp/></BehaviorTree>
+  <BehaviorTree ID="Main"><Sequence><SubTree ID="Grip"/><Lift/></Sequence></BehaviorTree>
+</root>)",
+                                       "two.xml");
+  ASSERT_TRUE(t.ok()) << t.status().ToString();
+  EXPECT_EQ(t->tree_id, "Main");
+  EXPECT_EQ(t->root.tag, "Sequence");
+  ASSERT_EQ(t->trees.size(), 2u);
+  EXPECT_EQ(t->trees.at("Grip").tag, "Grasp");
+  EXPECT_EQ(t->root.children[0].kind, TaskNode::Kind::kSubTree);
+  EXPECT_EQ(t->root.children[0].attributes.at("ID"), "Grip");
 }
 
 TEST(TaskTreeTest, MissingFileIsAnError) {
@@ -99,6 +127,17 @@ TEST(ExecutorTest, UnknownActionAndUnknownPortAndBadNumberAreRejected) {
   e = ExecutableTree::Build(*nan, reg);
   ASSERT_FALSE(e.ok());
   EXPECT_NE(e.status().message().find("port 'timeout_s' must be a finite number"),
+            std::string::npos)
+      << e.status().message();
+
+  Result<TaskTree> control_port = ParseTaskString(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">\n<Sequence retries=\"2\"><Perceive/>"
+      "</Sequence></BehaviorTree></root>",
+      "ctl.xml");
+  ASSERT_TRUE(control_port.ok());
+  e = ExecutableTree::Build(*control_port, reg);
+  ASSERT_FALSE(e.ok());
+  EXPECT_NE(e.status().message().find("ctl.xml:2: <Sequence>: unknown port 'retries' (known: none)"),
             std::string::npos)
       << e.status().message();
 
