@@ -84,6 +84,8 @@ class TreeBuilder {
  public:
   /// Bounds a file whose SubTrees multiply (each used twice, 40 deep ...).
   static constexpr int kMaxNodes = 100000;
+  /// Bounds SubTrees nested in SubTrees (each tree is at most 64 deep).
+  static constexpr size_t kMaxSubTreeDepth = 32;
 
   TreeBuilder(const TaskTree& tree, const NodeRegistry& nodes, const ActionRegistry* actions,
               BehaviorTree& out)
@@ -205,6 +207,10 @@ class TreeBuilder {
         for (const std::string& s : subtree_stack_) chain += s + " -> ";
         return InvalidInput(Where(n) + "<SubTree ID=\"" + id + "\"> recurses: " + chain + id);
       }
+    }
+    if (subtree_stack_.size() > kMaxSubTreeDepth) {
+      return InvalidInput(Where(n) + "SubTrees nested deeper than " +
+                          std::to_string(kMaxSubTreeDepth));
     }
     // The subtree's scope: remapped ports, literals, optional auto-remapping.
     std::shared_ptr<Blackboard> scope = Blackboard::Create(bb);

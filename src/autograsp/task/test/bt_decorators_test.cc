@@ -207,6 +207,17 @@ TEST(ParseTest, DecoratorChildCountAndSubTreeErrors) {
   EXPECT_NE(t.status().message().find("test.xml:3: <SubTree ID=\"A\"> recurses: A -> B -> A"),
             std::string::npos)
       << t.status().message();
+  // A chain of 40 SubTrees, each calling the next.
+  std::string chain = "<root BTCPP_format=\"4\" main_tree_to_execute=\"T0\">\n";
+  for (int i = 0; i < 40; ++i) {
+    chain += "<BehaviorTree ID=\"T" + std::to_string(i) + "\"><SubTree ID=\"T" +
+             std::to_string(i + 1) + "\"/></BehaviorTree>\n";
+  }
+  chain += "<BehaviorTree ID=\"T40\"><Action name=\"a\"/></BehaviorTree>\n</root>";
+  t = h.TryBuild(chain);
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.status().message().find("SubTrees nested deeper than 32"), std::string::npos)
+      << t.status().message();
   t = h.TryBuild(R"(<Sequence><Dance/></Sequence>)");
   ASSERT_FALSE(t.ok());
   EXPECT_NE(t.status().message().find("test.xml:3: unknown action <Dance>"), std::string::npos)
