@@ -129,6 +129,17 @@ Result<std::string> RecordTrial(const std::string& dir, const PickPlaceTrialResu
                        {"compute_ms", a.compute_ms}});
   }
   j["actions"] = actions;
+  // Every node status change on the robot clock, for replaying the tree.
+  nlohmann::ordered_json transitions = nlohmann::ordered_json::array();
+  for (const auto& t : r.outcome.transitions) {
+    transitions.push_back({{"time_s", t.time_s},
+                           {"uid", t.uid},
+                           {"path", t.path},
+                           {"tag", t.tag},
+                           {"from", task::NodeStatusName(t.from)},
+                           {"to", task::NodeStatusName(t.to)}});
+  }
+  j["node_transitions"] = transitions;
   j["events"] = d.events;
   const std::string json_path = dir + "/trial.json";
   AG_RETURN_IF_ERROR(WriteFileAtomic(json_path, j.dump(2) + "\n"));
