@@ -3,13 +3,21 @@
 #include "autograsp/task/bt_actions.h"
 #include "autograsp/task/bt_controls.h"
 #include "autograsp/task/bt_decorators.h"
+#include "autograsp/task/bt_sleep.h"
 
 namespace autograsp::task {
 namespace {
 
 constexpr char kBuiltinTags[] =
     "Sequence, SequenceWithMemory, ReactiveSequence, Fallback, ReactiveFallback, Parallel, "
-    "Inverter, ForceSuccess, ForceFailure, Repeat, RetryUntilSuccessful, Timeout, SubTree";
+    "Inverter, ForceSuccess, ForceFailure, Repeat, RetryUntilSuccessful, Timeout, SubTree, Sleep";
+
+/// The actions every tree has (BehaviorTree.CPP's built-in Sleep), or null.
+const NodeRegistry::Entry* BuiltinAction(const std::string& tag) {
+  static const NodeRegistry::Entry kSleep{
+      SleepNode::Ports(), [](NodeConfig c) { return std::make_unique<SleepNode>(std::move(c)); }};
+  return tag == "Sleep" ? &kSleep : nullptr;
+}
 
 /// Ports of the built-in control nodes and decorators.
 PortList BuiltinPorts(const std::string& tag) {
@@ -53,6 +61,9 @@ void NodeRegistry::Register(const std::string& tag, PortList ports, NodeBuilder 
     throw UsageError("NodeRegistry: <" + tag + "> is a built-in node");
   }
   if (entries_.count(tag)) throw UsageError("NodeRegistry: node '" + tag + "' registered twice");
+  if (BuiltinAction(tag)) {
+    throw UsageError("NodeRegistry: <" + tag + "> is a built-in node");
+  }
   entries_[tag] = Entry{std::move(ports), std::move(build)};
 }
 
@@ -249,7 +260,9 @@ class TreeBuilder {
 
   Result<std::unique_ptr<TreeNode>> BuildAction(const TaskNode& n, const std::string& parent_path,
                                                 const std::shared_ptr<Blackboard>& bb) {
-    if (const NodeRegistry::Entry* e = nodes_.Find(n.tag)) {
+    const NodeRegistry::Entry* e = BuiltinAction(n.tag);
+    if (!e) e = nodes_.Find(n.tag);
+    if (e) {
       AG_RETURN_IF_ERROR(CheckPorts(n, e->ports, NodeWhere(n)));
       NodeConfig config = Config(n, parent_path, bb);
       config.ports = e->ports;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "autograsp/eval/pick_place_suite.h"
@@ -104,6 +105,49 @@ TEST(PickPlaceTrialTest, OneSeededTrialSucceedsAndIsDeterministic) {
   auto b = RunPickPlaceTrial(0, 7, Options());
   ASSERT_TRUE(b.ok());
   EXPECT_EQ(Deterministic(a->record), Deterministic(b->record));
+}
+
+TEST(PickPlaceTrialTest, TickedSleepsHoldTheObjectBetweenBlockingActions) {
+  // The tree runs RUNNING ticks between the blocking actions: the executor
+  // holds the arm (and the grasp) one control period per tick.
+  const std::string task = ::testing::TempDir() + "/ticked_task.xml";
+  std::ofstream(task) << R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence name="pick_place">
+      <LoadCalibration/>
+      <Perceive attempts="3"/>
+      <InspectObject item="object" height_m="0.30"/>
+      <ComputeGrasp item="object" grasp_height_m="0.038" pregrasp_height_m="0.12"/>
+      <Approach speed_mps="0.25" descend_speed_mps="0.06"/>
+      <Grasp force_N="15" timeout_s="2"/>
+      <Lift height_m="0.06"/>
+      <SubTree ID="Settle" wait_ms="300"/>
+      <CarryOver k1="1.0" k2="0.6" duration_s="4" min_clearance_m="0.02"/>
+      <Place gap_m="0.002"/>
+      <Release timeout_s="2"/>
+      <Retreat height_m="0.12" settle_s="0.5"/>
+    </Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="Settle">
+    <Sequence>
+      <Sleep name="settle" msec="{wait_ms}"/>
+      <ForceSuccess><Timeout msec="100"><Sleep name="cut" msec="5000"/></Timeout></ForceSuccess>
+    </Sequence>
+  </BehaviorTree>
+</root>)";
+  PickPlaceTrialOptions o = Options();
+  o.task = task;
+  auto r = RunPickPlaceTrial(0, 7, o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_TRUE(r->record.success) << r->record.failure_reason;
+  std::map<std::string, task::ActionRecord> by_name;
+  for (const auto& rec : r->outcome.records) by_name[rec.name] = rec;
+  ASSERT_TRUE(by_name.count("settle") && by_name.count("cut") && by_name.count("CarryOver"));
+  EXPECT_NEAR(by_name["settle"].end_time_s - by_name["settle"].start_time_s, 0.3, 0.005);
+  EXPECT_TRUE(by_name["cut"].halted);
+  EXPECT_NEAR(by_name["cut"].end_time_s - by_name["cut"].start_time_s, 0.1, 0.005);
+  EXPECT_NEAR(by_name["CarryOver"].start_time_s, by_name["cut"].end_time_s, 1e-9);
+  EXPECT_GT(r->outcome.ticks, 100);
 }
 
 TEST(PickPlaceTrialTest, ObjectLibraryMatchesTheScene) {

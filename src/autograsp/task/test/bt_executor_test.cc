@@ -99,6 +99,36 @@ TEST(RunBehaviorTreeTest, AFailingAdvanceHaltsTheTree) {
   EXPECT_EQ(tree->root().status(), kIdle);
 }
 
+TEST(SleepTest, RunsForItsTimeOnTheTreeClock) {
+  TreeHarness h;
+  auto tree = h.Build(R"(<Sequence>
+      <Sleep msec="50"/>
+      <ForceSuccess><Timeout msec="30"><Sleep name="long" msec="1000"/></Timeout></ForceSuccess>
+      <Sleep name="none" msec="0"/>
+    </Sequence>)");
+  ASSERT_TRUE(tree);
+  int advances = 0;
+  TaskOutcome out = RunBehaviorTree(*tree, [&] {
+    ++advances;
+    h.now_s += 0.01;
+    return Status::Ok();
+  });
+  EXPECT_TRUE(out.status.ok()) << out.status.ToString();
+  // 50 ms asleep, then 30 ms until the Timeout halts the long sleep.
+  EXPECT_EQ(advances, 8);
+  EXPECT_EQ(out.ticks, 9);
+  ASSERT_EQ(out.records.size(), 3u);
+  EXPECT_NEAR(out.records[0].end_time_s, 0.05, 1e-9);
+  EXPECT_EQ(out.records[1].name, "long");
+  EXPECT_TRUE(out.records[1].halted);
+  EXPECT_NEAR(out.records[1].end_time_s, 0.08, 1e-9);
+  EXPECT_TRUE(out.records[2].status.ok());
+  Result<std::unique_ptr<BehaviorTree>> bad = h.TryBuild(R"(<Sleep msec="0.5"/>)");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("port 'msec': cannot convert '0.5' to int"),
+            std::string::npos);
+}
+
 /// A robot whose clock advances by its control period on Advance().
 class ClockRobot : public robot::RobotInterface {
  public:
