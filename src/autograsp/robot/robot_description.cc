@@ -153,7 +153,8 @@ const T* FindNamed(const std::vector<T>& v, const std::string& name) {
 RobotDescription Parse(const nlohmann::json& root, const std::string& json_path) {
   const JsonFields top(root, "");
   top.CheckKnownKeys({"format", "name", "summary", "model", "base", "chains", "manipulator",
-                      "hands", "cameras", "camera_roles", "ft_sensors", "tactile_arrays", "neck"});
+                      "hands", "cameras", "camera_roles", "ft_sensors", "tactile_arrays", "neck",
+                      "scenes", "calibrations"});
   const std::string format = top.String("format");
   if (format != kFormat) {
     throw FieldError{"format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\""};
@@ -222,6 +223,14 @@ RobotDescription Parse(const nlohmann::json& root, const std::string& json_path)
   d.neck = top.String("neck", "");
   if (!d.neck.empty() && !FindNamed(d.chains, d.neck)) {
     throw FieldError{"neck", "no chain named '" + d.neck + "' (chains: " + Names(d.chains) + ")"};
+  }
+  for (auto [key, paths] : {std::pair{"scenes", &d.scenes}, std::pair{"calibrations", &d.calibrations}}) {
+    if (!top.Has(key)) continue;
+    const JsonFields files = top.Child(key);
+    for (const auto& [name, value] : root.at(key).items()) {
+      if (name.rfind("_comment", 0) == 0) continue;
+      (*paths)[name] = (dir / files.String(name)).lexically_normal().string();
+    }
   }
   return d;
 }

@@ -131,6 +131,13 @@ struct RobotDescription {
   std::vector<ForceTorqueSensorDescription> ft_sensors;
   std::vector<TactileArrayDescription> tactile_arrays;
   std::string neck;        ///< name of the chain that moves the head, or empty
+  /// Task name -> the scene (models/scenes/*.json) that task runs in with this
+  /// robot by default, e.g. "pick_place"; paths resolved against path's folder.
+  std::map<std::string, std::string> scenes;
+  /// Calibration kind -> the robot's calibration file, e.g. "stereo" (OpenCV
+  /// YAML of its stereo pair); paths resolved against path's folder. The file
+  /// need not exist yet (`autograsp calibrate` writes it).
+  std::map<std::string, std::string> calibrations;
 
   const ChainDescription& chain(const std::string& chain_name) const;
   const ChainDescription& manipulator_chain() const { return chain(manipulator); }
