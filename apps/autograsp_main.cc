@@ -1,8 +1,9 @@
 // The autograsp command line:
 //   autograsp robots [--dir DIR]
-//   autograsp calibrate stereo --seed S --out FILE
-//   autograsp run pick-place --seed S [--record DIR] [--calibration FILE]
-//   autograsp eval pick-place --trials N --seed S --out DIR
+//   autograsp calibrate stereo --seed S [--robot NAME] [--scene FILE] [--out FILE]
+//   autograsp run pick-place --seed S [--robot NAME] [--scene FILE] [--record DIR]
+//     [--calibration FILE]
+//   autograsp eval pick-place --trials N --seed S --out DIR [--robot NAME] [--scene FILE]
 //   autograsp eval mug-convergence --seed S --out DIR [--trials-per-cell N]
 //   autograsp eval mug-detect --images N --seed S --out DIR [--save-images]
 //   autograsp eval mug-track --sequences N --seed S --out DIR [--frames F] [--speed MM]
@@ -55,19 +56,26 @@ int main(int argc, char** argv) {
   calibrate->require_subcommand(1);
   uint64_t cal_seed = 1;
   int cal_views = 24;
-  std::string cal_out = "data/calibration/stereo.yml";
-  std::string scene = "models/scenes/pick_place.json";
+  // The robot package names its default pick-place scene and calibration file
+  // (robot.json fields scenes.pick_place and calibrations.stereo).
+  std::string robot = "baxter_like", scene, calibration;
+  std::string cal_out;
+  auto add_robot_options = [&](CLI::App* cmd) {
+    cmd->add_option("--robot", robot, "robot package under models/robots/ (default baxter_like)");
+    cmd->add_option("--scene", scene, "scene description (default: the robot package's)");
+  };
   cal_stereo->add_option("--seed", cal_seed, "seed of the board poses");
   cal_stereo->add_option("--views", cal_views, "board poses");
-  cal_stereo->add_option("--out", cal_out, "calibration file (OpenCV YAML)");
-  cal_stereo->add_option("--scene", scene, "scene description");
+  cal_stereo->add_option("--out", cal_out,
+                         "calibration file (OpenCV YAML; default: the robot package's)");
+  add_robot_options(cal_stereo);
 
   // run pick-place
   CLI::App* run = app.add_subcommand("run", "run one trial");
   CLI::App* run_pp = run->add_subcommand("pick-place", "paper 002 pick-and-place");
   run->require_subcommand(1);
   uint64_t run_seed = 7;
-  std::string record_dir, calibration = "data/calibration/stereo.yml";
+  std::string record_dir;
   // World conditions shared by run and eval (all seeded).
   double noise = 0;
   bool lighting = false;
@@ -86,7 +94,9 @@ int main(int argc, char** argv) {
   };
   run_pp->add_option("--seed", run_seed, "trial seed (item placement, noise)");
   run_pp->add_option("--record", record_dir, "save pictures and the trial's JSON here");
-  run_pp->add_option("--calibration", calibration, "stereo calibration file");
+  run_pp->add_option("--calibration", calibration,
+                     "stereo calibration file (default: the robot package's)");
+  add_robot_options(run_pp);
   add_world_options(run_pp);
 
   // eval pick-place
@@ -100,6 +110,7 @@ int main(int argc, char** argv) {
   ev_pp->add_option("--seed", ev_seed, "suite seed (trial i uses seed + 1 + i)");
   ev_pp->add_option("--out", out_dir, "output directory")->required();
   add_world_options(ev_pp);
+  add_robot_options(ev_pp);
 
   // eval mug-convergence (paper 000, Fig. 9)
   CLI::App* ev_mc = ev->add_subcommand(
@@ -210,6 +221,14 @@ int main(int argc, char** argv) {
   ag::perception::SetImageThreads(1);
   ag::perception::SetCnnThreads(1);
 
+  if (*cal_stereo || *run_pp || *ev_pp) {
+    auto defaults = ag::eval::PickPlaceDefaultsForRobot(root, robot);
+    if (!defaults.ok()) return Fail(defaults.status());
+    if (scene.empty()) scene = defaults->scene;
+    if (calibration.empty()) calibration = defaults->calibration_file;
+    if (cal_out.empty()) cal_out = defaults->calibration_file;
+  }
+
   if (*cal_stereo) {
     ag::eval::CalibrationSessionOptions co;
     co.num_views = cal_views;
@@ -230,6 +249,7 @@ int main(int argc, char** argv) {
   if (*run_pp) {
     ag::eval::PickPlaceTrialOptions to;
     to.root_dir = root;
+    to.scene = scene;
     to.calibration_file = calibration;
     to.pixel_noise_sigma = noise;
     to.randomize_lighting = lighting;
@@ -275,6 +295,7 @@ int main(int argc, char** argv) {
     so.seed = ev_seed;
     so.out_dir = out_dir;
     so.trial.root_dir = root;
+    so.trial.scene = scene;
     so.trial.pixel_noise_sigma = noise;
     so.trial.randomize_lighting = lighting;
     so.trial.frame_drop_probability = drop;

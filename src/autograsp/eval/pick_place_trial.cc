@@ -1,9 +1,11 @@
 #include "autograsp/eval/pick_place_trial.h"
 
 #include <cmath>
+#include <tuple>
 
 #include "autograsp/common/timer.h"
 #include "autograsp/math/pose.h"
+#include "autograsp/robot/robot_description.h"
 #include "autograsp/sim/sim_world.h"
 #include "autograsp/task/pick_place_actions.h"
 #include "autograsp/task/task_tree.h"
@@ -27,6 +29,25 @@ std::map<std::string, std::string> PickPlaceMetricUnits() {
 std::string ResolvePath(const std::string& root, const std::string& p) {
   if (p.empty() || p[0] == '/') return p;
   return root + "/" + p;
+}
+
+Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root,
+                                                         const std::string& robot) {
+  const std::string json = ResolvePath(root, "models/robots/" + robot + "/robot.json");
+  Result<robot::RobotDescription> d = robot::LoadRobotDescription(json);
+  if (!d.ok()) return d.status();
+  PickPlaceRobotDefaults out;
+  for (auto [field, files, key, value] :
+       {std::tuple{"scenes.pick_place", &d->scenes, "pick_place", &out.scene},
+        std::tuple{"calibrations.stereo", &d->calibrations, "stereo", &out.calibration_file}}) {
+    auto it = files->find(key);
+    if (it == files->end()) {
+      return InvalidInput("robot description " + json + ": field '" + field +
+                          "': missing (the pick-and-place default for robot " + robot + ")");
+    }
+    *value = it->second;
+  }
+  return out;
 }
 
 Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,

@@ -47,6 +47,18 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
                                                const PickPlaceTrialOptions& options,
                                                const ProgressFn& progress = {});
 
+/// What a robot package names for the pick-and-place by default.
+struct PickPlaceRobotDefaults {
+  std::string scene;             ///< robot.json field scenes.pick_place, absolute
+  std::string calibration_file;  ///< robot.json field calibrations.stereo, absolute
+};
+
+/// Reads the defaults of the package `root`/models/robots/`robot`/robot.json.
+/// kNotFound for a missing package; kInvalidInput naming the file and the
+/// missing field otherwise.
+Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root,
+                                                         const std::string& robot);
+
 /// `path` if absolute, else `root`/`path`.
 std::string ResolvePath(const std::string& root, const std::string& path);
 

@@ -8,6 +8,7 @@
 #include "autograsp/planning/joint_space_sampling.h"
 #include "autograsp/planning/joint_trajectory.h"
 #include "autograsp/robot/arm_kinematics.h"
+#include "autograsp/robot/robot_package.h"
 #include "autograsp/task/task_context.h"
 
 namespace autograsp::task {
@@ -39,6 +40,8 @@ Result<planning::JointTrajectory> PlanPath(TaskContext& ctx, const planning::Car
   const Eigen::VectorXd q_start =
       ctx.q_target.size() ? ctx.q_target : Eigen::VectorXd(ctx.robot().ReadArmState().q);
   planning::SampleOptions options;
+  // The robot's own joint speed limits, when its package gives them.
+  options.max_joint_velocities_radps = ctx.robot_package().description.manipulator_chain().max_velocity_rad_s;
   Result<planning::JointTrajectory> traj =
       planning::SampleIntoJointSpace(path, ctx.arm(), q_start, options);
   if (traj.ok() && ctx.settings().keep_diagnostics) {

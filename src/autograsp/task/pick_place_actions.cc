@@ -13,6 +13,7 @@
 #include "autograsp/planning/lift_over_spline.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/inverse_kinematics.h"
+#include "autograsp/robot/robot_package.h"
 #include "autograsp/task/motion.h"
 #include "autograsp/task/task_context.h"
 
@@ -168,8 +169,17 @@ class InspectObject : public Action {
     const std::string& cam = ctx.settings().hand_camera_frame;
     // X_CG is fixed by the robot's description.
     const Pose X_CG = ctx.arm().FramePose(q, cam).inverse() * ctx.arm().ForwardKinematics(q);
-    // Camera looking straight down (z_C = -z_B), image x along B's -y (as the arm reaches).
-    const Mat3 R_BC = (Mat3() << 0, -1, 0, -1, 0, 0, 0, 0, -1).finished();
+    // Camera looking straight down (z_C = -z_B), image x along the horizontal
+    // direction it has at the arm's home configuration (the package's home_q),
+    // so that the wrist keeps the yaw the arm reaches with from home.
+    const Eigen::VectorXd& q_home = ctx.robot_package().description.manipulator_chain().home_q;
+    const Vec3 x_home = ctx.arm().FramePose(q_home, cam).linear().col(0);
+    if (x_home.head<2>().norm() < 1e-3) {
+      return Failed("hand camera " + cam + ": its x axis is vertical at home_q, no image yaw to keep");
+    }
+    const Vec3 x_C = Vec3(x_home.x(), x_home.y(), 0).normalized(), z_C(0, 0, -1);
+    Mat3 R_BC;
+    R_BC << x_C, z_C.cross(x_C), z_C;
     const Pose X_BC = MakePose(R_BC, item->p_B + Vec3(0, 0, height_m_ + item->spec.height_m() / 2));
     AG_RETURN_IF_ERROR(MoveLine(ctx, "inspect", X_BC * X_CG, limits_));
     AG_RETURN_IF_ERROR(HoldFor(ctx, settle_s_, "inspect settle"));
