@@ -1,8 +1,9 @@
 // The autograsp command line:
 //   autograsp robots [--dir DIR]
-//   autograsp calibrate stereo --seed S --out FILE
-//   autograsp run pick-place --seed S [--record DIR] [--calibration FILE]
-//   autograsp eval pick-place --trials N --seed S --out DIR
+//   autograsp calibrate stereo --seed S [--robot NAME] [--scene FILE] [--out FILE]
+//   autograsp run pick-place --seed S [--robot NAME] [--scene FILE] [--record DIR]
+//     [--calibration FILE]
+//   autograsp eval pick-place --trials N --seed S --out DIR [--robot NAME] [--scene FILE]
 //   autograsp eval mug-convergence --seed S --out DIR [--trials-per-cell N]
 //   autograsp eval mug-detect --images N --seed S --out DIR [--save-images]
 //   autograsp eval mug-track --sequences N --seed S --out DIR [--frames F] [--speed MM]
@@ -60,8 +61,14 @@ int main(int argc, char** argv) {
   calibrate->require_subcommand(1);
   uint64_t cal_seed = 1;
   int cal_views = 24;
-  std::string cal_out = "data/calibration/stereo.yml";
-  std::string scene = "models/scenes/pick_place.json";
+  // The robot package names its default pick-place scene and calibration file
+  // (robot.json fields scenes.pick_place and calibrations.stereo).
+  std::string robot = "baxter_like", scene, calibration;
+  std::string cal_out;
+  auto add_robot_options = [&](CLI::App* cmd) {
+    cmd->add_option("--robot", robot, "robot package under models/robots/ (default baxter_like)");
+    cmd->add_option("--scene", scene, "scene description (default: the robot package's)");
+  };
   // Robot-instance errors (camera mounts, encoder offsets, object mass and
   // friction), drawn from the world's seed; on by default.
   std::string instance_errors = "on";
@@ -74,8 +81,9 @@ int main(int argc, char** argv) {
   for (CLI::App* cmd : {cal_stereo, cal_hand_eye}) {
     cmd->add_option("--seed", cal_seed, "seed of the world (robot instance) and the board poses");
     cmd->add_option("--views", cal_views, "board poses");
-    cmd->add_option("--out", cal_out, "calibration file (OpenCV YAML)");
-    cmd->add_option("--scene", scene, "scene description");
+    cmd->add_option("--out", cal_out,
+                    "calibration file (OpenCV YAML; default: the robot package's)");
+    add_robot_options(cmd);
     add_instance_option(cmd);
   }
 
@@ -84,7 +92,7 @@ int main(int argc, char** argv) {
   CLI::App* run_pp = run->add_subcommand("pick-place", "paper 002 pick-and-place");
   run->require_subcommand(1);
   uint64_t run_seed = 7;
-  std::string record_dir, calibration = "data/calibration/stereo.yml";
+  std::string record_dir;
   // World conditions shared by run and eval (all seeded).
   double noise = 0;
   bool lighting = false;
@@ -106,7 +114,8 @@ int main(int argc, char** argv) {
   CLI::Option* calibration_option = run_pp->add_option(
       "--calibration", calibration,
       "calibration file to use instead of calibrating at start-up (the default with "
-      "--instance-errors on; with off the default is data/calibration/stereo.yml)");
+      "--instance-errors on; with off the default is the robot package's file)");
+  add_robot_options(run_pp);
   add_world_options(run_pp);
   add_instance_option(run_pp);
 
@@ -122,6 +131,7 @@ int main(int argc, char** argv) {
   ev_pp->add_option("--out", out_dir, "output directory")->required();
   add_world_options(ev_pp);
   add_instance_option(ev_pp);
+  add_robot_options(ev_pp);
 
   // eval mug-convergence (paper 000, Fig. 9)
   CLI::App* ev_mc = ev->add_subcommand(
@@ -234,6 +244,14 @@ int main(int argc, char** argv) {
 
   ag::sim::InstanceErrorOptions instance;
   instance.enabled = instance_errors == "on";
+  if (*cal_stereo || *cal_hand_eye || *run_pp || *ev_pp) {
+    auto defaults = ag::eval::PickPlaceDefaultsForRobot(root, robot);
+    if (!defaults.ok()) return Fail(defaults.status());
+    if (scene.empty()) scene = defaults->scene;
+    if (calibration.empty()) calibration = defaults->calibration_file;
+    if (cal_out.empty()) cal_out = defaults->calibration_file;
+  }
+
   if (*cal_stereo || *cal_hand_eye) {
     ag::eval::CalibrationSessionOptions co;
     co.num_views = cal_views;
@@ -262,6 +280,7 @@ int main(int argc, char** argv) {
   if (*run_pp) {
     ag::eval::PickPlaceTrialOptions to;
     to.root_dir = root;
+    to.scene = scene;
     to.calibration_file = calibration;
     to.instance_errors = instance;
     to.calibration.root_dir = root;
@@ -325,6 +344,7 @@ int main(int argc, char** argv) {
     so.trial.root_dir = root;
     so.trial.instance_errors = instance;
     so.calibration.root_dir = root;
+    so.trial.scene = scene;
     so.trial.pixel_noise_sigma = noise;
     so.trial.randomize_lighting = lighting;
     so.trial.frame_drop_probability = drop;
