@@ -62,47 +62,9 @@ void FallbackNode::Halt() {
   ControlNode::Halt();
 }
 
-NodeStatus ReactiveSequenceNode::Tick() {
-  for (size_t i = 0; i < child_count(); ++i) {
-    switch (child(i).ExecuteTick()) {
-      case NodeStatus::kRunning:
-        for (size_t j = 0; j < child_count(); ++j) {
-          if (j != i) HaltChild(j);
-        }
-        return NodeStatus::kRunning;
-      case NodeStatus::kFailure:
-        HaltChildren();
-        return NodeStatus::kFailure;
-      case NodeStatus::kSuccess:
-        break;
-      case NodeStatus::kIdle:
-        throw UsageError(Where() + "a child returned IDLE");
-    }
-  }
-  HaltChildren();
-  return NodeStatus::kSuccess;
-}
+NodeStatus ReactiveSequenceNode::Tick() { return TickReactively(NodeStatus::kFailure); }
 
-NodeStatus ReactiveFallbackNode::Tick() {
-  for (size_t i = 0; i < child_count(); ++i) {
-    switch (child(i).ExecuteTick()) {
-      case NodeStatus::kRunning:
-        for (size_t j = 0; j < child_count(); ++j) {
-          if (j != i) HaltChild(j);
-        }
-        return NodeStatus::kRunning;
-      case NodeStatus::kSuccess:
-        HaltChildren();
-        return NodeStatus::kSuccess;
-      case NodeStatus::kFailure:
-        break;
-      case NodeStatus::kIdle:
-        throw UsageError(Where() + "a child returned IDLE");
-    }
-  }
-  HaltChildren();
-  return NodeStatus::kFailure;
-}
+NodeStatus ReactiveFallbackNode::Tick() { return TickReactively(NodeStatus::kSuccess); }
 
 PortList ParallelNode::Ports() {
   return {InputPort<int>("success_count", "-1"), InputPort<int>("failure_count", "1")};

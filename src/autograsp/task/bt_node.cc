@@ -101,4 +101,25 @@ void DecoratorNode::SetChild(std::unique_ptr<TreeNode> child) {
   AdoptChild(std::move(child));
 }
 
+NodeStatus ControlNode::TickReactively(NodeStatus decisive) {
+  const NodeStatus other =
+      decisive == NodeStatus::kFailure ? NodeStatus::kSuccess : NodeStatus::kFailure;
+  for (size_t i = 0; i < child_count(); ++i) {
+    const NodeStatus s = child(i).ExecuteTick();
+    if (s == NodeStatus::kRunning) {
+      for (size_t j = 0; j < child_count(); ++j) {
+        if (j != i) HaltChild(j);
+      }
+      return NodeStatus::kRunning;
+    }
+    if (s == NodeStatus::kIdle) throw UsageError(Where() + "a child returned IDLE");
+    if (s == decisive) {
+      HaltChildren();
+      return decisive;
+    }
+  }
+  HaltChildren();
+  return other;
+}
+
 }  // namespace autograsp::task

@@ -143,6 +143,11 @@ class ControlNode : public TreeNode {
   /// HaltChild for children first..end.
   void HaltChildren(size_t first = 0);
   void Halt() override { HaltChildren(); }
+  /// One tick of a reactive control node (BT.CPP's ReactiveSequence with
+  /// `decisive` FAILURE, ReactiveFallback with SUCCESS): every child from the
+  /// first each tick; a RUNNING child halts the others and the node runs; the
+  /// first `decisive` child ends the node with it; else the other status.
+  NodeStatus TickReactively(NodeStatus decisive);
 };
 
 /// A node with exactly one child.

@@ -8,10 +8,10 @@ namespace autograsp::task {
 namespace {
 
 using testing::TreeHarness;
-constexpr NodeStatus kIdle = NodeStatus::kIdle;
-constexpr NodeStatus kRunning = NodeStatus::kRunning;
-constexpr NodeStatus kSuccess = NodeStatus::kSuccess;
-constexpr NodeStatus kFailure = NodeStatus::kFailure;
+using testing::kFailure;
+using testing::kIdle;
+using testing::kRunning;
+using testing::kSuccess;
 
 TEST(InverterTest, SwapsCompletedStatusesAndPassesRunning) {
   TreeHarness h;

@@ -20,6 +20,12 @@ inline void PrintTo(NodeStatus s, std::ostream* os) { *os << NodeStatusName(s); 
 
 namespace autograsp::task::testing {
 
+/// Short names for the statuses the tests expect.
+constexpr NodeStatus kIdle = NodeStatus::kIdle;
+constexpr NodeStatus kRunning = NodeStatus::kRunning;
+constexpr NodeStatus kSuccess = NodeStatus::kSuccess;
+constexpr NodeStatus kFailure = NodeStatus::kFailure;
+
 /// What a scripted node does on its n-th run (the last entry repeats).
 struct Run {
   int running_ticks = 0;  ///< RUNNING this many ticks first
