@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   calibrate->require_subcommand(1);
   uint64_t cal_seed = 1;
   int cal_views = 24;
+  double cal_noise = 0;
   // The robot package names its default pick-place scene and calibration file
   // (robot.json fields scenes.pick_place and calibrations.stereo).
   std::string robot = "baxter_like", scene, calibration;
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
     cmd->add_option("--views", cal_views, "board poses");
     cmd->add_option("--out", cal_out,
                     "calibration file (OpenCV YAML; default: the robot package's)");
+    cmd->add_option("--noise", cal_noise, "camera pixel noise sigma, intensity units");
     add_robot_options(cmd);
     add_instance_option(cmd);
   }
@@ -258,8 +260,8 @@ int main(int argc, char** argv) {
     co.root_dir = root;
     co.calibrate_mounts = cal_hand_eye->parsed();
     const std::string out = ag::eval::ResolvePath(root, cal_out);
-    auto r = ag::eval::CalibrateAndSave(ag::eval::ResolvePath(root, scene), cal_seed, co, out, 0,
-                                        instance);
+    auto r = ag::eval::CalibrateAndSave(ag::eval::ResolvePath(root, scene), cal_seed, co, out,
+                                        cal_noise, instance);
     if (!r.ok()) return Fail(r.status());
     std::printf(
         "calibration: %d views used (%zu skipped), stereo RMS %.3f px (cam1 %.3f, cam2 %.3f)\n",

@@ -67,7 +67,20 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
     Result<CalibrationSessionResult> cal =
         CalibrateAndSave(ResolvePath(o.root_dir, o.scene), seed, o.calibration, o.calibrate_to,
                          o.pixel_noise_sigma, o.instance_errors);
-    if (!cal.ok()) return cal.status();
+    if (!cal.ok()) {
+      // A bad file or option is the caller's error; a robot that could not
+      // calibrate itself (board not seen, views out of reach) fails its trial.
+      if (cal.status().code() == StatusCode::kInvalidInput) return cal.status();
+      PickPlaceTrialResult failed;
+      failed.record.trial = trial;
+      failed.record.seed = seed;
+      failed.record.success = false;
+      failed.record.failure_reason = "calibration: " + cal.status().ToString();
+      failed.record.wall_time_s = wall.ElapsedMs() / 1e3;
+      failed.outcome.status = cal.status();
+      failed.outcome.failed_action = "calibration";
+      return failed;
+    }
     calibrated = std::move(cal).value();
     calibration_file = o.calibrate_to;
   }

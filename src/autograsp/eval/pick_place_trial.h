@@ -52,7 +52,8 @@ struct PickPlaceTrialResult {
 using ProgressFn = std::function<void(const task::ActionRecord&)>;
 
 /// Runs trial `trial` with `seed`. Errors are set-up failures (bad scene,
-/// task or model file); a task that fails is a record with success = false.
+/// task or model file); a task that fails, or a start-up calibration (calibrate_to)
+/// that fails for a reason other than bad input, is a record with success = false.
 Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
                                                const PickPlaceTrialOptions& options,
                                                const ProgressFn& progress = {});

@@ -185,6 +185,21 @@ TEST(PickPlaceTrialTest, TickedSleepsHoldTheObjectBetweenBlockingActions) {
   EXPECT_GT(r->outcome.ticks, 100);
 }
 
+TEST(PickPlaceTrialTest, ARobotThatCannotCalibrateFailsItsTrialWithTheReason) {
+  PickPlaceTrialOptions o = Options();
+  o.instance_errors = sim::InstanceErrorOptions{};
+  o.calibrate_to = ::testing::TempDir() + "/uncalibrated.yml";
+  o.calibration.mounts.num_views = 3;
+  o.calibration.mounts.solver.min_views = 10;  // more views than it takes
+  auto r = RunPickPlaceTrial(0, 7, o);
+  ASSERT_TRUE(r.ok()) << "a failed calibration is a failed trial, not an error: "
+                      << r.status().ToString();
+  EXPECT_FALSE(r->record.success);
+  EXPECT_NE(r->record.failure_reason.find("calibration: not_found"), std::string::npos)
+      << r->record.failure_reason;
+  EXPECT_FALSE(std::filesystem::exists(o.calibrate_to)) << "nothing half-written";
+}
+
 TEST(PickPlaceTrialTest, ObjectLibraryMatchesTheScene) {
   // The robot is told the item sizes (models/objects); the sim builds them
   // from the MJCF. They must agree or the stack plans for the wrong boxes.
