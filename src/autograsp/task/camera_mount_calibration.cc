@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "autograsp/common/rng.h"
+#include "autograsp/control/gripper_controller.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_package.h"
 #include "autograsp/task/task_context.h"
@@ -50,6 +51,7 @@ Status CameraMountCalibrationOptions::Check() const {
   if (!(max_offset_m >= 0 && max_offset_m < 1)) return bad("max_offset_m: expected in [0, 1) m");
   if (!(max_yaw_rad >= 0 && max_yaw_rad < 1.5)) return bad("max_yaw_rad: expected in [0, 1.5)");
   if (!(settle_s >= 0 && settle_s < 10)) return bad("settle_s: expected in [0, 10) s");
+  if (!(open_s >= 0 && open_s < 10)) return bad("open_s: expected in [0, 10) s");
   return solver.Check();
 }
 
@@ -93,6 +95,11 @@ Result<CameraMountCalibrationResult> CalibrateCameraMounts(
   const Vec3 centre_P(0.5 * (spec.cols - 1) * spec.square_m, 0.5 * (spec.rows - 1) * spec.square_m, 0);
   const Vec3 centre_B = *X_BC1_nominal * (*X_C1P * centre_P);
 
+  // The fingers open and held open: left unpowered they can drift shut while
+  // the arm moves, into the hand camera's view.
+  ctx.gripper().Open();
+  AG_RETURN_IF_ERROR(HoldFor(ctx, o.open_s, "open the hand"));
+
   // 2. Hand camera views from sampled poses above the board: looking at its
   // centre, image x along B's -y (as the arm reaches), turned about the view axis.
   const Mat3 R_B_down = (Mat3() << 0, -1, 0, -1, 0, 0, 0, 0, -1).finished();
@@ -106,7 +113,10 @@ Result<CameraMountCalibrationResult> CalibrateCameraMounts(
     const Vec3 z_C = (centre_B - p_C).normalized();
     const Mat3 R_BC = Mat3(Eigen::AngleAxisd(rng.Uniform(-o.max_yaw_rad, o.max_yaw_rad), z_C)) *
                       RotationBetween(R_B_down.col(2), z_C) * R_B_down;
-    const Pose X_BG_goal = MakePose(R_BC, p_C) * X_GC_nominal.inverse();
+    // Shifted against its image x so that the board lies right of the image
+    // centre, clear of the hand's own parts at the left edge of the view.
+    const Vec3 p_C_shifted = p_C - o.board_shift_m * R_BC.col(0);
+    const Pose X_BG_goal = MakePose(R_BC, p_C_shifted) * X_GC_nominal.inverse();
     const std::string name = "hand-eye view " + std::to_string(i);
     Status moved = MoveLine(ctx, name, X_BG_goal, o.limits);
     if (moved.code() == StatusCode::kLimitExceeded) {

@@ -22,11 +22,16 @@ struct CameraMountCalibrationOptions {
   int num_views = 20;             ///< arm poses tried
   /// Hand camera height above the board centre, m: the whole board must be in
   /// view (a 9x6 board of 4 cm squares fills a 60-degree camera at 0.35 m).
-  double min_height_m = 0.42;
-  double max_height_m = 0.55;
+  double min_height_m = 0.50;
+  double max_height_m = 0.62;
   double max_offset_m = 0.20;     ///< horizontal offset of the camera from the board centre, m
   double max_yaw_rad = 0.35;      ///< turn about the viewing axis, rad
+  /// The camera is moved this far against its image x after aiming, so that
+  /// the board sits right of the image centre: the fingers and palm of the
+  /// hand fill the left edge of the hand camera's view, m.
+  double board_shift_m = 0.08;
   double settle_s = 0.3;          ///< still time before each image, s
+  double open_s = 0.6;            ///< time to open the hand before the first view, s
   uint64_t seed = 1;              ///< view sampling
   /// Speeds of the moves between views (slow: short moves that turn the hand
   /// reach the joint speed limits first); a move that would exceed a joint
