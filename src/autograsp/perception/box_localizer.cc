@@ -7,16 +7,11 @@
 namespace autograsp::perception {
 namespace {
 
-/// Pinhole + (k1, k2, p1, p2, k3) distortion, as OpenCV's projectPoints.
+/// Pinhole + (k1, k2, p1, p2, k3) distortion, as OpenCV's projectPoints;
+/// false behind the camera.
 bool Project(const CameraIntrinsics& cam, const Vec3& p_C, Eigen::Vector2d* px) {
   if (p_C.z() <= 1e-6) return false;
-  const double x = p_C.x() / p_C.z(), y = p_C.y() / p_C.z();
-  const double r2 = x * x + y * y;
-  const auto& d = cam.dist;
-  const double radial = 1 + d[0] * r2 + d[1] * r2 * r2 + d[4] * r2 * r2 * r2;
-  const double xd = x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x);
-  const double yd = y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y;
-  *px = Eigen::Vector2d(cam.K(0, 0) * xd + cam.K(0, 1) * yd + cam.K(0, 2), cam.K(1, 1) * yd + cam.K(1, 2));
+  *px = ProjectPoint(cam, p_C);
   return true;
 }
 

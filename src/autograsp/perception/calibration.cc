@@ -42,12 +42,7 @@ Pose PoseFromRvecTvec(const cv::Mat& rvec, const cv::Mat& tvec) {
   return MakePose(internal::FromCvMat<3, 3>(R), internal::FromCvMat<3, 1>(tvec));
 }
 
-/// Distance between two rigid transforms for clustering: rotation angle
-/// (rad) over 0.05 rad plus translation (m) over 0.03 m; < 1 means "same".
-double PoseDistance(const Pose& a, const Pose& b) {
-  return RotationAngle(a.linear(), b.linear()) / 0.05 +
-         (a.translation() - b.translation()).norm() / 0.03;
-}
+using internal::PoseDistance;
 
 /// Makes camera 2's corner order name the same physical corners as camera
 /// 1's in every view. The canonical order (FindChessboardCorners) can pick
@@ -77,7 +72,7 @@ std::vector<int> AlignCamera2Order(const ChessboardSpec& spec, const std::vector
   };
   // The candidate most views agree with (ties: the as-detected order, first view).
   int best_votes = -1;
-  Pose best;
+  Pose best = Pose::Identity();
   for (int k = 0; k < 2; ++k) {
     for (size_t i = 0; i < n; ++i) {
       int votes = 0;
@@ -239,6 +234,16 @@ const CameraMount* StereoCalibration::FindMount(const std::string& camera) const
     if (m.camera == camera) return &m;
   }
   return nullptr;
+}
+
+Eigen::Vector2d ProjectPoint(const CameraIntrinsics& cam, const Eigen::Vector3d& p_C) {
+  const double x = p_C.x() / p_C.z(), y = p_C.y() / p_C.z();
+  const double r2 = x * x + y * y;
+  const auto& d = cam.dist;
+  const double radial = 1 + d[0] * r2 + d[1] * r2 * r2 + d[4] * r2 * r2 * r2;
+  const double xd = x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x);
+  const double yd = y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y;
+  return {cam.K(0, 0) * xd + cam.K(0, 1) * yd + cam.K(0, 2), cam.K(1, 1) * yd + cam.K(1, 2)};
 }
 
 Pose Camera2InCamera1(const StereoCalibration& calib) {

@@ -57,6 +57,11 @@ struct CameraIntrinsics {
   int height = 0;  ///< image height, px
 };
 
+/// Pixel (u, v) of a point p_C in front of the camera (z > 0, m) under
+/// OpenCV's pinhole with (k1, k2, p1, p2, k3) distortion and K's skew, as
+/// cv::projectPoints does, px.
+Eigen::Vector2d ProjectPoint(const CameraIntrinsics& camera, const Eigen::Vector3d& p_C);
+
 /// Choices for CalibrateStereo. k3 is always fixed at 0 (the sim is an ideal
 /// pinhole and k3 over-fits with few views); the other defaults suit the sim
 /// (square pixels, no decentring); turn them off for a real lens.

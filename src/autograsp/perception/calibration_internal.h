@@ -25,6 +25,13 @@ std::vector<cv::Point3f> ObjectPointsCv(const ChessboardSpec& spec);
 cv::Mat KToCv(const CameraIntrinsics& in);
 cv::Mat DistToCv(const CameraIntrinsics& in);
 
+/// Distance between two rigid transforms for clustering: rotation angle
+/// (rad) over 0.05 rad plus translation (m) over 0.03 m; < 1 means "same".
+inline double PoseDistance(const Pose& a, const Pose& b) {
+  return RotationAngle(a.linear(), b.linear()) / 0.05 +
+         (a.translation() - b.translation()).norm() / 0.03;
+}
+
 /// A board pose with the RMS reprojection error of its corners.
 struct BoardPose {
   Pose X_CP;

@@ -6,6 +6,7 @@
 #include <opencv2/calib3d.hpp>
 #include <sstream>
 
+#include "autograsp/perception/calibration_internal.h"
 #include "autograsp/perception/image_internal.h"
 
 namespace autograsp::perception {
@@ -15,28 +16,13 @@ Pose PoseFromRt(const cv::Mat& R, const cv::Mat& t) {
   return MakePose(internal::FromCvMat<3, 3>(R), internal::FromCvMat<3, 1>(t));
 }
 
-/// Rotation angle (rad) over 0.05 plus translation (m) over 0.03: < 1 "close".
-double PoseDistance(const Pose& a, const Pose& b) {
-  return RotationAngle(a.linear(), b.linear()) / 0.05 +
-         (a.translation() - b.translation()).norm() / 0.03;
-}
+using internal::PoseDistance;
 
 /// X * exp(delta) with delta = (rotation vector, translation) in X's frame.
 Pose Perturb(const Pose& X, const Eigen::Matrix<double, 6, 1>& delta) {
   const Vec3 w = delta.head<3>();
   const Mat3 R = w.norm() > 0 ? Mat3(Eigen::AngleAxisd(w.norm(), w.normalized())) : Mat3::Identity();
   return X * MakePose(R, delta.tail<3>());
-}
-
-/// OpenCV's pinhole with (k1, k2, p1, p2, k3) distortion, px.
-Eigen::Vector2d Project(const CameraIntrinsics& in, const Vec3& p_C) {
-  const double x = p_C.x() / p_C.z(), y = p_C.y() / p_C.z();
-  const double r2 = x * x + y * y;
-  const auto& d = in.dist;
-  const double radial = 1 + d[0] * r2 + d[1] * r2 * r2 + d[4] * r2 * r2 * r2;
-  const double xd = x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x);
-  const double yd = y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y;
-  return {in.K(0, 0) * xd + in.K(0, 2), in.K(1, 1) * yd + in.K(1, 2)};
 }
 
 /// Stacked reprojection residuals of every view's corners, px, then (with
@@ -54,7 +40,7 @@ Eigen::VectorXd Residuals(const std::vector<HandEyeView>& views, const std::vect
     for (size_t j = 0; j < board.size(); ++j) {
       const Vec3 p_C = X_CP * board[j];
       const Eigen::Vector2d e =
-          p_C.z() > 1e-6 ? Eigen::Vector2d(Project(in, p_C) - v.corners[j]) : Eigen::Vector2d(1e3, 1e3);
+          p_C.z() > 1e-6 ? Eigen::Vector2d(ProjectPoint(in, p_C) - v.corners[j]) : Eigen::Vector2d(1e3, 1e3);
       r[k++] = e.x();
       r[k++] = e.y();
     }
