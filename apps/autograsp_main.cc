@@ -63,11 +63,12 @@ int main(int argc, char** argv) {
   int cal_views = 24;
   double cal_noise = 0;
   // The robot package names its default pick-place scene and calibration file
-  // (robot.json fields scenes.pick_place and calibrations.stereo).
-  std::string robot = "baxter_like", scene, calibration;
+  // (robot.json fields scenes.pick_place and calibrations.stereo); without
+  // --robot, the robot of the default pick-place scene.
+  std::string robot, scene, calibration;
   std::string cal_out;
   auto add_robot_options = [&](CLI::App* cmd) {
-    cmd->add_option("--robot", robot, "robot package under models/robots/ (default baxter_like)");
+    cmd->add_option("--robot", robot, "robot package under models/robots/ (default: the one models/scenes/pick_place.json names)");
     cmd->add_option("--scene", scene, "scene description (default: the robot package's)");
   };
   // Robot-instance errors (camera mounts, encoder offsets, object mass and

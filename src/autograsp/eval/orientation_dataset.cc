@@ -80,8 +80,17 @@ Result<std::unique_ptr<OrientationSampleRenderer>> OrientationSampleRenderer::Cr
   std::unique_ptr<OrientationSampleRenderer> s(new OrientationSampleRenderer());
   s->options_ = options;
   s->renderer_ = std::move(r).value();
+  if (s->options_.camera.empty()) {
+    const std::vector<std::string> cams = s->renderer_->CameraNames();
+    if (cams.size() != 1) {
+      return InvalidInput("orientation scene " + options.scene + ": has " +
+                          std::to_string(cams.size()) +
+                          " named cameras; name the one to render (OrientationSceneOptions.camera)");
+    }
+    s->options_.camera = cams[0];
+  }
   // Fail early on a scene without the named parts.
-  Result<sim::CameraTruth> cam = s->renderer_->Camera(options.camera);
+  Result<sim::CameraTruth> cam = s->renderer_->Camera(s->options_.camera);
   if (!cam.ok()) return cam.status();
   AG_RETURN_IF_ERROR(s->renderer_->SetFreeBodyPose(options.object_body, Pose::Identity()));
   AG_RETURN_IF_ERROR(s->renderer_->SetFreeBodyPose(options.table_body, Pose::Identity()));

@@ -37,7 +37,9 @@ namespace autograsp::eval {
 struct OrientationSceneOptions {
   std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< resolves `scene`
   std::string scene = "models/scenes/orientation_dataset.xml";
-  std::string camera = "right_hand_camera";  ///< camera in the scene
+  /// Camera in the scene; empty: the scene's only camera (an error if it has
+  /// several). The shipped scene's camera has the hand camera's intrinsics.
+  std::string camera;
   std::string object_body = "object", object_geom = "object_geom", table_body = "table";
   int width = 640, height = 480;                 ///< image size, px
   Vec3 object_size_m = Vec3(0.10, 0.035, 0.05);  ///< nominal box extents (x major), m

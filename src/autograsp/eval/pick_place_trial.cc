@@ -1,14 +1,14 @@
 #include "autograsp/eval/pick_place_trial.h"
 
 #include <cmath>
-#include <tuple>
-
 #include <optional>
+#include <tuple>
 
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/math/pose.h"
 #include "autograsp/robot/robot_description.h"
+#include "autograsp/sim/scene_config.h"
 #include "autograsp/sim/sim_world.h"
 #include "autograsp/task/pick_place_actions.h"
 #include "autograsp/task/task_tree.h"
@@ -37,7 +37,15 @@ std::string ResolvePath(const std::string& root, const std::string& p) {
 
 Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root,
                                                          const std::string& robot) {
-  const std::string json = ResolvePath(root, "models/robots/" + robot + "/robot.json");
+  std::string json;
+  if (robot.empty()) {
+    Result<sim::SceneConfig> scene =
+        sim::LoadSceneConfig(ResolvePath(root, kDefaultPickPlaceScene));
+    if (!scene.ok()) return scene.status();
+    json = scene->robot_package + "/robot.json";
+  } else {
+    json = ResolvePath(root, "models/robots/" + robot + "/robot.json");
+  }
   Result<robot::RobotDescription> d = robot::LoadRobotDescription(json);
   if (!d.ok()) return d.status();
   PickPlaceRobotDefaults out;
@@ -47,7 +55,7 @@ Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root
     auto it = files->find(key);
     if (it == files->end()) {
       return InvalidInput("robot description " + json + ": field '" + field +
-                          "': missing (the pick-and-place default for robot " + robot + ")");
+                          "': missing (the pick-and-place default for robot " + d->name + ")");
     }
     *value = it->second;
   }

@@ -16,9 +16,12 @@
 
 namespace autograsp::eval {
 
+/// The pick-and-place scene used when none is named (relative to the root).
+inline constexpr const char* kDefaultPickPlaceScene = "models/scenes/pick_place.json";
+
 struct PickPlaceTrialOptions {
   std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< resolves the paths below
-  std::string scene = "models/scenes/pick_place.json";
+  std::string scene = kDefaultPickPlaceScene;
   std::string task = "tasks/pick_place.xml";
   std::string calibration_file = "data/calibration/stereo.yml";
   /// Robot-instance errors of the trial's world (on by default).
@@ -64,9 +67,10 @@ struct PickPlaceRobotDefaults {
   std::string calibration_file;  ///< robot.json field calibrations.stereo, absolute
 };
 
-/// Reads the defaults of the package `root`/models/robots/`robot`/robot.json.
-/// kNotFound for a missing package; kInvalidInput naming the file and the
-/// missing field otherwise.
+/// Reads the defaults of the package `root`/models/robots/`robot`/robot.json;
+/// an empty `robot` is the robot that PickPlaceTrialOptions' default scene
+/// names. kNotFound for a missing package or scene; kInvalidInput naming the
+/// file and the missing field otherwise.
 Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root,
                                                          const std::string& robot);
 

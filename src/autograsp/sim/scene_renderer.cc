@@ -217,6 +217,15 @@ Result<robot::CameraImage> SceneRenderer::Render(const std::string& camera, bool
   return img;
 }
 
+std::vector<std::string> SceneRenderer::CameraNames() const {
+  std::vector<std::string> names;
+  for (int c = 0; c < impl_->m->ncam; ++c) {
+    const char* n = mj_id2name(impl_->m, mjOBJ_CAMERA, c);
+    if (n && *n) names.push_back(n);
+  }
+  return names;
+}
+
 Result<CameraTruth> SceneRenderer::Camera(const std::string& camera) const {
   Impl& w = *impl_;
   const int c = mj_name2id(w.m, mjOBJ_CAMERA, camera.c_str());

@@ -67,6 +67,8 @@ class SceneRenderer {
   /// (fy = (height / 2) / tan(fovy / 2), fx = fy, principal point at the
   /// image centre). Errors: NotFound for an unknown camera.
   Result<CameraTruth> Camera(const std::string& camera) const;
+  /// The scene's cameras, in MJCF order (unnamed ones left out).
+  std::vector<std::string> CameraNames() const;
 
   int width() const { return width_; }
   int height() const { return height_; }

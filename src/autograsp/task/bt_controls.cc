@@ -5,29 +5,7 @@
 namespace autograsp::task {
 
 NodeStatus SequenceNode::Tick() {
-  while (current_ < child_count()) {
-    switch (child(current_).ExecuteTick()) {
-      case NodeStatus::kRunning:
-        return NodeStatus::kRunning;
-      case NodeStatus::kFailure:
-        if (with_memory_) {
-          // Keep current_: the next tick retries the failed child.
-          HaltChildren(current_);
-        } else {
-          HaltChildren();
-          current_ = 0;
-        }
-        return NodeStatus::kFailure;
-      case NodeStatus::kSuccess:
-        ++current_;
-        break;
-      case NodeStatus::kIdle:
-        throw UsageError(Where() + "a child returned IDLE");
-    }
-  }
-  HaltChildren();
-  current_ = 0;
-  return NodeStatus::kSuccess;
+  return TickInOrder(NodeStatus::kFailure, with_memory_, &current_);
 }
 
 void SequenceNode::Halt() {
@@ -36,26 +14,7 @@ void SequenceNode::Halt() {
   ControlNode::Halt();
 }
 
-NodeStatus FallbackNode::Tick() {
-  while (current_ < child_count()) {
-    switch (child(current_).ExecuteTick()) {
-      case NodeStatus::kRunning:
-        return NodeStatus::kRunning;
-      case NodeStatus::kSuccess:
-        HaltChildren();
-        current_ = 0;
-        return NodeStatus::kSuccess;
-      case NodeStatus::kFailure:
-        ++current_;
-        break;
-      case NodeStatus::kIdle:
-        throw UsageError(Where() + "a child returned IDLE");
-    }
-  }
-  HaltChildren();
-  current_ = 0;
-  return NodeStatus::kFailure;
-}
+NodeStatus FallbackNode::Tick() { return TickInOrder(NodeStatus::kSuccess, false, &current_); }
 
 void FallbackNode::Halt() {
   current_ = 0;

@@ -122,4 +122,28 @@ NodeStatus ControlNode::TickReactively(NodeStatus decisive) {
   return other;
 }
 
+NodeStatus ControlNode::TickInOrder(NodeStatus decisive, bool retry_decisive, size_t* current) {
+  const NodeStatus other =
+      decisive == NodeStatus::kFailure ? NodeStatus::kSuccess : NodeStatus::kFailure;
+  while (*current < child_count()) {
+    const NodeStatus s = child(*current).ExecuteTick();
+    if (s == NodeStatus::kRunning) return NodeStatus::kRunning;
+    if (s == NodeStatus::kIdle) throw UsageError(Where() + "a child returned IDLE");
+    if (s == other) {
+      ++*current;
+      continue;
+    }
+    if (retry_decisive) {
+      HaltChildren(*current);  // keep *current: the next tick retries it
+    } else {
+      HaltChildren();
+      *current = 0;
+    }
+    return decisive;
+  }
+  HaltChildren();
+  *current = 0;
+  return other;
+}
+
 }  // namespace autograsp::task

@@ -148,6 +148,13 @@ class ControlNode : public TreeNode {
   /// first each tick; a RUNNING child halts the others and the node runs; the
   /// first `decisive` child ends the node with it; else the other status.
   NodeStatus TickReactively(NodeStatus decisive);
+  /// One tick of Sequence (`decisive` FAILURE) or Fallback (SUCCESS): the
+  /// children in order from *current, which remembers a RUNNING child; the
+  /// first `decisive` child ends the node with it (halting the others and
+  /// restarting at the first child, or, with `retry_decisive`, halting only
+  /// it and those after it and retrying it next tick: SequenceWithMemory);
+  /// all children the other status: the node has it too.
+  NodeStatus TickInOrder(NodeStatus decisive, bool retry_decisive, size_t* current);
 };
 
 /// A node with exactly one child.

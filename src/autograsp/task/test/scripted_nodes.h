@@ -95,8 +95,9 @@ class ScriptedCheck : public SyncActionNode {
   Script* script_;
 };
 
-/// Builds trees from XML with Action and Check nodes bound to `scripts`, on
-/// a fake clock `now_s`.
+/// Builds trees from XML with Action and Check nodes bound to `scripts`. The
+/// trees' clock reads the member `now_s` (s), which a test sets by hand, so
+/// Timeout and Sleep run without a robot.
 class TreeHarness {
  public:
   TreeHarness() {
