@@ -43,25 +43,16 @@ Result<std::unique_ptr<perception::OrientationEstimator>> MakeOrientationEstimat
 
 /// Fills the empty part names of `s` from the package.
 Status FillPartNames(const robot::RobotDescription& d, TaskSettings& s) {
-  const auto camera_for = [&](const std::string& role, std::string& name,
-                              std::string* frame) -> Status {
-    if (!name.empty() && (frame == nullptr || !frame->empty())) return Status::Ok();
+  const auto camera_for = [&](const std::string& role, std::string& name) -> Status {
+    if (!name.empty()) return Status::Ok();
     Result<robot::CameraDescription> cam = d.CameraForRole(role);
     if (!cam.ok()) return InvalidInput(cam.status().message());
-    if (name.empty()) name = cam->name;
-    if (frame && frame->empty()) {
-      if (cam->optical_frame.empty()) {
-        return InvalidInput("robot description " + d.path + ": camera " + cam->name + " (role " +
-                            role + ") needs an optical_frame: the task locates it by the robot's "
-                            "kinematics");
-      }
-      *frame = cam->optical_frame;
-    }
+    name = cam->name;
     return Status::Ok();
   };
-  AG_RETURN_IF_ERROR(camera_for("stereo_reference", s.camera1, &s.camera1_frame));
-  AG_RETURN_IF_ERROR(camera_for("stereo_second", s.camera2, nullptr));
-  AG_RETURN_IF_ERROR(camera_for("hand_eye", s.hand_camera, &s.hand_camera_frame));
+  AG_RETURN_IF_ERROR(camera_for("stereo_reference", s.camera1));
+  AG_RETURN_IF_ERROR(camera_for("stereo_second", s.camera2));
+  AG_RETURN_IF_ERROR(camera_for("hand_eye", s.hand_camera));
   if (s.arm_root.empty()) s.arm_root = d.manipulator_chain().base;
   if (s.arm_tip.empty()) s.arm_tip = d.tool_frame;
   return Status::Ok();
@@ -122,10 +113,11 @@ Status TaskContext::Initialize() {
                         settings_.arm_tip + " has " + std::to_string(arm_->num_joints()) +
                         " joints but the robot reports " + std::to_string(robot_.num_arm_joints()));
   }
-  for (const std::string& f : {settings_.camera1_frame, settings_.hand_camera_frame}) {
-    if (!arm_->HasFrame(f)) {
-      return InvalidInput(d.model_path + ": no frame '" + f + "' fixed to the arm or base");
-    }
+  // The cameras the task locates by kinematics need a nominal optical frame
+  // (until a calibration gives their mounts).
+  for (const std::string& camera : {settings_.camera1, settings_.hand_camera}) {
+    Result<Pose> X_BC = CameraPose(robot_.ReadArmState().q, camera);
+    if (!X_BC.ok()) return InvalidInput(X_BC.status().message());
   }
   Result<world::ObjectLibrary> lib = world::LoadObjectLibrary(settings_.Resolve(settings_.object_library));
   if (!lib.ok()) return lib.status();

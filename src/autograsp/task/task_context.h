@@ -34,8 +34,8 @@ namespace autograsp::task {
 /// Fixed settings of a task run (paths are absolute or relative to root_dir).
 /// The robot's part names are empty by default: TaskContext::Initialize fills
 /// them from the robot package (its camera roles "stereo_reference",
-/// "stereo_second" and "hand_eye", their optical frames, and the manipulator
-/// chain); a non-empty value overrides the package.
+/// "stereo_second" and "hand_eye", and the manipulator chain); a non-empty
+/// value overrides the package.
 struct TaskSettings {
   std::string root_dir = ".";                ///< resolves relative paths
   /// The robot package (folder holding robot.json); required.
@@ -45,8 +45,6 @@ struct TaskSettings {
   std::string camera1;            ///< stereo reference camera (fixed to the robot)
   std::string camera2;            ///< second stereo camera
   std::string hand_camera;        ///< camera on the hand
-  std::string camera1_frame;      ///< camera1's optical frame in the model
-  std::string hand_camera_frame;  ///< hand_camera's optical frame in the model
   std::string arm_root;           ///< frame B: the manipulator chain's base
   std::string arm_tip;            ///< frame G: the manipulator's tool frame
   /// "cnn" (paper 002's network, falling back to "moments" with a logged
