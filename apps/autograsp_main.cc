@@ -1,6 +1,7 @@
 // The autograsp command line:
 //   autograsp robots [--dir DIR]
 //   autograsp calibrate stereo --seed S [--robot NAME] [--scene FILE] [--out FILE]
+//   autograsp calibrate stereo-head [--seed S] [--views N] [--out FILE]
 //   autograsp run pick-place --seed S [--robot NAME] [--scene FILE] [--record DIR]
 //     [--calibration FILE]
 //   autograsp eval pick-place --trials N --seed S --out DIR [--robot NAME] [--scene FILE]
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
       "hand-eye",
       "stereo calibration, then the robot measures its camera mounts itself (hand camera over "
       "a board on the table, robot-world-hand-eye; the fixed camera from the same board)");
+  const ag::apps::Command cal_head = ag::apps::AddCalibrateStereoHeadCommand(*calibrate);
   calibrate->require_subcommand(1);
   uint64_t cal_seed = 1;
   int cal_views = 24;
@@ -145,6 +147,10 @@ int main(int argc, char** argv) {
   ev_mc->add_option("--seed", mc_seed, "seed of the true poses and perturbations");
   ev_mc->add_option("--out", mc_out, "output directory")->required();
   ev_mc->add_option("--trials-per-cell", mc_per_cell, "tries per (angle, offset) cell");
+  const char* kHeadCalibrationHelp =
+      "the head's stereo calibration (autograsp calibrate stereo-head)";
+  std::string mc_calibration = ag::eval::MugConvergenceOptions{}.calibration;
+  ev_mc->add_option("--calibration", mc_calibration, kHeadCalibrationHelp);
 
   // eval mug-detect (paper 000, Sec. V-A)
   CLI::App* ev_md = ev->add_subcommand(
@@ -159,6 +165,8 @@ int main(int argc, char** argv) {
                     "camera pixel noise sigma, intensity levels");
   ev_md->add_option("--blur", md.scene.optics_blur_sigma_px, "lens blur sigma, px");
   ev_md->add_option("--occlusion", md.scene.occlusion_probability, "probability of an occluder");
+  ev_md->add_option("--calibration", md.calibration, kHeadCalibrationHelp);
+  add_instance_option(ev_md);
   ev_md->add_option("--threshold", md.threshold, "detection threshold (response)");
   ev_md->add_flag("--save-images", md_images, "write annotated left images to OUT/images");
   ev_md->add_option("--coarse-scale", md.search.coarse_scale,
@@ -197,6 +205,8 @@ int main(int argc, char** argv) {
   ev_mt->add_option("--turn", mt.max_turn_deg_per_frame, "largest turn rate, deg per frame");
   ev_mt->add_option("--patches-per-frame", mt.tracker.patches_per_frame,
                     "global-search patches per detection frame (0: all)");
+  ev_mt->add_option("--calibration", mt.calibration, kHeadCalibrationHelp);
+  add_instance_option(ev_mt);
   ev_mt->add_option("--occlusion", mt.scene.occlusion_probability, "probability of an occluder");
 
   // eval orientation (paper 002, Sec. 3.3)
@@ -241,6 +251,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   if (*robots.app) return robots.run(root);
+  if (*cal_head.app) return cal_head.run(root);
   // Stage timings are one core's CPU time: keep OpenCV on this thread.
   ag::perception::SetImageThreads(1);
   ag::perception::SetCnnThreads(1);
@@ -443,6 +454,7 @@ int main(int argc, char** argv) {
     mo.seed = mc_seed;
     mo.root_dir = root;
     mo.trials_per_cell = mc_per_cell;
+    mo.calibration = mc_calibration;
     const bool tty = isatty(fileno(stderr));
     auto r = ag::eval::RunMugConvergence(mo, [&](int done, int total) {
       if (tty && (done % 50 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
@@ -459,8 +471,14 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  // The mug scenes' robot instance is the head's mount (ClutterSceneOptions).
+  const auto ideal_head = [](ag::eval::ClutterSceneOptions* scene) {
+    scene->head_mount_position_sigma_m = 0;
+    scene->head_mount_rotation_sigma_rad = 0;
+  };
   if (*ev_mt) {
     mt.root_dir = root;
+    if (!instance.enabled) ideal_head(&mt.scene);
     // Fail before the run, not after it, if the output cannot be written.
     if (const ag::Status s = ag::eval::CreateDirectories(mt_out); !s.ok()) return Fail(s);
     const bool tty = isatty(fileno(stderr));
@@ -480,6 +498,7 @@ int main(int argc, char** argv) {
 
   if (*ev_md) {
     md.root_dir = root;
+    if (!instance.enabled) ideal_head(&md.scene);
     // Fail before the run, not after it, if the output cannot be written.
     if (const ag::Status s = ag::eval::CreateDirectories(md_out); !s.ok()) return Fail(s);
     if (md_images) md.image_dir = md_out + "/images";

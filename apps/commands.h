@@ -20,4 +20,8 @@ struct Command {
 /// hands and sensors; exit status 1 if a package does not load.
 Command AddRobotsCommand(CLI::App& app);
 
+/// `autograsp calibrate stereo-head [--seed S] [--views N] [--out FILE]`: the
+/// mug scenes' camera head calibrated from rendered chessboards.
+Command AddCalibrateStereoHeadCommand(CLI::App& calibrate);
+
 }  // namespace autograsp::apps

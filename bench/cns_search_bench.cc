@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/mug_clutter_scene.h"
 #include "autograsp/perception/cns_global_search.h"
 #include "autograsp/perception/cns_image.h"
@@ -46,8 +47,10 @@ const SearchFixture& Fixture() {
     if (!world.ok()) throw std::runtime_error(world.status().ToString());
     auto pair = (*world)->Render(11);
     if (!pair.ok()) throw std::runtime_error(pair.status().ToString());
-    s.rig = (*world)->rig();
-    s.up_L = (*world)->up_L();
+    auto rig = ag::eval::LoadHeadRig(AUTOGRASP_SOURCE_DIR, "data/calibration/stereo_mug_head.yml");
+    if (!rig.ok()) throw std::runtime_error(rig.status().ToString());
+    s.rig = *rig;
+    s.up_L = (*world)->nominal_up_L();
     s.left = pc::ComputeCnsImageFromRgb(pair->left).value();
     s.right = pc::ComputeCnsImageFromRgb(pair->right).value();
     auto found = pc::GlobalSearch(s.model, s.rig, s.left, s.right, s.up_L);

@@ -18,6 +18,8 @@
   <asset>
     <mesh name="mug" file="mug.stl"/>
     <mesh name="pencil" file="pencil.stl"/>
+    <material name="board_white" rgba="1 1 1 1" specular="0" shininess="0"/>
+    <material name="board_black" rgba="0 0 0 1" specular="0" shininess="0"/>
   </asset>
   <worldbody>
     <light name="key" pos="0.1 0.3 1.0" dir="-0.1 -0.3 -1" diffuse="0.5 0.5 0.5" specular="0 0 0"/>
@@ -89,5 +91,6 @@
       <freejoint/>
       <geom name="pencil1" type="mesh" mesh="pencil" rgba="0.5 0.5 0.5 1" contype="0" conaffinity="0" mass="0.1"/>
     </body>
+    <include file="chessboard_free_body.xml"/>
   </worldbody>
 </mujoco>

@@ -14,6 +14,8 @@
   </visual>
   <asset>
     <mesh name="mug" file="mug.stl"/>
+    <material name="board_white" rgba="1 1 1 1" specular="0" shininess="0"/>
+    <material name="board_black" rgba="0 0 0 1" specular="0" shininess="0"/>
   </asset>
   <worldbody>
     <light pos="0.1 0.3 1.0" dir="-0.1 -0.3 -1" diffuse="0.5 0.5 0.5" specular="0 0 0"/>
@@ -29,5 +31,6 @@
       <geom name="mug" type="mesh" mesh="mug" rgba="0.85 0.8 0.7 1" contype="0" conaffinity="0"
             mass="0.3"/>
     </body>
+    <include file="chessboard_free_body.xml"/>
   </worldbody>
 </mujoco>

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "autograsp/common/rng.h"
+#include "autograsp/eval/board_views.h"
 #include "autograsp/perception/calibration.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_description.h"
@@ -10,27 +11,6 @@
 #include "autograsp/task/task_context.h"
 
 namespace autograsp::eval {
-namespace {
-
-/// True if the board's outer inner-corners project inside `cam`'s image with
-/// a margin: the person holding the board watches the camera's screen.
-bool BoardInView(const sim::CameraTruth& cam, const Pose& X_W_board, const Vec3& span,
-                 double margin_px) {
-  const Pose X_CW = cam.X_WC.inverse();
-  for (int i = 0; i < 4; ++i) {
-    const Vec3 corner((i & 1) ? span.x() : 0, (i & 2) ? span.y() : 0, 0);
-    const Vec3 p = X_CW * (X_W_board * corner);
-    if (p.z() <= 0.05) return false;
-    const double u = cam.fx * p.x() / p.z() + cam.cx, v = cam.fy * p.y() / p.z() + cam.cy;
-    if (u < margin_px || v < margin_px || u > cam.width - 1 - margin_px ||
-        v > cam.height - 1 - margin_px) {
-      return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
 
 Status CalibrationSessionOptions::Check() const {
   if (num_views < 8) return InvalidInput("calibration: num_views must be >= 8");
@@ -70,15 +50,6 @@ Result<CalibrationSessionResult> RunCalibrationSession(sim::SimWorld& world,
   const Vec3 board_centre_B(0.5 * (spec.cols - 1) * spec.square_m,
                             0.5 * (spec.rows - 1) * spec.square_m, 0);
 
-  // The person stands where both cameras see the board: a viewpoint between
-  // the two cameras, looking along their mean optical axis.
-  const Vec3 p_mid = 0.5 * (cam1.X_WC.translation() + cam2.X_WC.translation());
-  const Vec3 z_mid = (cam1.X_WC.linear().col(2) + cam2.X_WC.linear().col(2)).normalized();
-  Vec3 x_mid = cam1.X_WC.linear().col(0);
-  x_mid = (x_mid - x_mid.dot(z_mid) * z_mid).normalized();
-  Mat3 R_WV;
-  R_WV << x_mid, z_mid.cross(x_mid), z_mid;
-
   // The table is cleared first: items would hide corners and the board must
   // not pass through them.
   world.ClearTable();
@@ -88,27 +59,14 @@ Result<CalibrationSessionResult> RunCalibrationSession(sim::SimWorld& world,
   const sim::GroundTruth at_start = world.ReadGroundTruth();
   const double table_top_z =
       at_start.table_top.X_WO.translation().z() + at_start.table_top.half_size_m.z();
+  BoardViewRanges ranges;
+  ranges.min_distance_m = o.min_distance_m;
+  ranges.max_distance_m = o.max_distance_m;
+  ranges.max_tilt_rad = o.max_tilt_rad;
+  ranges.max_roll_rad = o.max_roll_rad;
+  ranges.min_height_m = table_top_z + 0.08;  // the plate's border extends past the corners
   for (int i = 0; i < o.num_views; ++i) {
-    Pose X_W_board;
-    for (int attempt = 0; attempt < 200; ++attempt) {
-      const double d = rng.Uniform(o.min_distance_m, o.max_distance_m);
-      const Vec3 offset(rng.Uniform(-0.12, 0.12), rng.Uniform(-0.08, 0.08), d);
-      const Mat3 R_VB = RotZ(rng.Uniform(-o.max_roll_rad, o.max_roll_rad)) *
-                        RotX(rng.Uniform(-o.max_tilt_rad, o.max_tilt_rad)) *
-                        RotY(rng.Uniform(-o.max_tilt_rad, o.max_tilt_rad));
-      const Mat3 R_WB = R_WV * R_VB;
-      const Vec3 p_W_centre = p_mid + R_WV * offset;
-      X_W_board = MakePose(R_WB, p_W_centre - R_WB * board_centre_B);
-      double z_min = X_W_board.translation().z();
-      for (int c = 1; c < 4; ++c) {
-        z_min = std::min(z_min, (X_W_board * Vec3((c & 1) ? span.x() : 0, (c & 2) ? span.y() : 0, 0)).z());
-      }
-      const bool above_table = z_min > table_top_z + 0.08;  // the plate's border extends past the corners
-      if (above_table && BoardInView(cam1, X_W_board, span, 25) &&
-          BoardInView(cam2, X_W_board, span, 25)) {
-        break;
-      }
-    }
+    const Pose X_W_board = SampleBoardView(cam1, cam2, span, ranges, &rng);
     world.SetChessboardPose(X_W_board);
     Result<robot::CameraImage> a = world.Capture(o.camera1, false);
     Result<robot::CameraImage> b = world.Capture(o.camera2, false);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "autograsp/common/rng.h"
-#include "autograsp/eval/camera_truth.h"
+#include "autograsp/eval/camera_model.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/sim/scene_renderer.h"
 
@@ -133,20 +133,6 @@ bool InsideImage(const sim::CameraTruth& cam, const Vec3& p_W, double margin_px)
          u < cam.width - margin_px && v < cam.height - margin_px;
 }
 
-void Blur(robot::CameraImage* img, double sigma_px) {
-  if (sigma_px <= 0) return;
-  cv::Mat m(img->height, img->width, CV_8UC3, img->rgb.data());
-  cv::GaussianBlur(m, m, cv::Size(0, 0), sigma_px, sigma_px, cv::BORDER_REPLICATE);
-}
-
-void AddNoise(robot::CameraImage* img, double sigma, Rng* rng) {
-  if (sigma <= 0) return;
-  for (auto& c : img->rgb) {
-    const double v = c + rng->Normal(sigma);
-    c = static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
-  }
-}
-
 }  // namespace
 
 Status ClutterSceneOptions::Check() const {
@@ -172,6 +158,12 @@ Status ClutterSceneOptions::Check() const {
   if (!(mug_height_m > 0) || !std::isfinite(mug_height_m)) {
     return InvalidInput("ClutterSceneOptions.mug_height_m must be positive and finite");
   }
+  if (!(head_mount_position_sigma_m >= 0 && head_mount_position_sigma_m <= 0.1)) {
+    return InvalidInput("ClutterSceneOptions.head_mount_position_sigma_m must be in [0, 0.1] m");
+  }
+  if (!(head_mount_rotation_sigma_rad >= 0 && head_mount_rotation_sigma_rad <= 0.2)) {
+    return InvalidInput("ClutterSceneOptions.head_mount_rotation_sigma_rad must be in [0, 0.2] rad");
+  }
   return Status::Ok();
 }
 
@@ -188,10 +180,12 @@ Result<std::unique_ptr<MugClutterScene>> MugClutterScene::Create(
   if (!cam_l.ok()) return cam_l.status();
   auto cam_r = w->renderer_->Camera("right");
   if (!cam_r.ok()) return cam_r.status();
-  w->left_ = *cam_l;
-  w->right_ = *cam_r;
-  w->rig_ = RigFromTruth(w->left_, w->right_);
-  w->up_L_ = w->left_.X_WC.linear().transpose() * Vec3::UnitZ();
+  w->left_ = w->nominal_left_ = *cam_l;
+  w->right_ = w->nominal_right_ = *cam_r;
+  Result<Pose> head = w->renderer_->BodyMount(options.head_body);
+  if (!head.ok()) return head.status();
+  w->nominal_head_ = *head;
+  w->nominal_up_L_ = w->left_.X_WC.linear().transpose() * Vec3::UnitZ();
   for (const Distractor& d : SceneDistractors()) {
     AG_RETURN_IF_ERROR(
         w->renderer_->SetFreeBodyPose(d.name, MakePose(Mat3::Identity(), Vec3(0, 0, kHiddenZ))));
@@ -201,13 +195,34 @@ Result<std::unique_ptr<MugClutterScene>> MugClutterScene::Create(
 
 MugClutterScene::~MugClutterScene() = default;
 
+Status MugClutterScene::DrawHeadMount(uint64_t seed) {
+  // Its own stream, so that the scene's draws do not depend on the sigmas.
+  Rng rng(seed ^ 0x686561646d6f756eULL);
+  const double sp = options_.head_mount_position_sigma_m;
+  const double sr = options_.head_mount_rotation_sigma_rad;
+  const Vec3 dp(rng.Normal(sp), rng.Normal(sp), rng.Normal(sp));
+  const Vec3 dr(rng.Normal(sr), rng.Normal(sr), rng.Normal(sr));
+  const Mat3 R = dr.norm() > 0 ? Mat3(Eigen::AngleAxisd(dr.norm(), dr.normalized()))
+                               : Mat3::Identity();
+  head_error_ = MakePose(R, dp);
+  AG_RETURN_IF_ERROR(renderer_->SetBodyMount(options_.head_body, nominal_head_ * head_error_));
+  auto cam_l = renderer_->Camera("left");
+  if (!cam_l.ok()) return cam_l.status();
+  auto cam_r = renderer_->Camera("right");
+  if (!cam_r.ok()) return cam_r.status();
+  left_ = *cam_l;
+  right_ = *cam_r;
+  return Status::Ok();
+}
+
 Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
   sim::SceneRenderer& scene = *renderer_;
+  AG_RETURN_IF_ERROR(DrawHeadMount(seed));
   Rng rng(seed);
   const Vec3 c_O(0, 0, 0.5 * options_.mug_height_m);
   const std::vector<Distractor> distractors = SceneDistractors();
   const Pose hidden = MakePose(Mat3::Identity(), Vec3(0, 0, kHiddenZ));
-  const Vec3 head_W = left_.X_WC.translation();
+  const Vec3 head_W = nominal_left_.X_WC.translation();
   ClutterPair pair;
   // ---- The scene of this image.
   if (options_.vary_lighting) {
@@ -228,7 +243,11 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
     for (int k = 0; k < 200; ++k) {
       const Pose X = MakePose(RotZ(rng.Uniform(-M_PI, M_PI)),
                               Vec3(rng.Uniform(-0.12, 0.35), rng.Uniform(-0.3, 0.3), 0));
-      if (InsideImage(left_, X * c_O, 60) && InsideImage(right_, X * c_O, 60)) {
+      // In view of the nominal head (the scene's layout) and of this scene's
+      // true head (the mug is wholly in both images it is seen in).
+      const Vec3 c_W = X * c_O;
+      if (InsideImage(nominal_left_, c_W, 60) && InsideImage(nominal_right_, c_W, 60) &&
+          InsideImage(left_, c_W, 60) && InsideImage(right_, c_W, 60)) {
         X_WO = X;
         break;
       }
@@ -261,8 +280,8 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
   }
   // The mug's bounding circle in the left image (u, v, radius), px.
   double mug_u = 0, mug_v = 0, mug_r_px = 0;
-  if (has_mug && Project(left_, X_WO * c_O, &mug_u, &mug_v)) {
-    mug_r_px = left_.fx * 0.08 / (left_.X_WC.inverse() * (X_WO * c_O)).z();
+  if (has_mug && Project(nominal_left_, X_WO * c_O, &mug_u, &mug_v)) {
+    mug_r_px = nominal_left_.fx * 0.08 / (nominal_left_.X_WC.inverse() * (X_WO * c_O)).z();
   }
   std::vector<int> order(distractors.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
@@ -307,7 +326,7 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
     const bool can_hide = kind != Kind::kSheet && kind != Kind::kPencil;
     for (int t = 0; t < 40 && !ok; ++t) {
       f = {rng.Uniform(-0.15, 0.45), rng.Uniform(-0.32, 0.32), s.radius};
-      ok = !Overlaps(placed, f, 0.005) && InsideImage(left_, Vec3(f.x, f.y, 0), -40);
+      ok = !Overlaps(placed, f, 0.005) && InsideImage(nominal_left_, Vec3(f.x, f.y, 0), -40);
       if (ok && can_hide && mug_r_px > 0) {
         // Only the deliberate occluder may stand in front of the mug: no
         // other object's bounding circle in the image may overlap the mug's
@@ -315,10 +334,10 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
         const Vec3 p_W(f.x, f.y, 0.5 * s.size.z());
         const double bound = std::max(s.radius, s.size.norm());
         double u = 0, v = 0;
-        if (Project(left_, p_W, &u, &v)) {
-          const double z = (left_.X_WC.inverse() * p_W).z();
-          const double z_mug = (left_.X_WC.inverse() * (X_WO * c_O)).z();
-          const double r_px = left_.fx * bound / z;
+        if (Project(nominal_left_, p_W, &u, &v)) {
+          const double z = (nominal_left_.X_WC.inverse() * p_W).z();
+          const double z_mug = (nominal_left_.X_WC.inverse() * (X_WO * c_O)).z();
+          const double r_px = nominal_left_.fx * bound / z;
           if (z < z_mug && std::hypot(u - mug_u, v - mug_v) < r_px + mug_r_px) ok = false;
         }
       }
@@ -341,10 +360,10 @@ Result<ClutterPair> MugClutterScene::Render(uint64_t seed) {
   if (!rendered_r.ok()) return rendered_r.status();
   robot::CameraImage img_l = std::move(rendered_l).value();
   robot::CameraImage img_r = std::move(rendered_r).value();
-  Blur(&img_l, options_.optics_blur_sigma_px);
-  Blur(&img_r, options_.optics_blur_sigma_px);
-  AddNoise(&img_l, options_.pixel_noise_sigma, &rng);
-  AddNoise(&img_r, options_.pixel_noise_sigma, &rng);
+  BlurImage(&img_l, options_.optics_blur_sigma_px);
+  BlurImage(&img_r, options_.optics_blur_sigma_px);
+  AddPixelNoise(&img_l, options_.pixel_noise_sigma, &rng);
+  AddPixelNoise(&img_r, options_.pixel_noise_sigma, &rng);
   if (has_mug) {
     auto full = scene.Render("left", true);
     if (!full.ok()) return full.status();
@@ -392,8 +411,8 @@ Result<ClutterPair> MugClutterScene::RenderFrame(const std::optional<Pose>& X_WO
   pair.left = std::move(l).value();
   pair.right = std::move(r).value();
   for (robot::CameraImage* img : {&pair.left, &pair.right}) {
-    Blur(img, options_.optics_blur_sigma_px);
-    AddNoise(img, options_.pixel_noise_sigma, &rng);
+    BlurImage(img, options_.optics_blur_sigma_px);
+    AddPixelNoise(img, options_.pixel_noise_sigma, &rng);
   }
   return pair;
 }

@@ -7,8 +7,13 @@
 /// front of the mug but, with occlusion_probability, one short box or
 /// cylinder between the cameras and the mug that hides part of it; the
 /// lights' intensity and direction and the table's colour; then the camera
-/// model: Gaussian lens blur and Gaussian pixel noise. EVAL ONLY: the scene
-/// and camera truth are ground truth.
+/// model: Gaussian lens blur and Gaussian pixel noise. Each scene is also a
+/// new robot instance: the head's true mount differs from the scene file's
+/// (nominal) one by a seeded error (3 mm, 0.5 deg per axis by default). EVAL
+/// ONLY: the scene and camera truth are ground truth. The detector gets its
+/// stereo rig from a calibration file (head_calibration.h) and "up" from the
+/// head's nominal mount (nominal_up_L), as a robot knows it from its
+/// kinematics.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -43,6 +48,11 @@ struct ClutterSceneOptions {
   double optics_blur_sigma_px = 0.8;
   bool vary_lighting = true;    ///< random light intensities and direction
   double mug_height_m = 0.095;  ///< for the mug centre (0, 0, h/2) in O, m, > 0
+  std::string head_body = "head";  ///< the cameras' mount: no joints, parent the world
+  /// Per scene, the head's true mount = nominal * error (rotation, then
+  /// translation, in the head frame), each axis N(0, sigma); 0 for none.
+  double head_mount_position_sigma_m = 0.003;                          ///< m, [0, 0.1]
+  double head_mount_rotation_sigma_rad = 0.5 * 3.14159265358979 / 180;  ///< rad, [0, 0.2]
   /// InvalidInput naming the field if one is out of range.
   Status Check() const;
 };
@@ -75,20 +85,28 @@ class MugClutterScene {
   /// occluded and distractors are copied. Errors: FailedPrecondition-like
   /// InvalidInput before any Render; SensorFailure if rendering fails.
   Result<ClutterPair> RenderFrame(const std::optional<Pose>& X_WO, uint64_t noise_seed);
-  /// The ideal calibration of the two cameras.
-  const perception::StereoRig& rig() const { return rig_; }
-  /// The table normal in the left camera frame (what a robot knows from its
-  /// kinematics, as the paper's "up").
-  const Vec3& up_L() const { return up_L_; }
+  /// The table normal in the left camera frame as the head's nominal mount
+  /// (the scene file's) gives it: what the robot knows from its kinematics,
+  /// the paper's "up". The true head of a scene differs by its mount error.
+  const Vec3& nominal_up_L() const { return nominal_up_L_; }
+  /// The left camera as it truly is in the last drawn scene (EVAL ONLY).
   const sim::CameraTruth& left_camera() const { return left_; }
+  /// The head's mount error of the last drawn scene: true = nominal * error (EVAL ONLY).
+  const Pose& head_mount_error() const { return head_error_; }
 
  private:
   MugClutterScene() = default;
+  /// This scene's head mount error (from `seed`), applied; left_/right_ follow.
+  Status DrawHeadMount(uint64_t seed);
   ClutterSceneOptions options_;
   std::unique_ptr<sim::SceneRenderer> renderer_;
-  sim::CameraTruth left_, right_;
-  perception::StereoRig rig_;
-  Vec3 up_L_ = Vec3::UnitZ();
+  sim::CameraTruth left_, right_;  // true cameras of the last drawn scene
+  // The cameras on the nominal head: the scene is laid out for them, so that
+  // a scene's objects do not depend on its head mount error.
+  sim::CameraTruth nominal_left_, nominal_right_;
+  Pose nominal_head_ = Pose::Identity();
+  Pose head_error_ = Pose::Identity();
+  Vec3 nominal_up_L_ = Vec3::UnitZ();
   bool drawn_ = false;
   ClutterPair last_;  // truth of the last Render (images empty)
 };

@@ -11,7 +11,7 @@
 
 #include "autograsp/common/rng.h"
 #include "autograsp/common/timer.h"
-#include "autograsp/eval/camera_truth.h"
+#include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/perception/cns_image.h"
 #include "autograsp/perception/mesh_edge_lut.h"
@@ -101,9 +101,10 @@ Result<MugConvergenceResult> RunMugConvergence(const MugConvergenceOptions& opti
   if (!cam_l.ok()) return cam_l.status();
   auto cam_r = scene.Camera(options.right_camera);
   if (!cam_r.ok()) return cam_r.status();
-  const perception::CameraIntrinsics K_l = IntrinsicsFromTruth(*cam_l),
-                                     K_r = IntrinsicsFromTruth(*cam_r);
-  const Pose X_LR = cam_l->X_WC.inverse() * cam_r->X_WC;
+  Result<perception::StereoRig> rig = LoadHeadRig(options.root_dir, options.calibration);
+  if (!rig.ok()) return rig.status();
+  const perception::CameraIntrinsics K_l = rig->left, K_r = rig->right;
+  const Pose X_LR = rig->X_LR;
   const Vec3 c_O(0, 0, 0.5 * options.mug_height_m);
 
   Rng rng(options.seed);

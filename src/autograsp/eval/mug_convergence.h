@@ -37,6 +37,9 @@ struct MugConvergenceOptions {
   std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< relative paths start here
   std::string scene = "models/scenes/mug_stereo.xml";        ///< MJCF with body "mug"
   std::string mesh = "models/objects/mug.obj";               ///< the detector's model
+  /// The head's stereo calibration (intrinsics, X_LR), made from rendered
+  /// chessboards by `autograsp calibrate stereo-head` (head_calibration.h).
+  std::string calibration = "data/calibration/stereo_mug_head.yml";
   std::string left_camera = "left", right_camera = "right";  ///< camera names in the scene
   std::string mug_body = "mug";                              ///< free body of the mug
   /// Angular offsets (rows of the grid), deg, each in [0, 180].

@@ -13,7 +13,7 @@
 
 #include "autograsp/common/rng.h"
 #include "autograsp/common/timer.h"
-#include "autograsp/eval/camera_truth.h"
+#include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/perception/cns_image.h"
 #include "autograsp/perception/mesh_contour.h"
@@ -98,8 +98,10 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
   auto created = MugClutterScene::Create(scene_options);
   if (!created.ok()) return created.status();
   MugClutterScene* world = created->get();
-  const perception::StereoRig& rig = world->rig();
-  const Vec3& up_L = world->up_L();
+  Result<perception::StereoRig> calibrated = LoadHeadRig(options.root_dir, options.calibration);
+  if (!calibrated.ok()) return calibrated.status();
+  const perception::StereoRig& rig = *calibrated;
+  const Vec3& up_L = world->nominal_up_L();
   const sim::CameraTruth* cam_l = &world->left_camera();
   const Vec3 c_O(0, 0, 0.5 * options.scene.mug_height_m);
 

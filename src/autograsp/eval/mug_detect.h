@@ -43,6 +43,9 @@ struct MugDetectOptions {
   std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< relative paths start here
   std::string mesh = "models/objects/mug.obj";  ///< the detector's model
   std::string asymmetric_label = "handle";      ///< removed for the symmetric model
+  /// The head's stereo calibration (intrinsics, X_LR), made from rendered
+  /// chessboards by `autograsp calibrate stereo-head` (head_calibration.h).
+  std::string calibration = "data/calibration/stereo_mug_head.yml";
   /// The scenes (its root_dir is replaced by root_dir above).
   ClutterSceneOptions scene;
   double threshold = 0.65;                 ///< the operating point reported, response units

@@ -6,6 +6,7 @@
 
 #include "autograsp/common/rng.h"
 #include "autograsp/common/timer.h"
+#include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/mug_detect.h"
 #include "autograsp/perception/cns_image.h"
 
@@ -71,6 +72,8 @@ Result<SuiteReport> RunMugTrack(const MugTrackOptions& options, const MugTrackPr
   auto created = MugClutterScene::Create(scene_options);
   if (!created.ok()) return created.status();
   MugClutterScene* world = created->get();
+  Result<perception::StereoRig> rig = LoadHeadRig(options.root_dir, options.calibration);
+  if (!rig.ok()) return rig.status();
   const Vec3 c_O(0, 0, 0.5 * options.scene.mug_height_m);
   const double amplitude_m =
       options.peak_speed_mm_per_frame / 1000 * options.period_frames / (2 * M_PI);
@@ -105,7 +108,7 @@ Result<SuiteReport> RunMugTrack(const MugTrackOptions& options, const MugTrackPr
     const Vec3 d(std::cos(heading), std::sin(heading), 0);
     const double turn_deg =
         rng.Uniform(-options.max_turn_deg_per_frame, options.max_turn_deg_per_frame);
-    auto tracker = perception::CnsTracker::Create(&*model, world->rig(), options.tracker);
+    auto tracker = perception::CnsTracker::Create(&*model, *rig, options.tracker);
     if (!tracker.ok()) return tracker.status();
     TrialRecord t;
     t.trial = i;
@@ -130,7 +133,7 @@ Result<SuiteReport> RunMugTrack(const MugTrackOptions& options, const MugTrackPr
       if (f == options.frames)
         tracking_at_removal = tracker->mode() == perception::TrackerMode::kTracking;
       const bool was_tracking = tracker->mode() == perception::TrackerMode::kTracking;
-      auto u = tracker->Update(*cns_l, *cns_r, world->up_L());
+      auto u = tracker->Update(*cns_l, *cns_r, world->nominal_up_L());
       if (!u.ok()) return u.status();
       t.timings_ms[was_tracking ? "track_update" : "detect_update"].push_back(u->elapsed_ms);
       const bool tracking = u->mode == perception::TrackerMode::kTracking;

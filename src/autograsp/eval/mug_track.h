@@ -49,6 +49,9 @@ struct MugTrackOptions {
   double on_target_distance_m = 0.01;           ///< m, > 0
   std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< relative paths start here
   std::string mesh = "models/objects/mug.obj";  ///< the tracker's model
+  /// The head's stereo calibration (intrinsics, X_LR), made from rendered
+  /// chessboards by `autograsp calibrate stereo-head` (head_calibration.h).
+  std::string calibration = "data/calibration/stereo_mug_head.yml";
   std::string asymmetric_label = "handle";      ///< removed for the symmetric model
   /// The scenes (mug_probability is forced to 1, root_dir replaced).
   ClutterSceneOptions scene;

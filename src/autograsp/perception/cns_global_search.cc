@@ -623,4 +623,25 @@ Result<GlobalSearchResult> GlobalSearch(const CnsObjectModel& model, const Stere
   return search->Refine(cns_left, cns_right);
 }
 
+Result<StereoRig> StereoRigFromCalibration(const StereoCalibration& c) {
+  for (const auto& [name, K] : {std::pair{&c.camera1, &c.cam1}, std::pair{&c.camera2, &c.cam2}}) {
+    for (int k = 0; k < 5; ++k) {
+      if (K->dist[k] != 0) {
+        return InvalidInput("StereoRigFromCalibration: camera '" + *name + "' has distortion " +
+                            "coefficient " + std::to_string(k) + " = " +
+                            std::to_string(K->dist[k]) +
+                            "; the contour detector needs an undistorted pinhole calibration");
+      }
+    }
+  }
+  if (c.cam1.width != c.cam2.width || c.cam1.height != c.cam2.height || c.cam1.width <= 0) {
+    return InvalidInput("StereoRigFromCalibration: the two cameras' image sizes differ or are empty");
+  }
+  StereoRig rig;
+  rig.left = c.cam1;
+  rig.right = c.cam2;
+  rig.X_LR = Camera2InCamera1(c);
+  return rig;
+}
+
 }  // namespace autograsp::perception

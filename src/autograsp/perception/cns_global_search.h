@@ -55,6 +55,14 @@ struct StereoRig {
   Pose X_LR = Pose::Identity();  ///< right camera frame in the left camera frame
 };
 
+/// The rig of a stereo calibration: camera 1 is the left camera. The
+/// detector's camera model is an ideal pinhole, so the calibration must have
+/// no distortion (calibrate with StereoCalibrationOptions::zero_radial_dist
+/// and zero_tangent_dist, or undistort the images first). Errors:
+/// InvalidInput naming the camera and coefficient if one is not zero, or if
+/// the two image sizes differ.
+Result<StereoRig> StereoRigFromCalibration(const StereoCalibration& calibration);
+
 /// The detector's object model: the full mesh and its rotation-symmetric part,
 /// each with its contour-edge table. Build once; const afterwards.
 struct CnsObjectModel {

@@ -79,6 +79,42 @@ Status SceneRenderer::SetFreeBodyPose(const std::string& body, const Pose& X_WB)
 }
 
 namespace {
+// The id of `body` if it is a body without joints other than the world.
+Result<int> FixedBodyId(const mjModel* m, const std::string& body) {
+  const int b = mj_name2id(m, mjOBJ_BODY, body.c_str());
+  if (b < 0) return NotFound("SceneRenderer: no body named '" + body + "'");
+  if (b == 0) return InvalidInput("SceneRenderer: the world body has no mount");
+  if (m->body_jntnum[b] != 0) {
+    return InvalidInput("SceneRenderer: body '" + body + "' has joints; its mount is fixed only "
+                        "for bodies without joints");
+  }
+  return b;
+}
+}  // namespace
+
+Status SceneRenderer::SetBodyMount(const std::string& body, const Pose& X_PB) {
+  Impl& w = *impl_;
+  Result<int> b = FixedBodyId(w.m, body);
+  if (!b.ok()) return b.status();
+  if (!IsFinite(X_PB)) return InvalidInput("SceneRenderer: mount of '" + body + "' is not finite");
+  const Vec3 p = X_PB.translation();
+  const auto q = QuatToWxyz(Quat(X_PB.linear()).normalized());
+  for (int i = 0; i < 3; ++i) w.m->body_pos[3 * *b + i] = p[i];
+  for (int i = 0; i < 4; ++i) w.m->body_quat[4 * *b + i] = q[i];
+  w.forward_done = false;
+  return Status::Ok();
+}
+
+Result<Pose> SceneRenderer::BodyMount(const std::string& body) const {
+  const Impl& w = *impl_;
+  Result<int> b = FixedBodyId(w.m, body);
+  if (!b.ok()) return b.status();
+  const double* q = w.m->body_quat + 4 * *b;
+  return MakePose(QuatFromWxyz({q[0], q[1], q[2], q[3]}).normalized().toRotationMatrix(),
+                  Vec3(w.m->body_pos + 3 * *b));
+}
+
+namespace {
 bool InUnit(double v) { return v >= 0 && v <= 1; }
 }  // namespace
 

@@ -35,6 +35,14 @@ class SceneRenderer {
   /// must be a free joint. Errors: NotFound for an unknown body,
   /// InvalidInput if it has no free joint or X_WB is not finite.
   Status SetFreeBodyPose(const std::string& body, const Pose& X_WB);
+  /// Sets the mount X_PB of `body`, a body without joints, in its parent
+  /// body's frame P (e.g. a camera head's true mount when it differs from the
+  /// one the model file gives). Errors: NotFound for an unknown body,
+  /// InvalidInput if the body has joints, is the world, or X_PB is not finite.
+  Status SetBodyMount(const std::string& body, const Pose& X_PB);
+  /// The mount X_PB of a body without joints in its parent's frame (as
+  /// loaded, or as last set by SetBodyMount). Errors as SetBodyMount.
+  Result<Pose> BodyMount(const std::string& body) const;
 
   /// Sets the colour of geom `geom` (RGBA, each in [0, 1]) for the next
   /// Render. Errors: NotFound for an unknown geom; InvalidInput out of range.

@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 
+#include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/mug_clutter_scene.h"
 #include "autograsp/perception/cns_image.h"
 #include "autograsp/perception/cns_tracker.h"
@@ -42,6 +43,13 @@ std::unique_ptr<ev::MugClutterScene> World(double mug_probability) {
   auto w = ev::MugClutterScene::Create(o);
   if (!w.ok()) throw std::runtime_error(w.status().ToString());
   return std::move(w).value();
+}
+
+// The head's stereo rig as calibrated from rendered chessboards (the file the evals use).
+const pc::StereoRig& Rig() {
+  static const pc::StereoRig rig =
+      ev::LoadHeadRig(AUTOGRASP_SOURCE_DIR, "data/calibration/stereo_mug_head.yml").value();
+  return rig;
 }
 
 // Centre of the mug's symmetric part (on its axis), frame O, m.
@@ -76,7 +84,7 @@ TEST(GlobalSearch, FindsTheMugOnAClutteredTable) {
     ASSERT_TRUE(pair->has_mug);
     const auto l = pc::ComputeCnsImageFromRgb(pair->left).value();
     const auto r = pc::ComputeCnsImageFromRgb(pair->right).value();
-    auto result = pc::GlobalSearch(Model(), world->rig(), l, r, world->up_L());
+    auto result = pc::GlobalSearch(Model(), Rig(), l, r, world->nominal_up_L());
     ASSERT_TRUE(result.ok()) << result.status().ToString();
     const double err = (result->best.X_LO * kCentre_O - pair->X_LO * kCentre_O).norm();
     const double axis_deg =
@@ -98,7 +106,7 @@ TEST(GlobalSearch, ScoresBelowTheThresholdWithoutAMug) {
     ASSERT_FALSE(pair->has_mug);
     const auto l = pc::ComputeCnsImageFromRgb(pair->left).value();
     const auto r = pc::ComputeCnsImageFromRgb(pair->right).value();
-    auto result = pc::GlobalSearch(Model(), world->rig(), l, r, world->up_L());
+    auto result = pc::GlobalSearch(Model(), Rig(), l, r, world->nominal_up_L());
     if (!result.ok()) {
       EXPECT_EQ(result.status().code(), ag::StatusCode::kNotFound);
       continue;
@@ -113,7 +121,7 @@ TEST(CnsTracker, DetectsTracksAndGivesUpAfterFifteenBadFrames) {
   ASSERT_TRUE(first.ok());
   pc::CnsTrackerOptions o;
   o.patches_per_frame = 40;  // the detection spread over 3 frames (100 patches)
-  auto tracker = pc::CnsTracker::Create(&Model(), world->rig(), o);
+  auto tracker = pc::CnsTracker::Create(&Model(), Rig(), o);
   ASSERT_TRUE(tracker.ok()) << tracker.status().ToString();
   const ag::Pose X_WO0 = first->X_WO;
   int frame = 0, tracked_from = -1;
@@ -124,7 +132,7 @@ TEST(CnsTracker, DetectsTracksAndGivesUpAfterFifteenBadFrames) {
     ASSERT_TRUE(pair.ok()) << pair.status().ToString();
     const auto l = pc::ComputeCnsImageFromRgb(pair->left).value();
     const auto r = pc::ComputeCnsImageFromRgb(pair->right).value();
-    auto u = tracker->Update(l, r, world->up_L());
+    auto u = tracker->Update(l, r, world->nominal_up_L());
     ASSERT_TRUE(u.ok()) << u.status().ToString();
     if (frame < 2) {
       EXPECT_EQ(u->mode, pc::TrackerMode::kDetecting) << "frame " << frame;
@@ -148,7 +156,7 @@ TEST(CnsTracker, DetectsTracksAndGivesUpAfterFifteenBadFrames) {
     ASSERT_TRUE(pair.ok());
     const auto l = pc::ComputeCnsImageFromRgb(pair->left).value();
     const auto r = pc::ComputeCnsImageFromRgb(pair->right).value();
-    auto u = tracker->Update(l, r, world->up_L());
+    auto u = tracker->Update(l, r, world->nominal_up_L());
     ASSERT_TRUE(u.ok()) << u.status().ToString();
     EXPECT_LT(u->score, 0.5) << "bad frame " << k;
     if (k < 15) {

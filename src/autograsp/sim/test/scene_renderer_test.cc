@@ -88,3 +88,33 @@ TEST(SceneRenderer, ReportsBadInputs) {
   bad.translation().x() = std::nan("");
   EXPECT_FALSE((*r)->SetFreeBodyPose("mug", bad).ok());
 }
+
+TEST(SceneRenderer, BodyMountMovesTheCamerasOnIt) {
+  auto r = sim::SceneRenderer::Create(kScene, 640, 480);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  auto head = (*r)->BodyMount("head");
+  ASSERT_TRUE(head.ok()) << head.status().ToString();
+  // The scene file's head: pos -0.31 0 0.30, no rotation.
+  EXPECT_TRUE(head->translation().isApprox(ag::Vec3(-0.31, 0, 0.30), 1e-12));
+  auto l0 = (*r)->Camera("left");
+  ASSERT_TRUE(l0.ok());
+  // Move the head by E in its own frame: the camera's pose in W follows as
+  // X_WH E X_HC, with X_HC = X_WH^-1 X_WC unchanged.
+  const ag::Pose E = ag::MakePose(ag::RotZ(0.02) * ag::RotX(-0.01), ag::Vec3(0.004, -0.002, 0.003));
+  ASSERT_TRUE((*r)->SetBodyMount("head", *head * E).ok());
+  auto l1 = (*r)->Camera("left");
+  ASSERT_TRUE(l1.ok());
+  const ag::Pose expected = *head * E * (head->inverse() * l0->X_WC);
+  EXPECT_LT((l1->X_WC.translation() - expected.translation()).norm(), 1e-9);
+  EXPECT_LT(ag::RotationAngle(l1->X_WC.linear(), expected.linear()), 1e-9);
+  auto back = (*r)->BodyMount("head");
+  ASSERT_TRUE(back.ok());
+  EXPECT_TRUE(back->isApprox(*head * E, 1e-9));
+  // Only bodies without joints have a fixed mount.
+  EXPECT_EQ((*r)->SetBodyMount("mug", *head).code(), ag::StatusCode::kInvalidInput);
+  EXPECT_EQ((*r)->SetBodyMount("nope", *head).code(), ag::StatusCode::kNotFound);
+  EXPECT_EQ((*r)->BodyMount("world").status().code(), ag::StatusCode::kInvalidInput);
+  ag::Pose bad = *head;
+  bad.translation().x() = std::nan("");
+  EXPECT_EQ((*r)->SetBodyMount("head", bad).code(), ag::StatusCode::kInvalidInput);
+}

@@ -1,0 +1,125 @@
+#include "autograsp/eval/head_calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "autograsp/common/rng.h"
+#include "autograsp/eval/camera_model.h"
+#include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/sim/scene_renderer.h"
+
+namespace autograsp::eval {
+namespace {
+
+// The chessboard of chessboard_free_body.xml: 9 x 6 inner corners of 0.04 m.
+perception::ChessboardSpec SceneBoard() {
+  perception::ChessboardSpec spec;
+  spec.cols = 9;
+  spec.rows = 6;
+  spec.square_m = 0.04;
+  return spec;
+}
+
+}  // namespace
+
+Result<perception::StereoRig> LoadHeadRig(const std::string& root_dir, const std::string& path) {
+  const std::string file = ResolvePath(root_dir, path);
+  Result<perception::StereoCalibration> cal = perception::LoadStereoCalibration(file);
+  if (!cal.ok()) return cal.status();
+  Result<perception::StereoRig> rig = perception::StereoRigFromCalibration(*cal);
+  if (!rig.ok()) return InvalidInput(file + ": " + rig.status().message());
+  return rig;
+}
+
+Status HeadCalibrationOptions::Check() const {
+  if (num_views < 8) return InvalidInput("HeadCalibrationOptions.num_views must be >= 8");
+  if (!(views.min_distance_m > 0.1) || !(views.max_distance_m >= views.min_distance_m)) {
+    return InvalidInput("HeadCalibrationOptions.views: need 0.1 < min_distance_m <= max_distance_m");
+  }
+  if (!(pixel_noise_sigma >= 0 && pixel_noise_sigma <= 50)) {
+    return InvalidInput("HeadCalibrationOptions.pixel_noise_sigma must be in [0, 50]");
+  }
+  if (!(optics_blur_sigma_px >= 0 && optics_blur_sigma_px <= 5)) {
+    return InvalidInput("HeadCalibrationOptions.optics_blur_sigma_px must be in [0, 5]");
+  }
+  if (left_camera.empty() || right_camera.empty() || head_body.empty()) {
+    return InvalidInput("HeadCalibrationOptions: camera and head body names must not be empty");
+  }
+  return Status::Ok();
+}
+
+Result<HeadCalibrationResult> CalibrateStereoHead(const HeadCalibrationOptions& o) {
+  AG_RETURN_IF_ERROR(o.Check());
+  auto created = sim::SceneRenderer::Create(ResolvePath(o.root_dir, o.scene), 640, 480);
+  if (!created.ok()) return created.status();
+  sim::SceneRenderer& scene = **created;
+  auto cam_l = scene.Camera(o.left_camera);
+  if (!cam_l.ok()) return cam_l.status();
+  auto cam_r = scene.Camera(o.right_camera);
+  if (!cam_r.ok()) return cam_r.status();
+
+  // Turn the head level about a horizontal axis through its origin, so that
+  // the board can be held in front of it above the table.
+  Result<Pose> X_WH = scene.BodyMount(o.head_body);
+  if (!X_WH.ok()) return X_WH.status();
+  const Vec3 z_mid = (cam_l->X_WC.linear().col(2) + cam_r->X_WC.linear().col(2)).normalized();
+  const Vec3 axis = z_mid.cross(Vec3::UnitZ());
+  if (axis.norm() < 0.1) {
+    return InvalidInput("head calibration: the cameras look (nearly) straight up or down");
+  }
+  const double elevation = std::asin(std::clamp(z_mid.z(), -1.0, 1.0));
+  const Mat3 R_level(Eigen::AngleAxisd(-elevation, axis.normalized()));
+  AG_RETURN_IF_ERROR(scene.SetBodyMount(
+      o.head_body, MakePose(R_level * X_WH->linear(), X_WH->translation())));
+  cam_l = scene.Camera(o.left_camera);
+  cam_r = scene.Camera(o.right_camera);
+  if (!cam_l.ok()) return cam_l.status();
+  if (!cam_r.ok()) return cam_r.status();
+
+  const perception::ChessboardSpec spec = SceneBoard();
+  const Vec3 span((spec.cols - 1) * spec.square_m, (spec.rows - 1) * spec.square_m, 0);
+  Rng rng(o.seed);
+  Rng noise(rng.NextSeed());
+  std::vector<robot::CameraImage> views_l, views_r;
+  for (int i = 0; i < o.num_views; ++i) {
+    const Pose X_W_board = SampleBoardView(*cam_l, *cam_r, span, o.views, &rng);
+    AG_RETURN_IF_ERROR(scene.SetFreeBodyPose("chessboard", X_W_board));
+    for (auto [camera, views] : {std::pair{&o.left_camera, &views_l},
+                                 std::pair{&o.right_camera, &views_r}}) {
+      Result<robot::CameraImage> rendered = scene.Render(*camera);
+      if (!rendered.ok()) return rendered.status();
+      robot::CameraImage img = std::move(rendered).value();
+      BlurImage(&img, o.optics_blur_sigma_px);
+      AddPixelNoise(&img, o.pixel_noise_sigma, &noise);
+      views->push_back(std::move(img));
+    }
+  }
+  perception::StereoCalibrationOptions co;
+  co.zero_radial_dist = true;
+  Result<perception::StereoCalibration> cal =
+      perception::CalibrateStereo(views_l, views_r, spec, co);
+  if (!cal.ok()) return cal.status();
+
+  HeadCalibrationResult r;
+  r.calibration = std::move(cal).value();
+  const Pose X_LR_true = cam_l->X_WC.inverse() * cam_r->X_WC;
+  const Pose X_LR = perception::Camera2InCamera1(r.calibration);
+  r.baseline_error_mm =
+      1e3 * std::abs(X_LR.translation().norm() - X_LR_true.translation().norm());
+  r.translation_error_mm = 1e3 * (X_LR.translation() - X_LR_true.translation()).norm();
+  r.rotation_error_deg =
+      Eigen::AngleAxisd(X_LR.linear().transpose() * X_LR_true.linear()).angle() * 180 / M_PI;
+  for (auto [K, t] : {std::pair{&r.calibration.cam1, &*cam_l},
+                      std::pair{&r.calibration.cam2, &*cam_r}}) {
+    r.focal_error_px = std::max({r.focal_error_px, std::abs(K->K(0, 0) - t->fx),
+                                 std::abs(K->K(1, 1) - t->fy)});
+    r.principal_point_error_px = std::max({r.principal_point_error_px,
+                                           std::abs(K->K(0, 2) - t->cx),
+                                           std::abs(K->K(1, 2) - t->cy)});
+  }
+  return r;
+}
+
+}  // namespace autograsp::eval
