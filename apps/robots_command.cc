@@ -1,5 +1,6 @@
 // autograsp robots: the robot packages under models/robots/ and what each has.
 #include <cstdio>
+#include <string>
 
 #include "apps/commands.h"
 #include "autograsp/robot/robot_package.h"
@@ -17,8 +18,13 @@ void PrintPackage(const robot::RobotPackage& p) {
   const robot::RobotDescription& d = p.description;
   std::printf("%s  (%s)\n", d.name.c_str(), p.dir.c_str());
   if (!d.summary.empty()) std::printf("  %s\n", d.summary.c_str());
-  std::printf("  model  %s: %d bodies, %d joints, %d actuators; base %s\n", d.model_path.c_str(),
-              p.model.num_bodies(), p.model.num_joints(), p.model.num_actuators(), d.base.c_str());
+  const std::string urdf =
+      p.model.format() == robot::ModelFormat::kUrdf
+          ? ", " + std::to_string(p.model.num_geoms()) + " collision primitives"
+          : "";
+  std::printf("  model  %s: %d bodies, %d joints, %d actuators%s; base %s\n", d.model_path.c_str(),
+              p.model.num_bodies(), p.model.num_joints(), p.model.num_actuators(), urdf.c_str(),
+              d.base.c_str());
   for (const robot::ChainDescription& c : d.chains) {
     const bool manip = c.name == d.manipulator;
     std::printf("  chain  %-12s %s -> %s, %zu joints, %s control%s\n", c.name.c_str(),

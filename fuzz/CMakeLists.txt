@@ -8,6 +8,7 @@ endfunction()
 
 autograsp_fuzzer(task_xml_fuzz autograsp::task)
 autograsp_fuzzer(mjcf_fuzz autograsp::robot)
+autograsp_fuzzer(urdf_fuzz autograsp::robot)
 autograsp_fuzzer(object_library_fuzz autograsp::world)
 autograsp_fuzzer(calibration_yaml_fuzz autograsp::perception)
 autograsp_fuzzer(scene_config_fuzz autograsp::sim)

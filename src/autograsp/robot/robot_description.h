@@ -7,7 +7,7 @@
 /// it; the format is documented in docs/robot_packages.md.
 ///
 /// Units: SI and radians. Frames: every frame name is a body or a site of the
-/// package's model (MJCF); "world" names the world body.
+/// package's model (MJCF, or the links of a URDF); "world" names the world body.
 #include <Eigen/Core>
 #include <map>
 #include <string>
@@ -117,7 +117,7 @@ struct RobotDescription {
   std::string path;        ///< the robot.json this came from
   std::string name;        ///< package name, e.g. "baxter_like"
   std::string summary;     ///< one line for `autograsp robots`
-  std::string model_path;  ///< the model file (MJCF), resolved against path's folder
+  std::string model_path;  ///< the model file (MJCF or .urdf), resolved against path's folder
   std::string base;        ///< the robot's base body: frame B
   std::vector<ChainDescription> chains;
   /// The chain that manipulates, its tool frame (frame G) and its hand.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "autograsp/common/check.h"
@@ -18,6 +19,18 @@ const char* JointTypeName(JointType type) {
       return "ball";
     case JointType::kFree:
       return "free";
+  }
+  return "unknown";
+}
+
+const char* GeomTypeName(GeomType type) {
+  switch (type) {
+    case GeomType::kBox:
+      return "box";
+    case GeomType::kCylinder:
+      return "cylinder";
+    case GeomType::kSphere:
+      return "sphere";
   }
   return "unknown";
 }
@@ -78,6 +91,12 @@ const Body& RobotModel::body(int i) const { return At(bodies_, i, "body"); }
 const Joint& RobotModel::joint(int i) const { return At(joints_, i, "joint"); }
 const Site& RobotModel::site(int i) const { return At(sites_, i, "site"); }
 const Actuator& RobotModel::actuator(int i) const { return At(actuators_, i, "actuator"); }
+const Geom& RobotModel::geom(int i) const { return At(geoms_, i, "geom"); }
+
+Result<RobotModel> RobotModel::Load(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".urdf" ? LoadUrdf(path) : LoadMjcf(path);
+}
 
 int RobotModel::FindBody(const std::string& name) const { return Find(body_index_, name); }
 int RobotModel::FindJoint(const std::string& name) const { return Find(joint_index_, name); }

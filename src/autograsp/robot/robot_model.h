@@ -1,8 +1,13 @@
 #pragma once
 /// RobotModel: the robot's own description (kinematic tree, joints, inertials,
-/// sites, actuators) read from an MJCF file with tinyxml2. This is the model the
-/// autonomy stack reasons with; it never comes from the simulator (docs/design.md,
-/// the honesty rule). Const after loading and cheap to share by const reference.
+/// sites, actuators) read from an MJCF or a URDF file with tinyxml2. This is the
+/// model the autonomy stack reasons with; it never comes from the simulator
+/// (docs/design.md, the honesty rule). Const after loading and cheap to share by
+/// const reference.
+///
+/// URDF (LoadUrdf; the subset is listed there): links are bodies, joints move
+/// their child link, <transmission>s are the actuators, collision primitives are
+/// geoms().
 ///
 /// Supported MJCF subset (anything outside it that would change kinematics or
 /// dynamics is an InvalidInput naming the file, line and element):
@@ -24,6 +29,9 @@
 #include "autograsp/math/pose.h"
 
 namespace autograsp::robot {
+
+/// The file format a model was read from.
+enum class ModelFormat { kMjcf, kUrdf };
 
 /// Kind of joint, as in MJCF.
 enum class JointType { kHinge, kSlide, kBall, kFree };
@@ -55,6 +63,12 @@ struct Joint {
   double ref = 0;                                           ///< reference position, rad or m
   double damping = 0;   ///< viscous damping, N m s/rad (hinge) or N s/m (slide)
   double armature = 0;  ///< rotor inertia added to the joint, kg m^2 (hinge) or kg (slide)
+  /// URDF <limit effort>: largest joint effort, N m (hinge) or N (slide); +inf when
+  /// not given (always for MJCF, whose effort limits are the actuators').
+  double effort_limit = std::numeric_limits<double>::infinity();
+  /// URDF <limit velocity>: largest joint speed, rad/s or m/s; +inf when not given
+  /// (always for MJCF; robot.json's max_velocity_rad_s is what planning uses).
+  double velocity_limit = std::numeric_limits<double>::infinity();
   int source_line = 0;  ///< line of the <joint> element, for messages
 };
 
@@ -74,6 +88,26 @@ struct Site {
   std::string name;
   int body = -1;                 ///< index of the body it is attached to
   Pose X_BS = Pose::Identity();  ///< pose of the site in the body frame
+};
+
+/// Kind of a collision primitive.
+enum class GeomType { kBox, kCylinder, kSphere };
+
+/// Stable lowercase name of a geom type ("box", "cylinder", "sphere").
+const char* GeomTypeName(GeomType type);
+
+/// One collision primitive fixed to a body. Read from URDF <collision> elements
+/// (the MJCF reader does not read geoms: there num_geoms() is 0). A cylinder's
+/// axis is the geom frame's z, centred on its origin; a box is centred too.
+struct Geom {
+  std::string name;  ///< the <collision name>; may be empty
+  int body = -1;     ///< index of the body it is fixed to
+  GeomType type = GeomType::kBox;
+  Pose X_BG = Pose::Identity();    ///< pose of the geom frame in the body frame
+  Vec3 box_size_m = Vec3::Zero();  ///< box: full edge lengths along geom x, y, z, m
+  double radius_m = 0;             ///< cylinder, sphere: radius, m
+  double length_m = 0;             ///< cylinder: full length along geom z, m
+  int source_line = 0;             ///< line of the <collision> element, for messages
 };
 
 /// An actuator acting on a joint. The generalized force it can apply on the joint
@@ -96,11 +130,15 @@ struct Actuator {
   double SymmetricEffortLimit() const;
 };
 
-/// The robot description. Build with LoadMjcf / ParseMjcfString.
-/// The robot description: bodies (tree), joints, sites and actuators, indexed
-/// and by name. Const after loading.
+/// The robot description: bodies (tree), joints, sites, actuators and (URDF)
+/// collision geoms, indexed and by name. Const after loading. Build with Load,
+/// LoadMjcf / ParseMjcfString or LoadUrdf / ParseUrdfString.
 class RobotModel {
  public:
+  /// Loads a model file by its extension: ".urdf" as URDF (LoadUrdf), anything
+  /// else as MJCF (LoadMjcf).
+  static Result<RobotModel> Load(const std::string& path);
+
   /// Loads an MJCF file. Include files are resolved relative to the including
   /// file (then, as MuJoCo does, to the main file's directory). Errors are
   /// kInvalidInput (malformed or unsupported content: "file:line: <element>:
@@ -112,7 +150,29 @@ class RobotModel {
                                             const std::string& base_dir = ".",
                                             const std::string& source_name = "<string>");
 
-  /// The <mujoco model="..."> attribute.
+  /// Loads a URDF file. Supported: <link> with <inertial> (origin xyz rpy, mass,
+  /// inertia) and <collision> primitives (box, cylinder, sphere; a mesh is an
+  /// error), <joint> revolute / continuous / prismatic / fixed / floating with
+  /// <origin xyz rpy> (rpy: R = Rz(yaw) Ry(pitch) Rx(roll)), <axis>, <limit>
+  /// (revolute and prismatic need lower < upper, effort and velocity >= 0),
+  /// <dynamics damping>; <transmission> with one joint and one actuator under
+  /// hardware_interface/EffortJointInterface gives a "motor" actuator named as
+  /// the <actuator>, gear = mechanicalReduction, ctrlrange = +-effort / |gear|;
+  /// the <mujoco><compiler> extension MuJoCo reads (attributes that change what
+  /// the sim compiles, e.g. inertiafromgeom="true" or fusing static links, are
+  /// errors). A link named "world" is body 0; the one root link other than it
+  /// hangs from the world at the identity. Bodies are numbered depth first in
+  /// joint order, as MuJoCo compiles the file. <visual>, <material>, <gazebo> and
+  /// joint friction are ignored. Errors: kInvalidInput "file:line: <element
+  /// name="...">: problem", kNotFound for a missing file.
+  static Result<RobotModel> LoadUrdf(const std::string& path);
+  /// Parses URDF text; `source_name` is used in messages.
+  static Result<RobotModel> ParseUrdfString(const std::string& xml,
+                                            const std::string& source_name = "<string>");
+
+  /// The format the model was read from.
+  ModelFormat format() const { return format_; }
+  /// The <mujoco model="..."> or <robot name="..."> attribute.
   const std::string& model_name() const { return model_name_; }
   /// Path of the main file ("<string>" for ParseMjcfString).
   const std::string& source_path() const { return source_path_; }
@@ -122,12 +182,15 @@ class RobotModel {
   int num_joints() const { return static_cast<int>(joints_.size()); }
   int num_sites() const { return static_cast<int>(sites_.size()); }
   int num_actuators() const { return static_cast<int>(actuators_.size()); }
+  /// Count of collision geoms (URDF only; 0 for MJCF).
+  int num_geoms() const { return static_cast<int>(geoms_.size()); }
 
   /// Element by index; an index out of range throws UsageError.
   const Body& body(int i) const;
   const Joint& joint(int i) const;
   const Site& site(int i) const;
   const Actuator& actuator(int i) const;
+  const Geom& geom(int i) const;
 
   /// Index of the named element, or -1 when there is none.
   int FindBody(const std::string& name) const;
@@ -149,12 +212,15 @@ class RobotModel {
 
  private:
   friend class MjcfBuilder;
+  friend class UrdfBuilder;
+  ModelFormat format_ = ModelFormat::kMjcf;
   std::string model_name_;
   std::string source_path_;
   std::vector<Body> bodies_;
   std::vector<Joint> joints_;
   std::vector<Site> sites_;
   std::vector<Actuator> actuators_;
+  std::vector<Geom> geoms_;
   std::unordered_map<std::string, int> body_index_, joint_index_, site_index_, actuator_index_;
 };
 

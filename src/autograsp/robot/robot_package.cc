@@ -50,7 +50,10 @@ class Checker {
   void Actuator(const std::string& name, int joint, ControlMode mode, const std::string& field) {
     const int a = m_.FindActuator(name);
     if (a < 0) {
-      Fail(field, "no actuator '" + name + "' in " + m_.source_path());
+      Fail(field, "no actuator '" + name + "' in " + m_.source_path() +
+                      (m_.format() == ModelFormat::kUrdf
+                           ? " (a URDF's actuators are the <actuator>s of its <transmission>s)"
+                           : ""));
       return;
     }
     const robot::Actuator& act = m_.actuator(a);
@@ -202,7 +205,7 @@ Result<RobotPackage> LoadRobotPackage(const std::string& path) {
   if (!fs::exists(model_path, ec)) {
     return NotFound("robot description " + json_path + ": field 'model': no file " + model_path);
   }
-  Result<RobotModel> model = RobotModel::LoadMjcf(model_path);
+  Result<RobotModel> model = RobotModel::Load(model_path);
   if (!model.ok()) return model.status();
   AG_RETURN_IF_ERROR(CheckAgainstModel(*description, *model));
   RobotPackage package{fs::path(json_path).parent_path().string(), std::move(description).value(),

@@ -1,8 +1,8 @@
 #pragma once
 /// A robot package: models/robots/<name>/ with a description (robot.json, see
-/// robot_description.h) and the model it names (MJCF). Loading one reads both
-/// and checks them against each other, so that everything the stack and the
-/// sim later look up by name exists.
+/// robot_description.h) and the model it names (MJCF, or URDF when its name
+/// ends in .urdf). Loading one reads both and checks them against each other,
+/// so that everything the stack and the sim later look up by name exists.
 #include <string>
 #include <vector>
 
