@@ -50,7 +50,7 @@ struct ContactFlags {
 struct GroundTruth {
   double time_s = 0;             ///< sim clock, s (same clock as RobotInterface::time_s)
   Pose X_WB = Pose::Identity();  ///< robot base frame B in W
-  Pose X_WG = Pose::Identity();  ///< right gripper frame G (site r_grip) in W
+  Pose X_WG = Pose::Identity();  ///< gripper frame G (the tool frame: a site or a body) in W
   BoxTruth object;               ///< the red box
   BoxTruth obstacle;             ///< the blue box
   BoxTruth pad;                  ///< the green pad

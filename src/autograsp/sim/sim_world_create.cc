@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "autograsp/sim/sim_world_internal.h"
+#include "autograsp/sim/urdf_model_internal.h"
 
 namespace autograsp::sim {
 namespace {
@@ -222,24 +223,24 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   if (!std::filesystem::exists(s.mjcf_path)) {
     return NotFound("scene file " + s.json_path + ": field 'mjcf': no file " + s.mjcf_path);
   }
-  char error[1000] = "";
-  impl->m = mj_loadXML(s.mjcf_path.c_str(), nullptr, error, sizeof(error));
-  if (!impl->m) {
-    return InvalidInput("scene file " + s.json_path + ": field 'mjcf': MuJoCo cannot load " +
-                        s.mjcf_path + ": " + error);
-  }
-  impl->d = mj_makeData(impl->m);
-  const mjModel* m = impl->m;
-  mjData* d = impl->d;
   Impl& w = *impl;
 
-  // ---- the robot package ----
+  // ---- the robot package, then the scene's model (which includes the package's) ----
   Result<robot::RobotPackage> package = robot::LoadRobotPackage(s.robot_package);
   if (!package.ok()) {
     return Status(package.status().code(), "scene file " + s.json_path + ": field 'robot': " +
                                                package.status().message());
   }
   w.robot = std::make_unique<robot::RobotPackage>(std::move(package).value());
+  Result<mjModel*> loaded = internal::LoadSceneModel(s.mjcf_path, w.robot->model);
+  if (!loaded.ok()) {
+    return Status(loaded.status().code(),
+                  "scene file " + s.json_path + ": field 'mjcf': " + loaded.status().message());
+  }
+  impl->m = *loaded;
+  impl->d = mj_makeData(impl->m);
+  const mjModel* m = impl->m;
+  mjData* d = impl->d;
   const robot::RobotDescription& rd = w.robot->description;
   const std::string& rpath = rd.path;
   const robot::ChainDescription& arm = rd.manipulator_chain();
@@ -257,8 +258,11 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   // ---- names -> ids ----
   Resolver r(m, s);
   w.base_body = r.RobotId(mjOBJ_BODY, rd.base, rpath, "base");
-  const int tool = r.RobotId(mjOBJ_SITE, rd.tool_frame, rpath, "manipulator.tool_frame");
-  w.grip_site = tool;
+  // The tool frame G is a site (MJCF) or a body (a URDF's fixed tool link).
+  w.grip_site = mj_name2id(m, mjOBJ_SITE, rd.tool_frame.c_str());
+  if (w.grip_site < 0) {
+    w.grip_body = r.RobotId(mjOBJ_BODY, rd.tool_frame, rpath, "manipulator.tool_frame");
+  }
   w.table_body = r.Id(mjOBJ_BODY, s.table_body, "table.body");
   w.table_top_geom = r.BoxGeom(s.table_top_geom, "table.top_geom");
   w.object = ResolveItem(r, m, s.object, "items.object");

@@ -42,7 +42,9 @@ struct SimWorld::Impl {
   mjData* d = nullptr;
   int steps_per_period = 1;
 
-  int base_body = -1, grip_site = -1, table_body = -1, table_top_geom = -1;
+  int base_body = -1, table_body = -1, table_top_geom = -1;
+  int grip_site = -1;        ///< the tool frame G when it is a site, else -1
+  int grip_body = -1;        ///< the tool frame G when it is a body (URDF tool link), else -1
   double table_top_z_m = 0;  ///< world z of the table's support plane
   ItemIds object, obstacle, pad;
   int board_body = -1, board_mocap = -1;

@@ -36,7 +36,10 @@ GroundTruth SimWorld::ReadGroundTruth() const {
   GroundTruth t;
   t.time_s = d->time;
   t.X_WB = MakePose(RowMajor(d->xmat + 9 * w.base_body), Vec3(d->xpos + 3 * w.base_body));
-  t.X_WG = MakePose(RowMajor(d->site_xmat + 9 * w.grip_site), Vec3(d->site_xpos + 3 * w.grip_site));
+  t.X_WG =
+      w.grip_site >= 0
+          ? MakePose(RowMajor(d->site_xmat + 9 * w.grip_site), Vec3(d->site_xpos + 3 * w.grip_site))
+          : MakePose(RowMajor(d->xmat + 9 * w.grip_body), Vec3(d->xpos + 3 * w.grip_body));
   t.object = Box(m, d, w.scene.object.body, w.object.geom);
   t.obstacle = Box(m, d, w.scene.obstacle.body, w.obstacle.geom);
   t.pad = Box(m, d, w.scene.pad.body, w.pad.geom);
