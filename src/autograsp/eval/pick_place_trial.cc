@@ -1,6 +1,8 @@
 #include "autograsp/eval/pick_place_trial.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <tuple>
 
@@ -62,6 +64,47 @@ Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root
   return out;
 }
 
+Result<PickPlaceRoles> ReadPickPlaceRoles(const task::TaskTree& tree) {
+  PickPlaceRoles roles;
+  struct Source {
+    const char* tag;
+    const char* port;
+    std::string* role;
+  };
+  const Source sources[] = {{"ComputeGrasp", "item", &roles.item},
+                            {"CarryOver", "item", &roles.item},
+                            {"Place", "item", &roles.item},
+                            {"CarryOver", "obstacle", &roles.obstacle},
+                            {"CarryOver", "target", &roles.target},
+                            {"Place", "target", &roles.target}};
+  Status bad;
+  const std::function<void(const task::TaskNode&)> visit = [&](const task::TaskNode& n) {
+    for (const Source& src : sources) {
+      if (n.tag != src.tag) continue;
+      auto it = n.attributes.find(src.port);
+      if (it == n.attributes.end()) continue;
+      if (!src.role->empty() && *src.role != it->second && bad.ok()) {
+        bad = InvalidInput(tree.source + ":" + std::to_string(n.line) + ": <" + n.tag +
+                           ">: port '" + src.port + "' names '" + it->second +
+                           "' but another action names '" + *src.role + "' for that role");
+      }
+      if (src.role->empty()) *src.role = it->second;
+    }
+    for (const task::TaskNode& c : n.children) visit(c);
+  };
+  for (const auto& [id, root] : tree.trees) visit(root);
+  if (!bad.ok()) return bad;
+  for (const auto& [role, value] : {std::pair{"item (ComputeGrasp item)", &roles.item},
+                                    std::pair{"obstacle (CarryOver obstacle)", &roles.obstacle},
+                                    std::pair{"target (Place target)", &roles.target}}) {
+    if (value->empty()) {
+      return InvalidInput(tree.source + ": no " + std::string(role) +
+                          ": a pick-and-place task names its item, obstacle and target");
+    }
+  }
+  return roles;
+}
+
 Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
                                                const PickPlaceTrialOptions& o,
                                                const ProgressFn& progress) {
@@ -120,6 +163,8 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   task::RegisterPickPlaceActions(registry);
   Result<task::ExecutableTree> exe = task::ExecutableTree::Build(*tree, registry);
   if (!exe.ok()) return exe.status();
+  Result<PickPlaceRoles> roles = ReadPickPlaceRoles(*tree);
+  if (!roles.ok()) return roles.status();
 
   PickPlaceTrialResult result;
   result.outcome = exe->Run(ctx, progress);
@@ -138,58 +183,77 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
     }
   }
   const Pose& X_WB = truth.X_WB;
-  // Perception: each item's estimate against its true centre. The object is
-  // scored against where it stood when perceived (it has moved since).
-  const sim::ItemPlacements& placed = sim.placements();
-  const double z_object0 = truth.table_top.X_WO.translation().z() +
-                           truth.table_top.half_size_m.z() + truth.object.half_size_m.z();
-  const Vec3 p_W_object0(placed.object.x_m, placed.object.y_m, z_object0);
-  for (const auto& [name, item] : ctx.world.items) {
-    Vec3 p_true;
-    if (name == "object") {
-      p_true = p_W_object0;
-    } else if (name == "obstacle") {
-      p_true = truth.obstacle.X_WO.translation();
-    } else if (name == "pad") {
-      p_true = truth.pad.X_WO.translation();
-    } else {
-      continue;
-    }
-    const double err_mm = (X_WB * item.p_B - p_true).norm() * 1e3;
-    rec.metrics["position_error_mm"].push_back(err_mm);
-    if (name == "object") rec.metrics["object_position_error_mm"].push_back(err_mm);
-    if (name == "object" && item.yaw_B) {
-      const double yaw_W = *item.yaw_B + std::atan2(X_WB.linear()(1, 0), X_WB.linear()(0, 0));
-      rec.metrics["orientation_error_deg"].push_back(
-          PeriodicAngleDistance(yaw_W, placed.object.yaw_rad, M_PI) * 180 / M_PI);
+  // The roles the task file names; the scene must hold those objects.
+  const sim::ObjectTruth* item = truth.FindObject(roles->item);
+  const sim::ObjectTruth* obstacle = truth.FindObject(roles->obstacle);
+  const sim::ObjectTruth* target = truth.FindObject(roles->target);
+  for (const auto& [role, name, found] : {std::tuple{"item", &roles->item, item},
+                                          std::tuple{"obstacle", &roles->obstacle, obstacle},
+                                          std::tuple{"target", &roles->target, target}}) {
+    if (!found) {
+      return InvalidInput("task " + tree->source + ": the " + std::string(role) + " '" + *name +
+                          "' is not an object of scene " + so.scene_path);
     }
   }
-  const Vec3 d = truth.object.X_WO.translation() - truth.pad.X_WO.translation();
+  // Perception: each item's estimate against its true centre. The item is
+  // scored against where it stood when perceived (it has moved since).
+  const std::vector<sim::PlanarPose>& placed = sim.placements();
+  const auto placed_index = [&](const std::string& name) {
+    for (size_t i = 0; i < sim.scene().objects.size(); ++i) {
+      if (sim.scene().objects[i].name == name) return i;
+    }
+    return placed.size();
+  };
+  const sim::PlanarPose& item0 = placed[placed_index(roles->item)];
+  const double z_item0 = truth.table_top.X_WO.translation().z() +
+                         truth.table_top.half_size_m.z() + item->box.half_size_m.z();
+  const Vec3 p_W_item0(item0.x_m, item0.y_m, z_item0);
+  for (const auto& [name, perceived] : ctx.world.items) {
+    const sim::ObjectTruth* o = truth.FindObject(name);
+    if (!o) continue;
+    const Vec3 p_true = name == roles->item ? p_W_item0 : o->box.X_WO.translation();
+    const double err_mm = (X_WB * perceived.p_B - p_true).norm() * 1e3;
+    rec.metrics["position_error_mm"].push_back(err_mm);
+    if (name != roles->item) continue;
+    rec.metrics["object_position_error_mm"].push_back(err_mm);
+    if (perceived.yaw_B) {
+      const double yaw_W =
+          *perceived.yaw_B + std::atan2(X_WB.linear()(1, 0), X_WB.linear()(0, 0));
+      rec.metrics["orientation_error_deg"].push_back(
+          PeriodicAngleDistance(yaw_W, item0.yaw_rad, M_PI) * 180 / M_PI);
+    }
+  }
+  const Vec3 d = item->box.X_WO.translation() - target->box.X_WO.translation();
   const double place_err_m = d.head<2>().norm();
   rec.metrics["place_error_mm"].push_back(place_err_m * 1e3);
 
-  // Success: the task ended ok, the object rests on the pad (touching it,
-  // its centre over the pad, at resting height), upright, and nothing
+  // Success: the task ended ok, the item rests on the target (touching it,
+  // its centre over the target, at resting height), upright, and nothing
   // touched the obstacle.
-  const double rest_z = truth.pad.X_WO.translation().z() + truth.pad.half_size_m.z() +
-                        truth.object.half_size_m.z();
-  const bool over_pad = std::fabs(d.x()) <= truth.pad.half_size_m.x() &&
-                        std::fabs(d.y()) <= truth.pad.half_size_m.y();
-  const bool resting = std::fabs(truth.object.X_WO.translation().z() - rest_z) < 0.005;
-  const bool upright = truth.object_tilt_rad * 180 / M_PI <= o.max_tilt_deg;
+  const double rest_z = target->box.X_WO.translation().z() + target->box.half_size_m.z() +
+                        item->box.half_size_m.z();
+  const bool over_target = std::fabs(d.x()) <= target->box.half_size_m.x() &&
+                           std::fabs(d.y()) <= target->box.half_size_m.y();
+  const bool resting = std::fabs(item->box.X_WO.translation().z() - rest_z) < 0.005;
+  const bool on_target = std::find(item->touching.begin(), item->touching.end(), roles->target) !=
+                         item->touching.end();
+  const double tilt_deg =
+      std::acos(std::clamp(item->box.X_WO.linear()(2, 2), -1.0, 1.0)) * 180 / M_PI;
+  const bool upright = tilt_deg <= o.max_tilt_deg;
   std::string reason;
   if (!result.outcome.status.ok()) {
     reason = result.outcome.failed_action + ": " + result.outcome.status.ToString();
-  } else if (truth.contacts.object_touched_obstacle) {
-    reason = "scoring: the object touched the obstacle";
-  } else if (truth.contacts.robot_touched_obstacle) {
-    reason = "scoring: the robot touched the obstacle";
-  } else if (!truth.object_on_pad || !over_pad || !resting) {
-    reason = "scoring: the object is not resting on the pad (centre " +
-             std::to_string(place_err_m * 1e3) + " mm from the pad centre)";
+  } else if (truth.contacts.ObjectsTouched(roles->item, roles->obstacle)) {
+    reason = "scoring: the item " + roles->item + " touched the obstacle " + roles->obstacle;
+  } else if (truth.contacts.RobotTouched(roles->obstacle)) {
+    reason = "scoring: the robot touched the obstacle " + roles->obstacle;
+  } else if (!on_target || !over_target || !resting) {
+    reason = "scoring: the item " + roles->item + " is not resting on the target " +
+             roles->target + " (centre " + std::to_string(place_err_m * 1e3) +
+             " mm from its centre)";
   } else if (!upright) {
-    reason = "scoring: the object is tilted " +
-             std::to_string(truth.object_tilt_rad * 180 / M_PI) + " deg";
+    reason = "scoring: the item " + roles->item + " is tilted " + std::to_string(tilt_deg) +
+             " deg";
   }
   rec.success = reason.empty();
   rec.failure_reason = reason;

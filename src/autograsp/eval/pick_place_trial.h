@@ -13,6 +13,7 @@
 #include "autograsp/sim/sim_options.h"
 #include "autograsp/task/executor.h"
 #include "autograsp/task/task_context.h"
+#include "autograsp/task/task_tree.h"
 
 namespace autograsp::eval {
 
@@ -50,6 +51,19 @@ struct PickPlaceTrialResult {
   task::TaskOutcome outcome;
   task::Diagnostics diagnostics;
 };
+
+/// The objects a pick-and-place task works with, as its task file names them
+/// (names of the robot's object library and of the scene's objects).
+struct PickPlaceRoles {
+  std::string item;      ///< picked up: ComputeGrasp, CarryOver and Place port `item`
+  std::string obstacle;  ///< carried over: CarryOver port `obstacle`
+  std::string target;    ///< set down on: CarryOver and Place port `target`
+};
+
+/// The roles of a parsed pick-and-place task file, from its actions' ports.
+/// Errors (kInvalidInput, naming the file and line): a role no action names,
+/// or two actions naming different objects for one role.
+Result<PickPlaceRoles> ReadPickPlaceRoles(const task::TaskTree& tree);
 
 /// Progress callback: one line per finished action.
 using ProgressFn = std::function<void(const task::ActionRecord&)>;

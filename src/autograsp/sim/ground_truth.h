@@ -3,6 +3,7 @@
 /// (docs/design.md, "the one rule of honesty"); only sim/ and eval/ include this file,
 /// to score a trial or to check the sim itself. Units: metres, radians, seconds.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "autograsp/math/pose.h"
@@ -35,15 +36,32 @@ struct InstanceTruth {
   std::vector<std::string> cameras;
   std::vector<Pose> camera_mount_error;
   Eigen::VectorXd encoder_offset_rad;  ///< per manipulator joint, rad
-  double object_mass_scale = 1, object_friction_scale = 1;  ///< the item to pick
+  /// Per scene object (SceneConfig::objects order) that moves freely (not
+  /// fixed/mocap): its true mass and sliding friction over the model's; 1
+  /// for fixed objects and with errors off.
+  std::vector<double> object_mass_scale, object_friction_scale;
 };
 
 /// Sticky contact flags: set once a contact of that kind exists after any physics
-/// step since the world was created (settling excluded).
+/// step since the world was created (settling excluded). Object names as in
+/// SceneConfig::objects.
 struct ContactFlags {
-  bool object_touched_obstacle = false;
-  bool robot_touched_obstacle = false;  ///< any robot geom (either arm, gripper)
-  bool robot_touched_table = false;     ///< any robot geom with any table geom
+  /// Pairs of objects that have touched, each pair once, names in scene order.
+  std::vector<std::pair<std::string, std::string>> objects_touched;
+  std::vector<std::string> robot_touched;  ///< objects any robot geom touched, in first-touch order
+  bool robot_touched_table = false;        ///< any robot geom with any table geom
+  /// Whether objects a and b (either order) have touched.
+  bool ObjectsTouched(const std::string& a, const std::string& b) const;
+  /// Whether the robot has touched object `name`.
+  bool RobotTouched(const std::string& name) const;
+};
+
+/// One scene object as it is now.
+struct ObjectTruth {
+  std::string name;  ///< SceneConfig::objects[i].name
+  BoxTruth box;      ///< its MJCF body and box geom
+  /// The objects it touches now (names, scene order).
+  std::vector<std::string> touching;
 };
 
 /// The world's state as the simulator knows it, at time_s.
@@ -51,15 +69,13 @@ struct GroundTruth {
   double time_s = 0;             ///< sim clock, s (same clock as RobotInterface::time_s)
   Pose X_WB = Pose::Identity();  ///< robot base frame B in W
   Pose X_WG = Pose::Identity();  ///< gripper frame G (the tool frame: a site or a body) in W
-  BoxTruth object;               ///< the red box
-  BoxTruth obstacle;             ///< the blue box
-  BoxTruth pad;                  ///< the green pad
+  std::vector<ObjectTruth> objects;  ///< every scene object, SceneConfig::objects order
   BoxTruth table_top;            ///< the table's top slab; its top face is the support plane
   ContactFlags contacts;
-  bool object_on_pad = false;         ///< the object touches the pad now
-  double object_tilt_rad = 0;         ///< angle between the object's z axis and W z (0 = upright)
   bool chessboard_visible = false;    ///< false while hidden
   Pose X_W_board = Pose::Identity();  ///< board frame in W (see ChessboardSpec), if visible
+  /// The object named `name`, or nullptr.
+  const ObjectTruth* FindObject(const std::string& name) const;
 };
 
 }  // namespace autograsp::sim

@@ -15,15 +15,30 @@ PlanarPose SampleIn(const PlanarRegion& r, Rng& rng) {
 
 }  // namespace
 
-ItemPlacements SampleItemPlacements(const SceneConfig& scene, uint64_t seed) {
+std::vector<PlanarPose> SampleObjectPlacements(const SceneConfig& scene, uint64_t seed) {
   Rng rng(seed);
-  ItemPlacements out;
-  out.object = SampleIn(scene.object_region, rng);
-  out.pad = SampleIn(scene.pad_region, rng);
-  const double j = scene.obstacle_jitter_m;
-  out.obstacle.x_m = 0.5 * (out.object.x_m + out.pad.x_m) + rng.Uniform(-j, j);
-  out.obstacle.y_m = 0.5 * (out.object.y_m + out.pad.y_m) + rng.Uniform(-j, j);
-  out.obstacle.yaw_rad = 0;
+  std::vector<PlanarPose> out;
+  const auto index = [&](const std::string& name) {
+    for (size_t i = 0; i < out.size(); ++i) {
+      if (scene.objects[i].name == name) return i;
+    }
+    return out.size();  // LoadSceneConfig guarantees an earlier object
+  };
+  for (const SceneObject& o : scene.objects) {
+    const PlacementRule& rule = o.placement;
+    if (rule.kind == PlacementRule::Kind::kRegion) {
+      out.push_back(SampleIn(rule.region, rng));
+      continue;
+    }
+    const size_t a = index(rule.between_a), b = index(rule.between_b);
+    PlanarPose p;
+    if (a < out.size() && b < out.size()) {
+      const double j = rule.jitter_m;
+      p.x_m = 0.5 * (out[a].x_m + out[b].x_m) + rng.Uniform(-j, j);
+      p.y_m = 0.5 * (out[a].y_m + out[b].y_m) + rng.Uniform(-j, j);
+    }
+    out.push_back(p);
+  }
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 /// Seeded placement of the scene's items on the table (world frame W).
 #include <cstdint>
+#include <vector>
 
 #include "autograsp/sim/scene_config.h"
 
@@ -13,17 +14,11 @@ struct PlanarPose {
   double yaw_rad = 0;  ///< rotation about W z, rad
 };
 
-/// Where the object, the obstacle and the pad go in one trial.
-struct ItemPlacements {
-  PlanarPose object;    ///< yaw of its major axis (body x)
-  PlanarPose obstacle;  ///< yaw 0
-  PlanarPose pad;
-};
-
-/// Samples placements from the scene's regions: object and pad uniform in their
-/// regions; the obstacle at the midpoint of object and pad plus a uniform offset
-/// in [-obstacle_jitter_m, obstacle_jitter_m] in x and in y. The same seed gives
-/// the same placements.
-ItemPlacements SampleItemPlacements(const SceneConfig& scene, uint64_t seed);
+/// Where each of the scene's objects goes in one trial, in scene order
+/// (SceneConfig::objects): kRegion objects uniform in their region (x, then
+/// y, then yaw), kBetween objects at the midpoint of the two named ones plus
+/// a uniform offset in [-jitter_m, jitter_m] in x and then in y, yaw 0. The
+/// same seed gives the same placements.
+std::vector<PlanarPose> SampleObjectPlacements(const SceneConfig& scene, uint64_t seed);
 
 }  // namespace autograsp::sim

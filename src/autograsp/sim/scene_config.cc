@@ -19,7 +19,6 @@ PlanarRegion ReadRegion(const Reader& r) {
   return g;
 }
 
-ItemNames ReadItem(const Reader& r) { return ItemNames{r.String("body"), r.String("geom")}; }
 
 SceneConfig Parse(const json& root, const std::string& json_path) {
   const Reader top(root, "");
@@ -37,13 +36,42 @@ SceneConfig Parse(const json& root, const std::string& json_path) {
   c.table_body = table.String("body");
   c.table_top_geom = table.String("top_geom");
 
-  const Reader items = top.Child("items");
-  c.object = ReadItem(items.Child("object"));
-  c.object_region = ReadRegion(items.Child("object").Child("region"));
-  c.pad = ReadItem(items.Child("pad"));
-  c.pad_region = ReadRegion(items.Child("pad").Child("region"));
-  c.obstacle = ReadItem(items.Child("obstacle"));
-  c.obstacle_jitter_m = items.Child("obstacle").NonNegative("jitter_m");
+  const std::vector<Reader> objects = top.Objects("objects");
+  if (objects.empty()) throw FieldError{"objects", "expected at least one object"};
+  for (const Reader& o : objects) {
+    const std::string& field = o.path();
+    o.CheckKnownKeys({"name", "body", "geom", "place"});
+    SceneObject obj;
+    obj.name = o.String("name");
+    if (obj.name.empty()) throw FieldError{field + ".name", "must not be empty"};
+    if (c.FindObject(obj.name)) {
+      throw FieldError{field + ".name", "object '" + obj.name + "' is listed twice"};
+    }
+    obj.mjcf = ItemNames{o.String("body"), o.String("geom")};
+    const Reader place = o.Child("place");
+    if (place.Has("region") == place.Has("between")) {
+      throw FieldError{field + ".place", "expected exactly one of 'region' and 'between'"};
+    }
+    if (place.Has("region")) {
+      obj.placement.region = ReadRegion(place.Child("region"));
+    } else {
+      obj.placement.kind = PlacementRule::Kind::kBetween;
+      const std::vector<std::string> two = place.Strings("between");
+      if (two.size() != 2) {
+        throw FieldError{field + ".place.between", "expected the names of two objects"};
+      }
+      for (const std::string& n : two) {
+        if (!c.FindObject(n)) {
+          throw FieldError{field + ".place.between",
+                           "'" + n + "' is not an object listed before this one"};
+        }
+      }
+      obj.placement.between_a = two[0];
+      obj.placement.between_b = two[1];
+      obj.placement.jitter_m = place.NonNegative("jitter_m");
+    }
+    c.objects.push_back(std::move(obj));
+  }
 
   c.robot_package = (dir / top.String("robot")).lexically_normal().string();
   if (top.Has("world_cameras")) c.world_cameras = top.Strings("world_cameras");
@@ -58,6 +86,13 @@ SceneConfig Parse(const json& root, const std::string& json_path) {
 }
 
 }  // namespace
+
+const SceneObject* SceneConfig::FindObject(const std::string& name) const {
+  for (const SceneObject& o : objects) {
+    if (o.name == name) return &o;
+  }
+  return nullptr;
+}
 
 Result<SceneConfig> LoadSceneConfig(const std::string& json_path) {
   return internal::ParseJsonFile<SceneConfig>(

@@ -24,6 +24,27 @@ struct ItemNames {
   std::string geom;  ///< a box geom; its half-sizes are the item's ground-truth size
 };
 
+/// How an object's place on the table is drawn for each trial.
+struct PlacementRule {
+  enum class Kind {
+    kRegion,   ///< uniform in `region` (x, y, yaw)
+    kBetween,  ///< the midpoint of two objects listed earlier, + U(+-jitter_m) in x and y, yaw 0
+  };
+  Kind kind = Kind::kRegion;
+  PlanarRegion region;
+  std::string between_a, between_b;  ///< kBetween: the two objects' names
+  double jitter_m = 0;               ///< kBetween, m
+};
+
+/// One object of the scene: a name (the one the robot's object library and
+/// the task file use; truth and scoring use it too), its MJCF parts and its
+/// placement rule.
+struct SceneObject {
+  std::string name;
+  ItemNames mjcf;
+  PlacementRule placement;
+};
+
 /// The chessboard used for calibration. Board frame: origin at an inner corner,
 /// x along the columns, y along the rows, z = x cross y; inner corner (i, j),
 /// i in [0, inner_cols), j in [0, inner_rows), is at (i * square_m, j * square_m, 0).
@@ -45,12 +66,11 @@ struct SceneConfig {
 
   std::string table_body;        ///< MJCF body holding every table geom
   std::string table_top_geom;    ///< a box geom; its top face is the support plane
-  ItemNames object;              ///< the red box to pick
-  ItemNames obstacle;            ///< the blue box to carry it over
-  ItemNames pad;                 ///< the green target pad
-  PlanarRegion object_region;    ///< where the object's centre and yaw are sampled
-  PlanarRegion pad_region;       ///< where the pad's centre and yaw are sampled
-  double obstacle_jitter_m = 0;  ///< obstacle = midpoint(object, pad) + U(+-jitter) in x, y
+  /// The objects on the table, any number, in the order their placements
+  /// are drawn (a kBetween rule names objects listed before it).
+  std::vector<SceneObject> objects;
+  /// The object named `name`, or nullptr.
+  const SceneObject* FindObject(const std::string& name) const;
 
   /// The robot package (folder holding robot.json), resolved against json_path's
   /// directory. Its model must be part of the scene's MJCF (an <include>); its
@@ -64,7 +84,7 @@ struct SceneConfig {
 
 /// Reads a scene description. A missing, unreadable or malformed file gives
 /// kInvalidInput (kNotFound for a missing file) whose message names the file,
-/// the field (e.g. "items.object.region.x") and the problem. Names are not
+/// the field (e.g. "objects[0].place.region.x") and the problem. Names are not
 /// checked against the MJCF here (SimWorld::Create does that).
 Result<SceneConfig> LoadSceneConfig(const std::string& json_path);
 

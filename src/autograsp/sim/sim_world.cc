@@ -40,12 +40,18 @@ void SimWorld::Impl::UpdateContactFlags() {
   for (int i = 0; i < d->ncon; ++i) {
     const int b1 = m->geom_bodyid[d->contact[i].geom1];
     const int b2 = m->geom_bodyid[d->contact[i].geom2];
-    const auto is = [&](int body) { return b1 == body || b2 == body; };
     const bool robot1 = m->body_rootid[b1] == base_body;
     const bool robot2 = m->body_rootid[b2] == base_body;
-    if (is(object.body) && is(obstacle.body)) flags.object_touched_obstacle = true;
-    if ((robot1 && b2 == obstacle.body) || (robot2 && b1 == obstacle.body)) {
-      flags.robot_touched_obstacle = true;
+    const int o1 = ObjectOfBody(b1), o2 = ObjectOfBody(b2);
+    if (o1 >= 0 && o2 >= 0 && o1 != o2) {
+      const std::string& a = scene.objects[std::min(o1, o2)].name;
+      const std::string& b = scene.objects[std::max(o1, o2)].name;
+      if (!flags.ObjectsTouched(a, b)) flags.objects_touched.emplace_back(a, b);
+    }
+    for (auto [robot, o] : {std::pair{robot1, o2}, std::pair{robot2, o1}}) {
+      if (robot && o >= 0 && !flags.RobotTouched(scene.objects[o].name)) {
+        flags.robot_touched.push_back(scene.objects[o].name);
+      }
     }
     if ((robot1 && b2 == table_body) || (robot2 && b1 == table_body)) {
       flags.robot_touched_table = true;
@@ -87,6 +93,30 @@ int SimWorld::Impl::CameraIndex(const std::string& camera) const {
   std::string known;
   for (const std::string& c : camera_names) known += (known.empty() ? "" : ", ") + c;
   throw UsageError("SimWorld: unknown camera '" + camera + "'; expected one of: " + known);
+}
+
+int SimWorld::Impl::ObjectOfBody(int b) const {
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (objects[i].body == b) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+bool ContactFlags::ObjectsTouched(const std::string& a, const std::string& b) const {
+  return std::any_of(objects_touched.begin(), objects_touched.end(), [&](const auto& p) {
+    return (p.first == a && p.second == b) || (p.first == b && p.second == a);
+  });
+}
+
+bool ContactFlags::RobotTouched(const std::string& name) const {
+  return std::find(robot_touched.begin(), robot_touched.end(), name) != robot_touched.end();
+}
+
+const ObjectTruth* GroundTruth::FindObject(const std::string& name) const {
+  for (const ObjectTruth& o : objects) {
+    if (o.name == name) return &o;
+  }
+  return nullptr;
 }
 
 bool SimWorld::Impl::Touching(int body_a, int body_b) const {
@@ -182,7 +212,7 @@ std::vector<std::string> SimWorld::camera_names() const { return impl_->camera_n
 
 const SceneConfig& SimWorld::scene() const { return impl_->scene; }
 
-const ItemPlacements& SimWorld::placements() const { return impl_->placements; }
+const std::vector<PlanarPose>& SimWorld::placements() const { return impl_->placements; }
 
 const InstanceTruth& SimWorld::ReadInstanceTruth() const { return impl_->instance; }
 

@@ -114,7 +114,7 @@ class SimWorld final : public robot::RobotInterface {
   /// mass and friction). EVAL ONLY.
   const InstanceTruth& ReadInstanceTruth() const;
   /// The item placements sampled from the seed. EVAL ONLY.
-  const ItemPlacements& placements() const;
+  const std::vector<PlanarPose>& placements() const;
   /// The scene description this world was built from.
   const SceneConfig& scene() const;
   /// Render timings so far (diagnostics).

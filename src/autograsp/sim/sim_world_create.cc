@@ -174,6 +174,8 @@ void SimWorld::Impl::ApplyInstanceErrors(const InstanceErrorOptions& o, Rng& rng
   const int n = static_cast<int>(w.arm_qadr.size());
   w.encoder_offset = Eigen::VectorXd::Zero(n);
   t.camera_mount_error.assign(w.camera_ids.size(), Pose::Identity());
+  t.object_mass_scale.assign(w.objects.size(), 1.0);
+  t.object_friction_scale.assign(w.objects.size(), 1.0);
   if (!o.enabled) {
     t.encoder_offset_rad = w.encoder_offset;
     return;
@@ -202,12 +204,16 @@ void SimWorld::Impl::ApplyInstanceErrors(const InstanceErrorOptions& o, Rng& rng
   }
   for (int i = 0; i < n; ++i) w.encoder_offset[i] = rng.Normal(o.encoder_offset_sigma_rad);
   t.encoder_offset_rad = w.encoder_offset;
-  t.object_mass_scale = rng.Uniform(o.mass_scale_min, o.mass_scale_max);
-  t.object_friction_scale = rng.Uniform(o.friction_scale_min, o.friction_scale_max);
-  const int b = w.object.body;
-  m->body_mass[b] *= t.object_mass_scale;
-  for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] *= t.object_mass_scale;
-  m->geom_friction[3 * w.object.geom] *= t.object_friction_scale;
+  // Each object that moves gets its own mass and friction, in scene order.
+  for (size_t i = 0; i < w.objects.size(); ++i) {
+    const ItemIds& item = w.objects[i];
+    if (item.qpos_adr < 0) continue;  // fixed (mocap): neither matters
+    t.object_mass_scale[i] = rng.Uniform(o.mass_scale_min, o.mass_scale_max);
+    t.object_friction_scale[i] = rng.Uniform(o.friction_scale_min, o.friction_scale_max);
+    m->body_mass[item.body] *= t.object_mass_scale[i];
+    for (int k = 0; k < 3; ++k) m->body_inertia[3 * item.body + k] *= t.object_mass_scale[i];
+    m->geom_friction[3 * item.geom] *= t.object_friction_scale[i];
+  }
 }
 
 Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
@@ -265,9 +271,9 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   }
   w.table_body = r.Id(mjOBJ_BODY, s.table_body, "table.body");
   w.table_top_geom = r.BoxGeom(s.table_top_geom, "table.top_geom");
-  w.object = ResolveItem(r, m, s.object, "items.object");
-  w.obstacle = ResolveItem(r, m, s.obstacle, "items.obstacle");
-  w.pad = ResolveItem(r, m, s.pad, "items.pad");
+  for (size_t i = 0; i < s.objects.size(); ++i) {
+    w.objects.push_back(ResolveItem(r, m, s.objects[i].mjcf, "objects[" + std::to_string(i) + "]"));
+  }
   w.board_body = r.Id(mjOBJ_BODY, s.chessboard.body, "chessboard.body");
   if (w.board_body >= 0) {
     w.board_mocap = m->body_mocapid[w.board_body];
@@ -356,7 +362,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   w.noise_rng = Rng(master.NextSeed());
   w.fault_rng = Rng(master.NextSeed());
   Rng instance_rng(master.NextSeed());
-  w.placements = SampleItemPlacements(s, placement_seed);
+  w.placements = SampleObjectPlacements(s, placement_seed);
   w.ApplyInstanceErrors(options.instance_errors, instance_rng);
 
   if (options.randomize_lighting) {
@@ -405,9 +411,9 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   }
   AG_RETURN_IF_ERROR(r.status());
 
-  PlaceItem(m, d, w.object, w.placements.object, w.table_top_z_m);
-  PlaceItem(m, d, w.obstacle, w.placements.obstacle, w.table_top_z_m);
-  PlaceItem(m, d, w.pad, w.placements.pad, w.table_top_z_m);
+  for (size_t i = 0; i < w.objects.size(); ++i) {
+    PlaceItem(m, d, w.objects[i], w.placements[i], w.table_top_z_m);
+  }
   mj_forward(m, d);
 
   // Held chains: servos with gravity feed-forward, ctrl = q_hold + g(q_hold) / kp,

@@ -36,7 +36,7 @@ struct SimWorld::Impl {
   /// The robot package the scene names: which MJCF parts are the manipulator
   /// chain, its hand, the held chains and the cameras.
   std::unique_ptr<robot::RobotPackage> robot;
-  ItemPlacements placements;
+  std::vector<PlanarPose> placements;  ///< per scene object, drawn at creation
 
   mjModel* m = nullptr;
   mjData* d = nullptr;
@@ -46,7 +46,9 @@ struct SimWorld::Impl {
   int grip_site = -1;        ///< the tool frame G when it is a site, else -1
   int grip_body = -1;        ///< the tool frame G when it is a body (URDF tool link), else -1
   double table_top_z_m = 0;  ///< world z of the table's support plane
-  ItemIds object, obstacle, pad;
+  std::vector<ItemIds> objects;  ///< per scene object (SceneConfig::objects order)
+  /// The scene object index of MJCF body b, or -1.
+  int ObjectOfBody(int b) const;
   int board_body = -1, board_mocap = -1;
   bool board_visible = false;
 

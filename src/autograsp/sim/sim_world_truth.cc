@@ -40,14 +40,20 @@ GroundTruth SimWorld::ReadGroundTruth() const {
       w.grip_site >= 0
           ? MakePose(RowMajor(d->site_xmat + 9 * w.grip_site), Vec3(d->site_xpos + 3 * w.grip_site))
           : MakePose(RowMajor(d->xmat + 9 * w.grip_body), Vec3(d->xpos + 3 * w.grip_body));
-  t.object = Box(m, d, w.scene.object.body, w.object.geom);
-  t.obstacle = Box(m, d, w.scene.obstacle.body, w.obstacle.geom);
-  t.pad = Box(m, d, w.scene.pad.body, w.pad.geom);
+  for (size_t i = 0; i < w.objects.size(); ++i) {
+    const SceneObject& so = w.scene.objects[i];
+    ObjectTruth o;
+    o.name = so.name;
+    o.box = Box(m, d, so.mjcf.body, w.objects[i].geom);
+    for (size_t k = 0; k < w.objects.size(); ++k) {
+      if (k != i && w.Touching(w.objects[i].body, w.objects[k].body)) {
+        o.touching.push_back(w.scene.objects[k].name);
+      }
+    }
+    t.objects.push_back(std::move(o));
+  }
   t.table_top = Box(m, d, w.scene.table_body, w.table_top_geom);
   t.contacts = w.flags;
-  t.object_on_pad = w.Touching(w.object.body, w.pad.body);
-  const double cz = std::clamp(t.object.X_WO.linear()(2, 2), -1.0, 1.0);
-  t.object_tilt_rad = std::acos(cz);
   t.chessboard_visible = w.board_visible;
   t.X_W_board = MakePose(RowMajor(d->xmat + 9 * w.board_body), Vec3(d->xpos + 3 * w.board_body));
   return t;
@@ -101,11 +107,11 @@ const ChessboardSpec& SimWorld::chessboard_spec() const { return impl_->scene.ch
 
 void SimWorld::ClearTable() {
   Impl& w = *impl_;
-  // On the floor behind the robot (cameras look along +x), 0.3 m apart.
-  const ItemIds* items[3] = {&w.object, &w.obstacle, &w.pad};
-  for (int i = 0; i < 3; ++i) {
-    const ItemIds& item = *items[i];
-    const double p[3] = {-1.0, -0.3 + 0.3 * i, w.m->geom_size[3 * item.geom + 2] + 0.001};
+  // On the floor behind the robot (cameras look along +x), 0.3 m apart in a row.
+  for (size_t i = 0; i < w.objects.size(); ++i) {
+    const ItemIds& item = w.objects[i];
+    const double p[3] = {-1.0, -0.3 + 0.3 * static_cast<double>(i),
+                         w.m->geom_size[3 * item.geom + 2] + 0.001};
     if (item.qpos_adr >= 0) {
       mjtNum* q = w.d->qpos + item.qpos_adr;
       for (int k = 0; k < 3; ++k) q[k] = p[k];

@@ -26,6 +26,15 @@ using ActionPtr = std::unique_ptr<Action>;
 constexpr int kCaptureAttempts = 3;
 
 /// Reads a number port or returns its error from the enclosing factory.
+// The name of an object of the task's object library that a role port gives.
+#define AG_ROLE(var, ports, name, what)                           \
+  std::string var;                                                \
+  {                                                               \
+    Result<std::string> r_ = (ports).RequiredString(name, what);  \
+    if (!r_.ok()) return r_.status();                             \
+    var = *r_;                                                    \
+  }
+
 #define AG_PORT(var, ports, name, fallback, lo, hi)              \
   double var = 0;                                                \
   {                                                              \
@@ -366,13 +375,15 @@ class Lift : public Action {
 /// current centre, over the obstacle, to K2 h_object above the pad.
 class CarryOver : public Action {
  public:
-  CarryOver(double k1, double k2, double duration_s, double min_clearance_m)
-      : k1_(k1), k2_(k2), duration_s_(duration_s), min_clearance_m_(min_clearance_m) {}
+  CarryOver(std::string item, std::string obstacle, std::string target, double k1, double k2,
+            double duration_s, double min_clearance_m)
+      : item_(std::move(item)), obstacle_(std::move(obstacle)), target_(std::move(target)),
+        k1_(k1), k2_(k2), duration_s_(duration_s), min_clearance_m_(min_clearance_m) {}
   Status Run(TaskContext& ctx) override {
     if (!ctx.grasp) return Failed("no grasp planned");
-    Result<world::PerceivedItem> object = Item(ctx, "object");
-    Result<world::PerceivedItem> obstacle = Item(ctx, "obstacle");
-    Result<world::PerceivedItem> pad = Item(ctx, "pad");
+    Result<world::PerceivedItem> object = Item(ctx, item_);
+    Result<world::PerceivedItem> obstacle = Item(ctx, obstacle_);
+    Result<world::PerceivedItem> pad = Item(ctx, target_);
     if (!object.ok()) return object.status();
     if (!obstacle.ok()) return obstacle.status();
     if (!pad.ok()) return pad.status();
@@ -409,6 +420,7 @@ class CarryOver : public Action {
   }
 
  private:
+  std::string item_, obstacle_, target_;
   double k1_, k2_, duration_s_, min_clearance_m_;
 };
 
@@ -417,11 +429,12 @@ class CarryOver : public Action {
 /// pad's top.
 class Place : public Action {
  public:
-  Place(double gap_m, MotionLimits limits) : gap_m_(gap_m), limits_(limits) {}
+  Place(std::string item, std::string target, double gap_m, MotionLimits limits)
+      : item_(std::move(item)), target_(std::move(target)), gap_m_(gap_m), limits_(limits) {}
   Status Run(TaskContext& ctx) override {
     if (!ctx.grasp) return Failed("no grasp planned");
-    Result<world::PerceivedItem> object = Item(ctx, "object");
-    Result<world::PerceivedItem> pad = Item(ctx, "pad");
+    Result<world::PerceivedItem> object = Item(ctx, item_);
+    Result<world::PerceivedItem> pad = Item(ctx, target_);
     if (!object.ok()) return object.status();
     if (!pad.ok()) return pad.status();
     // From where the carry-over was planned to end (the controller's target),
@@ -439,6 +452,7 @@ class Place : public Action {
   }
 
  private:
+  std::string item_, target_;
   double gap_m_;
   MotionLimits limits_;
 };
@@ -500,7 +514,7 @@ void RegisterPickPlaceActions(ActionRegistry& reg) {
     return ActionPtr(new Perceive(static_cast<int>(attempts)));
   });
   reg.Register("InspectObject", [](PortReader& p) -> Result<ActionPtr> {
-    const std::string item = p.String("item", "object");
+    AG_ROLE(item, p, "item", "the object to look at");
     AG_PORT(h, p, "height_m", 0.30, 0.1, 0.8);
     AG_PORT(settle, p, "settle_s", 0.3, 0.0, 5.0);
     Result<MotionLimits> l = ReadLimits(p, 0.3, 0.5);
@@ -508,7 +522,7 @@ void RegisterPickPlaceActions(ActionRegistry& reg) {
     return ActionPtr(new InspectObject(item, h, settle, *l));
   });
   reg.Register("ComputeGrasp", [](PortReader& p) -> Result<ActionPtr> {
-    const std::string item = p.String("item", "object");
+    AG_ROLE(item, p, "item", "the object to grasp");
     AG_PORT(gh, p, "grasp_height_m", 0.038, 0.0, 0.3);
     AG_PORT(ph, p, "pregrasp_height_m", 0.12, 0.02, 0.5);
     return ActionPtr(new ComputeGrasp(item, gh, ph));
@@ -537,13 +551,18 @@ void RegisterPickPlaceActions(ActionRegistry& reg) {
     AG_PORT(k2, p, "k2", 0.6, 0.5, 5.0);
     AG_PORT(d, p, "duration_s", 4.0, 0.5, 30);
     AG_PORT(c, p, "min_clearance_m", 0.02, 0.0, 0.5);
-    return ActionPtr(new CarryOver(k1, k2, d, c));
+    AG_ROLE(item, p, "item", "the object held");
+    AG_ROLE(obstacle, p, "obstacle", "the object to carry it over");
+    AG_ROLE(target, p, "target", "the object to set it down on");
+    return ActionPtr(new CarryOver(item, obstacle, target, k1, k2, d, c));
   });
   reg.Register("Place", [](PortReader& p) -> Result<ActionPtr> {
     AG_PORT(gap, p, "gap_m", 0.002, -0.01, 0.05);
     Result<MotionLimits> l = ReadLimits(p, 0.04, 0.3);
     if (!l.ok()) return l.status();
-    return ActionPtr(new Place(gap, *l));
+    AG_ROLE(item, p, "item", "the object held");
+    AG_ROLE(target, p, "target", "the object to set it down on");
+    return ActionPtr(new Place(item, target, gap, *l));
   });
   reg.Register("Release", [](PortReader& p) -> Result<ActionPtr> {
     AG_PORT(timeout, p, "timeout_s", 2.0, 0.1, 30);

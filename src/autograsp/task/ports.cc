@@ -36,6 +36,15 @@ std::string PortReader::String(const std::string& port, const std::string& fallb
   return it == node_.attributes.end() ? fallback : it->second;
 }
 
+Result<std::string> PortReader::RequiredString(const std::string& port, const std::string& what) {
+  used_.insert(port);
+  auto it = node_.attributes.find(port);
+  if (it == node_.attributes.end() || it->second.empty()) {
+    return InvalidInput(Where() + "port '" + port + "' is required: " + what);
+  }
+  return it->second;
+}
+
 Status PortReader::CheckAllUsed() const {
   for (const auto& [key, value] : node_.attributes) {
     if (!used_.count(key)) {

@@ -18,6 +18,9 @@ class PortReader {
   Result<double> Number(const std::string& port, double fallback, double lo, double hi);
   /// A string port; `fallback` when absent.
   std::string String(const std::string& port, const std::string& fallback);
+  /// A string port the task file must give (e.g. the object a role names):
+  /// an error naming the port and `what` it is when absent or empty.
+  Result<std::string> RequiredString(const std::string& port, const std::string& what);
   /// Error if the node has a port that no accessor asked for (a typo).
   Status CheckAllUsed() const;
   /// "FILE:LINE: <Tag name=...>: "

@@ -12,6 +12,7 @@
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/perception/calibration.h"
 #include "autograsp/sim/sim_world.h"
+#include "autograsp/task/pick_place_actions.h"
 #include "autograsp/world/object_library.h"
 
 namespace autograsp::eval {
@@ -151,14 +152,15 @@ TEST(PickPlaceTrialTest, TickedSleepsHoldTheObjectBetweenBlockingActions) {
     <Sequence name="pick_place">
       <LoadCalibration/>
       <Perceive attempts="3"/>
-      <InspectObject item="object" height_m="0.30"/>
-      <ComputeGrasp item="object" grasp_height_m="0.038" pregrasp_height_m="0.12"/>
+      <InspectObject item="red_box" height_m="0.30"/>
+      <ComputeGrasp item="red_box" grasp_height_m="0.038" pregrasp_height_m="0.12"/>
       <Approach speed_mps="0.25" descend_speed_mps="0.06"/>
       <Grasp force_N="15" timeout_s="2"/>
       <Lift height_m="0.06"/>
       <SubTree ID="Settle" wait_ms="300"/>
-      <CarryOver k1="1.0" k2="0.6" duration_s="4" min_clearance_m="0.02"/>
-      <Place gap_m="0.002"/>
+      <CarryOver item="red_box" obstacle="blue_block" target="green_pad" k1="1.0" k2="0.6"
+                 duration_s="4" min_clearance_m="0.02"/>
+      <Place item="red_box" target="green_pad" gap_m="0.002"/>
       <Release timeout_s="2"/>
       <Retreat height_m="0.12" settle_s="0.5"/>
     </Sequence>
@@ -211,13 +213,50 @@ TEST(PickPlaceTrialTest, ObjectLibraryMatchesTheScene) {
   auto w = sim::SimWorld::Create(so);
   ASSERT_TRUE(w.ok());
   const sim::GroundTruth t = (*w)->ReadGroundTruth();
-  const std::map<std::string, sim::BoxTruth> boxes = {
-      {"object", t.object}, {"obstacle", t.obstacle}, {"pad", t.pad}};
-  for (const auto& [name, box] : boxes) {
-    auto spec = lib->Find(name);
-    ASSERT_TRUE(spec.ok()) << name;
-    EXPECT_LT((spec->size_m - 2 * box.half_size_m).norm(), 1e-6) << name;
+  ASSERT_EQ(t.objects.size(), lib->items.size());
+  for (const sim::ObjectTruth& o : t.objects) {
+    auto spec = lib->Find(o.name);
+    ASSERT_TRUE(spec.ok()) << o.name;
+    EXPECT_LT((spec->size_m - 2 * o.box.half_size_m).norm(), 1e-6) << o.name;
   }
+}
+
+TEST(PickPlaceTrialTest, TheTaskFileNamesTheRoles) {
+  auto tree = task::ParseTaskFile(kRoot + "/tasks/pick_place.xml");
+  ASSERT_TRUE(tree.ok()) << tree.status().ToString();
+  auto roles = ReadPickPlaceRoles(*tree);
+  ASSERT_TRUE(roles.ok()) << roles.status().ToString();
+  EXPECT_EQ(roles->item, "red_box");
+  EXPECT_EQ(roles->obstacle, "blue_block");
+  EXPECT_EQ(roles->target, "green_pad");
+  // No obstacle named: an error saying which role and where it comes from.
+  auto partial = task::ParseTaskString(R"(<root BTCPP_format="4"><BehaviorTree ID="T"><Sequence>
+      <ComputeGrasp item="red_box"/><Place item="red_box" target="green_pad"/>
+      </Sequence></BehaviorTree></root>)", "partial.xml");
+  ASSERT_TRUE(partial.ok()) << partial.status().ToString();
+  auto missing = ReadPickPlaceRoles(*partial);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.status().message().find("CarryOver obstacle"), std::string::npos)
+      << missing.status().message();
+  // Two actions naming different items for one role.
+  auto clash = task::ParseTaskString(R"(<root BTCPP_format="4"><BehaviorTree ID="T"><Sequence>
+      <ComputeGrasp item="red_box"/>
+      <CarryOver item="blue_block" obstacle="blue_block" target="green_pad"/>
+      </Sequence></BehaviorTree></root>)", "clash.xml");
+  ASSERT_TRUE(clash.ok()) << clash.status().ToString();
+  auto bad = ReadPickPlaceRoles(*clash);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("clash.xml:3"), std::string::npos) << bad.status().message();
+  // An action without its role port does not build.
+  task::ActionRegistry registry;
+  task::RegisterPickPlaceActions(registry);
+  auto no_role = task::ParseTaskString(R"(<root BTCPP_format="4"><BehaviorTree ID="T">
+      <Place gap_m="0.002"/></BehaviorTree></root>)", "no_role.xml");
+  ASSERT_TRUE(no_role.ok());
+  auto exe = task::ExecutableTree::Build(*no_role, registry);
+  ASSERT_FALSE(exe.ok());
+  EXPECT_NE(exe.status().message().find("port 'item' is required"), std::string::npos)
+      << exe.status().message();
 }
 
 TEST(PickPlaceTrialTest, BadInputsAreClearErrors) {

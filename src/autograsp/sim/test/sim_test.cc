@@ -20,6 +20,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The box of scene object `name` (fails the test if there is none).
+const autograsp::sim::BoxTruth& Box(const autograsp::sim::GroundTruth& t, const std::string& name) {
+  const autograsp::sim::ObjectTruth* o = t.FindObject(name);
+  if (!o) throw std::runtime_error("no scene object " + name);
+  return o->box;
+}
+
 const std::string kSourceDir = AUTOGRASP_SOURCE_DIR;
 const std::string kScene = kSourceDir + "/models/scenes/pick_place.json";
 
@@ -105,14 +112,14 @@ TEST(SceneConfig, LoadsShippedScene) {
 TEST(SceneConfig, MalformedFileNamesFileAndField) {
   TempDir dir;
   nlohmann::json j = ReadJson(kScene);
-  j["items"]["object"]["region"].erase("x");
+  j["objects"][0]["place"]["region"].erase("x");
   const fs::path bad = dir.path() / "bad_scene.json";
   WriteText(bad, j.dump());
   auto c = LoadSceneConfig(bad.string());
   ASSERT_FALSE(c.ok());
   EXPECT_EQ(c.status().code(), StatusCode::kInvalidInput);
   EXPECT_NE(c.status().message().find(bad.string()), std::string::npos) << c.status().message();
-  EXPECT_NE(c.status().message().find("items.object.region.x"), std::string::npos)
+  EXPECT_NE(c.status().message().find("objects[0].place.region.x"), std::string::npos)
       << c.status().message();
 
   j = ReadJson(kScene);
@@ -137,14 +144,14 @@ TEST(SimWorld, UnknownNameInSceneIsAnError) {
   nlohmann::json j = ReadJson(kScene);
   j["mjcf"] = kSourceDir + "/models/scenes/pick_place.xml";
   j["robot"] = kSourceDir + "/models/robots/baxter_like";
-  j["items"]["pad"]["geom"] = "no_such_geom";
+  j["objects"][1]["geom"] = "no_such_geom";
   const fs::path bad = dir.path() / "scene.json";
   WriteText(bad, j.dump());
   SimOptions o;
   o.scene_path = bad.string();
   auto w = SimWorld::Create(o);
   ASSERT_FALSE(w.ok());
-  EXPECT_NE(w.status().message().find("items.pad.geom"), std::string::npos) << w.status().message();
+  EXPECT_NE(w.status().message().find("objects[1].geom"), std::string::npos) << w.status().message();
   EXPECT_NE(w.status().message().find("no_such_geom"), std::string::npos);
 }
 
@@ -199,11 +206,14 @@ TEST(SimWorld, SameSeedSameSceneDifferentSeedDifferentScene) {
   auto a = MakeWorld(7), b = MakeWorld(7), c = MakeWorld(8);
   ASSERT_TRUE(a && b && c);
   const GroundTruth ta = a->ReadGroundTruth(), tb = b->ReadGroundTruth(), tc = c->ReadGroundTruth();
-  EXPECT_TRUE(ta.object.X_WO.isApprox(tb.object.X_WO, 1e-12));
-  EXPECT_TRUE(ta.obstacle.X_WO.isApprox(tb.obstacle.X_WO, 1e-12));
-  EXPECT_TRUE(ta.pad.X_WO.isApprox(tb.pad.X_WO, 1e-12));
-  EXPECT_GT((ta.object.X_WO.translation() - tc.object.X_WO.translation()).norm(), 1e-4);
-  EXPECT_GT((ta.pad.X_WO.translation() - tc.pad.X_WO.translation()).norm(), 1e-4);
+  for (const char* name : {"red_box", "blue_block", "green_pad"}) {
+    EXPECT_TRUE(Box(ta, name).X_WO.isApprox(Box(tb, name).X_WO, 1e-12)) << name;
+  }
+  EXPECT_GT((Box(ta, "red_box").X_WO.translation() - Box(tc, "red_box").X_WO.translation()).norm(),
+            1e-4);
+  EXPECT_GT(
+      (Box(ta, "green_pad").X_WO.translation() - Box(tc, "green_pad").X_WO.translation()).norm(),
+      1e-4);
 }
 
 TEST(SimWorld, ItemsInRegionsAndObstacleBetween) {
@@ -212,35 +222,41 @@ TEST(SimWorld, ItemsInRegionsAndObstacleBetween) {
     ASSERT_TRUE(w);
     const SceneConfig& s = w->scene();
     const GroundTruth t = w->ReadGroundTruth();
-    const Vec3 o = t.object.X_WO.translation(), p = t.pad.X_WO.translation(),
-               b = t.obstacle.X_WO.translation();
+    const Vec3 o = Box(t, "red_box").X_WO.translation(), p = Box(t, "green_pad").X_WO.translation(),
+               b = Box(t, "blue_block").X_WO.translation();
+    ASSERT_EQ(s.objects.size(), 3u);
+    const PlanarRegion& object_region = s.objects[0].placement.region;
+    const PlanarRegion& pad_region = s.objects[1].placement.region;
+    const double jitter = s.objects[2].placement.jitter_m;
+    EXPECT_EQ(s.objects[2].placement.kind, PlacementRule::Kind::kBetween);
     const double tol = 0.003;  // settling may nudge a free item by a little
-    EXPECT_GE(o.x(), s.object_region.x_min_m - tol);
-    EXPECT_LE(o.x(), s.object_region.x_max_m + tol);
-    EXPECT_GE(o.y(), s.object_region.y_min_m - tol);
-    EXPECT_LE(o.y(), s.object_region.y_max_m + tol);
-    EXPECT_GE(p.x(), s.pad_region.x_min_m - 1e-9);
-    EXPECT_LE(p.x(), s.pad_region.x_max_m + 1e-9);
-    EXPECT_GE(p.y(), s.pad_region.y_min_m - 1e-9);
-    EXPECT_LE(p.y(), s.pad_region.y_max_m + 1e-9);
+    EXPECT_GE(o.x(), object_region.x_min_m - tol);
+    EXPECT_LE(o.x(), object_region.x_max_m + tol);
+    EXPECT_GE(o.y(), object_region.y_min_m - tol);
+    EXPECT_LE(o.y(), object_region.y_max_m + tol);
+    EXPECT_GE(p.x(), pad_region.x_min_m - 1e-9);
+    EXPECT_LE(p.x(), pad_region.x_max_m + 1e-9);
+    EXPECT_GE(p.y(), pad_region.y_min_m - 1e-9);
+    EXPECT_LE(p.y(), pad_region.y_max_m + 1e-9);
     const Vec3 mid = 0.5 * (o + p);
-    EXPECT_LE(std::fabs(b.x() - mid.x()), s.obstacle_jitter_m + tol);
-    EXPECT_LE(std::fabs(b.y() - mid.y()), s.obstacle_jitter_m + tol);
+    EXPECT_LE(std::fabs(b.x() - mid.x()), jitter + tol);
+    EXPECT_LE(std::fabs(b.y() - mid.y()), jitter + tol);
     // At rest on the table top (z = 0.72), upright, untouched.
     const double top = t.table_top.X_WO.translation().z() + t.table_top.half_size_m.z();
     EXPECT_NEAR(top, 0.72, 1e-9);
-    EXPECT_NEAR(o.z(), top + t.object.half_size_m.z(), 1e-3);
-    EXPECT_NEAR(b.z(), top + t.obstacle.half_size_m.z(), 1e-3);
-    EXPECT_NEAR(p.z(), top + t.pad.half_size_m.z(), 1e-9);
-    EXPECT_LT(t.object_tilt_rad, 0.01);
-    EXPECT_FALSE(t.object_on_pad);
-    EXPECT_FALSE(t.contacts.object_touched_obstacle || t.contacts.robot_touched_obstacle ||
-                 t.contacts.robot_touched_table);
+    EXPECT_NEAR(o.z(), top + Box(t, "red_box").half_size_m.z(), 1e-3);
+    EXPECT_NEAR(b.z(), top + Box(t, "blue_block").half_size_m.z(), 1e-3);
+    EXPECT_NEAR(p.z(), top + Box(t, "green_pad").half_size_m.z(), 1e-9);
+    EXPECT_GT(Box(t, "red_box").X_WO.linear()(2, 2), std::cos(0.01));
+    EXPECT_TRUE(t.FindObject("red_box")->touching.empty());
+    EXPECT_TRUE(t.contacts.objects_touched.empty());
+    EXPECT_TRUE(t.contacts.robot_touched.empty());
+    EXPECT_FALSE(t.contacts.robot_touched_table);
     EXPECT_FALSE(t.chessboard_visible);
     // The sampled yaw shows in the object's pose.
-    const Mat3 R = t.object.X_WO.linear();
+    const Mat3 R = Box(t, "red_box").X_WO.linear();
     EXPECT_LT(
-        PeriodicAngleDistance(std::atan2(R(1, 0), R(0, 0)), w->placements().object.yaw_rad, M_PI),
+        PeriodicAngleDistance(std::atan2(R(1, 0), R(0, 0)), w->placements()[0].yaw_rad, M_PI),
         0.01);
   }
 }
@@ -265,7 +281,8 @@ TEST(SimWorld, RenderedItemsAppearWhereTheyProject) {
       const BoxTruth* box;
       int channel;  // 0 red, 1 green, 2 blue
     };
-    for (const Expect e : {Expect{&t.object, 0}, Expect{&t.pad, 1}, Expect{&t.obstacle, 2}}) {
+    for (const Expect e : {Expect{&Box(t, "red_box"), 0}, Expect{&Box(t, "green_pad"), 1},
+                           Expect{&Box(t, "blue_block"), 2}}) {
       double u = 0, v = 0;
       ASSERT_TRUE(Project(c, e.box->X_WO.translation(), &u, &v)) << cam << " " << e.box->name;
       ASSERT_TRUE(u > 2 && u < 637 && v > 2 && v < 477)
@@ -320,7 +337,8 @@ TEST(SimWorld, DepthMatchesTrueDistanceAlongTheOpticalAxis) {
       const Vec3 d = c.X_WC.linear() * Vec3((u - c.cx) / c.fx, (v - c.cy) / c.fy, 1.0);
       const Vec3 o = c.X_WC.translation();
       double expected = INFINITY;
-      for (const BoxTruth* b : {&t.table_top, &t.object, &t.obstacle, &t.pad}) {
+      for (const BoxTruth* b : {&t.table_top, &Box(t, "red_box"), &Box(t, "blue_block"),
+                                &Box(t, "green_pad")}) {
         expected = std::min(expected, RayBox(o, d, *b));
       }
       ASSERT_TRUE(std::isfinite(expected)) << cam;
@@ -507,7 +525,7 @@ TEST(SimWorld, BoardLaidExactlyOnTheClearedTableIsDetected) {
   w->ClearTable();
   for (int k = 0; k < 50; ++k) ASSERT_TRUE(w->Advance().ok());
   const GroundTruth t = w->ReadGroundTruth();
-  for (const BoxTruth* b : {&t.object, &t.obstacle, &t.pad}) {
+  for (const BoxTruth* b : {&Box(t, "red_box"), &Box(t, "blue_block"), &Box(t, "green_pad")}) {
     EXPECT_LT(b->X_WO.translation().x(), -0.5) << b->name << " should be off the table";
   }
   const ChessboardSpec& spec = w->chessboard_spec();
@@ -544,14 +562,21 @@ TEST(SimWorld, InstanceErrorsAreOnByDefaultSeededAndWhatTheyClaim) {
   ASSERT_EQ(ta.cameras.size(), 3u);
   EXPECT_TRUE(ta.encoder_offset_rad.isApprox(tb.encoder_offset_rad, 0)) << "same seed, same robot";
   EXPECT_FALSE(ta.encoder_offset_rad.isApprox(tc.encoder_offset_rad, 1e-6)) << "another seed";
-  EXPECT_DOUBLE_EQ(ta.object_mass_scale, tb.object_mass_scale);
-  EXPECT_GE(ta.object_mass_scale, 0.7);
-  EXPECT_LE(ta.object_mass_scale, 1.4);
-  EXPECT_GE(ta.object_friction_scale, 0.5);
-  EXPECT_LE(ta.object_friction_scale, 1.2);
+  // Per scene object (red box, green pad, blue block): the fixed pad keeps 1.
+  ASSERT_EQ(ta.object_mass_scale.size(), 3u);
+  EXPECT_EQ(ta.object_mass_scale, tb.object_mass_scale);
+  EXPECT_EQ(ta.object_mass_scale[1], 1.0);
+  EXPECT_EQ(ta.object_friction_scale[1], 1.0);
+  for (size_t i : {0u, 2u}) {
+    EXPECT_GE(ta.object_mass_scale[i], 0.7);
+    EXPECT_LE(ta.object_mass_scale[i], 1.4);
+    EXPECT_GE(ta.object_friction_scale[i], 0.5);
+    EXPECT_LE(ta.object_friction_scale[i], 1.2);
+  }
+  EXPECT_NE(ta.object_mass_scale[0], ta.object_mass_scale[2]) << "each object its own draw";
   EXPECT_FALSE(ideal->ReadInstanceTruth().enabled);
   // The scene itself does not change with the instance (its own stream).
-  EXPECT_EQ(a->placements().object.x_m, ideal->placements().object.x_m);
+  EXPECT_EQ(a->placements()[0].x_m, ideal->placements()[0].x_m);
   // Encoders read the true angle plus the offset (both arms rest at home).
   EXPECT_TRUE((a->ReadArmState().q - ideal->ReadArmState().q).isApprox(ta.encoder_offset_rad, 1e-9));
   for (size_t i = 0; i < ta.cameras.size(); ++i) {
