@@ -13,7 +13,7 @@ endforeach()
 set_target_properties(mujoco::mujoco PROPERTIES
                       INTERFACE_INCLUDE_DIRECTORIES "${_autograsp_mujoco_inc_ok}")
 
-autograsp_module(NAME sim DEPS autograsp::robot
+autograsp_module(NAME sim DEPS autograsp::robot autograsp::world
                  PRIVATE_DEPS mujoco::mujoco PkgConfig::OSMESA PkgConfig::TINYXML2
                               nlohmann_json::nlohmann_json
                  TEST_DEPS ${OpenCV_LIBS})

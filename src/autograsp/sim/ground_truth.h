@@ -14,7 +14,9 @@ namespace autograsp::sim {
 struct BoxTruth {
   std::string name;                 ///< MJCF body name
   Pose X_WO = Pose::Identity();     ///< pose of the box's geom frame (its centre) in W
-  Vec3 half_size_m = Vec3::Zero();  ///< along the box's x, y, z
+  /// Along the geom's x, y, z, m: a box's half-sizes; a cylinder's or
+  /// sphere's bounding box (r, r, half-height).
+  Vec3 half_size_m = Vec3::Zero();
 };
 
 /// A camera's true extrinsics and intrinsics in OpenCV's pinhole convention:

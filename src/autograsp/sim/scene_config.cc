@@ -40,14 +40,28 @@ SceneConfig Parse(const json& root, const std::string& json_path) {
   if (objects.empty()) throw FieldError{"objects", "expected at least one object"};
   for (const Reader& o : objects) {
     const std::string& field = o.path();
-    o.CheckKnownKeys({"name", "body", "geom", "place"});
+    o.CheckKnownKeys({"name", "body", "geom", "entry", "fixed", "place"});
     SceneObject obj;
     obj.name = o.String("name");
     if (obj.name.empty()) throw FieldError{field + ".name", "must not be empty"};
     if (c.FindObject(obj.name)) {
       throw FieldError{field + ".name", "object '" + obj.name + "' is listed twice"};
     }
-    obj.mjcf = ItemNames{o.String("body"), o.String("geom")};
+    if (o.Has("entry") == (o.Has("body") || o.Has("geom"))) {
+      throw FieldError{field, "expected either 'entry' (built from the object library) or "
+                              "'body' and 'geom' (in the MJCF)"};
+    }
+    if (o.Has("entry")) {
+      obj.entry = o.String("entry");
+      obj.fixed = o.Has("fixed") && o.Boolean("fixed");
+      obj.mjcf = ItemNames{obj.name, obj.name + "_geom"};
+      if (!top.Has("object_library")) {
+        throw FieldError{"object_library", "required: object " + obj.name + " names an entry"};
+      }
+    } else {
+      if (o.Has("fixed")) throw FieldError{field + ".fixed", "only for objects built from an entry"};
+      obj.mjcf = ItemNames{o.String("body"), o.String("geom")};
+    }
     const Reader place = o.Child("place");
     if (place.Has("region") == place.Has("between")) {
       throw FieldError{field + ".place", "expected exactly one of 'region' and 'between'"};
@@ -73,6 +87,9 @@ SceneConfig Parse(const json& root, const std::string& json_path) {
     c.objects.push_back(std::move(obj));
   }
 
+  if (top.Has("object_library")) {
+    c.object_library = (dir / top.String("object_library")).lexically_normal().string();
+  }
   c.robot_package = (dir / top.String("robot")).lexically_normal().string();
   if (top.Has("world_cameras")) c.world_cameras = top.Strings("world_cameras");
 

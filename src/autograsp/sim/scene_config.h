@@ -21,7 +21,7 @@ struct PlanarRegion {
 /// One item of the scene: its MJCF body and its (box) geom.
 struct ItemNames {
   std::string body;  ///< MJCF body (free joint, or mocap for a fixed item)
-  std::string geom;  ///< a box geom; its half-sizes are the item's ground-truth size
+  std::string geom;  ///< a box, cylinder or sphere geom: the item's ground-truth size
 };
 
 /// How an object's place on the table is drawn for each trial.
@@ -38,11 +38,16 @@ struct PlacementRule {
 
 /// One object of the scene: a name (the one the robot's object library and
 /// the task file use; truth and scoring use it too), its MJCF parts and its
-/// placement rule.
+/// placement rule. Either the scene's MJCF holds it (body and geom given), or
+/// the sim builds it from an entry of the scene's object library: a body
+/// `name` (free joint, or mocap if fixed) with one primitive geom `name`_geom
+/// of the entry's shape, extents, mass, friction and rgba.
 struct SceneObject {
   std::string name;
   ItemNames mjcf;
   PlacementRule placement;
+  std::string entry;   ///< object library entry to build it from; empty: in the MJCF
+  bool fixed = false;  ///< built objects: fixed to the table (mocap) rather than free
 };
 
 /// The chessboard used for calibration. Board frame: origin at an inner corner,
@@ -69,6 +74,9 @@ struct SceneConfig {
   /// The objects on the table, any number, in the order their placements
   /// are drawn (a kBetween rule names objects listed before it).
   std::vector<SceneObject> objects;
+  /// The object library the built objects come from (resolved against
+  /// json_path's directory); empty when every object is in the MJCF.
+  std::string object_library;
   /// The object named `name`, or nullptr.
   const SceneObject* FindObject(const std::string& name) const;
 

@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "autograsp/sim/sim_world_internal.h"
+#include "autograsp/sim/scene_objects_internal.h"
 #include "autograsp/sim/urdf_model_internal.h"
 
 namespace autograsp::sim {
@@ -45,6 +46,19 @@ class Resolver {
     return g;
   }
 
+  /// An object's geom: a box, cylinder (axis z) or sphere (GeomHalfExtents).
+  int ItemGeom(const std::string& name, const std::string& field) {
+    const int g = Id(mjOBJ_GEOM, name, field);
+    const bool primitive = g >= 0 && (m_->geom_type[g] == mjGEOM_BOX ||
+                                      m_->geom_type[g] == mjGEOM_CYLINDER ||
+                                      m_->geom_type[g] == mjGEOM_SPHERE);
+    if (g >= 0 && !primitive && status_.ok()) {
+      status_ = InvalidInput("scene file " + s_.json_path + ": field '" + field + "': geom '" +
+                             name + "' must be a box, cylinder or sphere");
+    }
+    return g;
+  }
+
   /// An element the robot description names; `field` is its field there.
   int RobotId(mjtObj type, const std::string& name, const std::string& description,
               const std::string& field) {
@@ -76,7 +90,7 @@ ItemIds ResolveItem(Resolver& r, const mjModel* m, const ItemNames& names,
                     const std::string& field) {
   ItemIds ids;
   ids.body = r.Id(mjOBJ_BODY, names.body, field + ".body");
-  ids.geom = r.BoxGeom(names.geom, field + ".geom");
+  ids.geom = r.ItemGeom(names.geom, field + ".geom");
   if (ids.body < 0 || ids.geom < 0) return ids;
   if (m->geom_bodyid[ids.geom] != ids.body)
     r.Fail(field + ".geom", "not a geom of body " + names.body);
@@ -144,7 +158,7 @@ void SetYawQuat(double yaw, mjtNum* wxyz) {
 void PlaceItem(const mjModel* m, mjData* d, const ItemIds& item, const PlanarPose& p,
                double table_top_z) {
   // A small gap so that nothing starts in penetration; settling closes it.
-  const double z = table_top_z + m->geom_size[3 * item.geom + 2] + 0.0005;
+  const double z = table_top_z + GeomHalfExtents(m, item.geom).z() + 0.0005;
   if (item.qpos_adr >= 0) {
     mjtNum* q = d->qpos + item.qpos_adr;
     q[0] = p.x_m;
@@ -238,7 +252,9 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
                                                package.status().message());
   }
   w.robot = std::make_unique<robot::RobotPackage>(std::move(package).value());
-  Result<mjModel*> loaded = internal::LoadSceneModel(s.mjcf_path, w.robot->model);
+  Result<std::string> built = internal::BuiltObjectsMjcf(s);
+  if (!built.ok()) return built.status();
+  Result<mjModel*> loaded = internal::LoadSceneModel(s.mjcf_path, w.robot->model, *built);
   if (!loaded.ok()) {
     return Status(loaded.status().code(),
                   "scene file " + s.json_path + ": field 'mjcf': " + loaded.status().message());

@@ -103,4 +103,18 @@ struct SimWorld::Impl {
   bool Touching(int body_a, int body_b) const;
 };
 
+/// Half-extents of primitive geom g's bounding box in its own frame, m: a
+/// box's half-sizes; a cylinder's (r, r, half-length); a sphere's (r, r, r).
+inline Vec3 GeomHalfExtents(const mjModel* m, int g) {
+  const mjtNum* s = m->geom_size + 3 * g;
+  switch (m->geom_type[g]) {
+    case mjGEOM_CYLINDER:
+      return Vec3(s[0], s[0], s[1]);
+    case mjGEOM_SPHERE:
+      return Vec3(s[0], s[0], s[0]);
+    default:
+      return Vec3(s[0], s[1], s[2]);
+  }
+}
+
 }  // namespace autograsp::sim

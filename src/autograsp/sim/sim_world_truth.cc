@@ -19,7 +19,7 @@ BoxTruth Box(const mjModel* m, const mjData* d, const std::string& name, int geo
   BoxTruth b;
   b.name = name;
   b.X_WO = GeomPose(d, geom);
-  b.half_size_m = Vec3(m->geom_size + 3 * geom);
+  b.half_size_m = GeomHalfExtents(m, geom);
   return b;
 }
 
@@ -111,7 +111,7 @@ void SimWorld::ClearTable() {
   for (size_t i = 0; i < w.objects.size(); ++i) {
     const ItemIds& item = w.objects[i];
     const double p[3] = {-1.0, -0.3 + 0.3 * static_cast<double>(i),
-                         w.m->geom_size[3 * item.geom + 2] + 0.001};
+                         GeomHalfExtents(w.m, item.geom).z() + 0.001};
     if (item.qpos_adr >= 0) {
       mjtNum* q = w.d->qpos + item.qpos_adr;
       for (int k = 0; k < 3; ++k) q[k] = p[k];

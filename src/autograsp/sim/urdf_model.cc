@@ -159,31 +159,54 @@ Result<std::string> UrdfToMjcf(const robot::RobotModel& robot) {
   return std::string(printer.CStr());
 }
 
-Result<mjModel*> LoadSceneModel(const std::string& mjcf_path, const robot::RobotModel& robot) {
+Result<mjModel*> LoadSceneModel(const std::string& mjcf_path, const robot::RobotModel& robot,
+                                const std::string& extra_bodies) {
   char error[1000] = "";
-  if (robot.format() != robot::ModelFormat::kUrdf) {
+  if (robot.format() != robot::ModelFormat::kUrdf && extra_bodies.empty()) {
     mjModel* m = mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof(error));
     if (!m) return InvalidInput("MuJoCo cannot load " + mjcf_path + ": " + error);
     return m;
   }
-  Result<std::string> mjcf = UrdfToMjcf(robot);
-  if (!mjcf.ok()) return mjcf.status();
   // mjVFS holds 2000 file names of 1000 bytes: too big for the stack.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
-  const std::string name = fs::path(robot.source_path()).filename().string();
-  const int size = static_cast<int>(mjcf->size());
-  if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), size) != 0) {
-    return Internal("cannot make the virtual file " + name + " for " + mjcf_path);
+  const auto add = [&](const std::string& name, const std::string& text) -> Status {
+    if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size())) != 0) {
+      return Internal("cannot make the virtual file " + name + " for " + mjcf_path);
+    }
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name.c_str())], text.data(), text.size());
+    return Status::Ok();
+  };
+  std::string what;
+  Status added = Status::Ok();
+  if (robot.format() == robot::ModelFormat::kUrdf) {
+    Result<std::string> mjcf = UrdfToMjcf(robot);
+    if (!mjcf.ok()) return mjcf.status();
+    const std::string name = fs::path(robot.source_path()).filename().string();
+    added = add(name, *mjcf);
+    what = " (its include of " + name + " is the URDF's MJCF)";
   }
-  const int id = mj_findFileVFS(vfs.get(), name.c_str());
-  std::memcpy(vfs->filedata[id], mjcf->data(), mjcf->size());
+  if (added.ok() && !extra_bodies.empty()) {
+    std::ifstream in(mjcf_path);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string scene = text.str();
+    const size_t at = scene.rfind("</worldbody>");
+    if (!in || at == std::string::npos) {
+      mj_deleteVFS(vfs.get());
+      return InvalidInput("scene model " + mjcf_path + ": cannot read it or it has no </worldbody>");
+    }
+    scene.insert(at, extra_bodies);
+    added = add(fs::path(mjcf_path).filename().string(), scene);
+    what += " (with the objects built from the object library)";
+  }
+  if (!added.ok()) {
+    mj_deleteVFS(vfs.get());
+    return added;
+  }
   mjModel* m = mj_loadXML(mjcf_path.c_str(), vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
-  if (!m) {
-    return InvalidInput("MuJoCo cannot load " + mjcf_path + " (its include of " + name +
-                        " is the URDF's MJCF): " + error);
-  }
+  if (!m) return InvalidInput("MuJoCo cannot load " + mjcf_path + what + ": " + error);
   return m;
 }
 

@@ -29,9 +29,13 @@ Result<std::string> UrdfToMjcf(const robot::RobotModel& robot);
 
 /// Loads the scene MJCF at `mjcf_path` with MuJoCo. When `robot` is URDF, the
 /// scene's <include file=".../NAME.urdf"> is served UrdfToMjcf(robot) through a
-/// virtual file (MuJoCo matches virtual files by base name). The caller owns
-/// the model (mj_deleteModel). Errors as UrdfToMjcf, and kInvalidInput with
-/// MuJoCo's message when the scene does not compile.
-Result<mjModel*> LoadSceneModel(const std::string& mjcf_path, const robot::RobotModel& robot);
+/// virtual file (MuJoCo matches virtual files by base name). Non-empty
+/// `extra_bodies` (MJCF <body> elements) go at the end of the scene's
+/// <worldbody>: the scene file's text with them is served as a virtual file of
+/// its own name. The caller owns the model (mj_deleteModel). Errors as
+/// UrdfToMjcf, and kInvalidInput with MuJoCo's message when the scene does not
+/// compile or has no </worldbody>.
+Result<mjModel*> LoadSceneModel(const std::string& mjcf_path, const robot::RobotModel& robot,
+                                const std::string& extra_bodies = "");
 
 }  // namespace autograsp::sim::internal

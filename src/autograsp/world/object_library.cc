@@ -49,6 +49,44 @@ Result<ObjectLibrary> LoadObjectLibrary(const std::string& path) {
       }
       s.size_m[k] = v;
     }
+    const std::string shape = e.value("shape", std::string("box"));
+    if (shape == "box") {
+      s.shape = ItemShape::kBox;
+    } else if (shape == "cylinder") {
+      s.shape = ItemShape::kCylinder;
+      if (std::fabs(s.size_m.x() - s.size_m.y()) > 1e-12) {
+        return InvalidInput(where + ".size_m: a cylinder's x and y extents (its diameter) differ");
+      }
+    } else if (shape == "sphere") {
+      s.shape = ItemShape::kSphere;
+      if ((s.size_m - Eigen::Vector3d::Constant(s.size_m.x())).norm() > 1e-12) {
+        return InvalidInput(where + ".size_m: a sphere's three extents (its diameter) differ");
+      }
+    } else {
+      return InvalidInput(where + ".shape '" + shape + "': expected box, cylinder or sphere");
+    }
+    const auto number = [&](const char* key, double lo, double hi, double* out) -> Status {
+      if (!e.contains(key)) return Status::Ok();
+      if (!e[key].is_number() || !std::isfinite(e[key].get<double>()) ||
+          e[key].get<double>() < lo || e[key].get<double>() > hi) {
+        return InvalidInput(where + "." + key + " must be a number in [" + std::to_string(lo) +
+                            ", " + std::to_string(hi) + "]");
+      }
+      *out = e[key];
+      return Status::Ok();
+    };
+    if (Status st = number("mass_kg", 1e-4, 100, &s.mass_kg); !st.ok()) return st;
+    if (Status st = number("friction", 0.01, 5, &s.friction); !st.ok()) return st;
+    if (e.contains("rgba")) {
+      const auto& c = e["rgba"];
+      if (!c.is_array() || c.size() != 4) return InvalidInput(where + ".rgba must be 4 numbers");
+      for (int k = 0; k < 4; ++k) {
+        if (!c[k].is_number() || !(c[k].get<double>() >= 0 && c[k].get<double>() <= 1)) {
+          return InvalidInput(where + ".rgba[" + std::to_string(k) + "] must be in [0, 1]");
+        }
+        s.rgba[k] = c[k];
+      }
+    }
     for (const auto& other : lib.items) {
       if (other.name == s.name) return InvalidInput(where + ".name '" + s.name + "' repeats");
     }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
@@ -682,4 +683,102 @@ TEST(SimWorld, DivergedPhysicsIsAnErrorNotACrash) {
 }
 
 }  // namespace
+}  // namespace autograsp::sim
+
+namespace autograsp::sim {
+
+// ---- objects built from an object library ------------------------------------------
+
+namespace {
+
+// pick_place.json plus four objects built from models/objects/tabletop_objects.json.
+nlohmann::json SceneWithBuiltObjects() {
+  nlohmann::json j = ReadJson(kScene);
+  j["mjcf"] = kSourceDir + "/models/scenes/pick_place.xml";
+  j["robot"] = kSourceDir + "/models/robots/baxter_like";
+  j["object_library"] = kSourceDir + "/models/objects/tabletop_objects.json";
+  const auto region = [](double x0, double x1, double y0, double y1) {
+    return nlohmann::json{{"region", {{"x", {x0, x1}}, {"y", {y0, y1}}, {"yaw", {0.0, 3.0}}}}};
+  };
+  j["objects"].push_back({{"name", "can"}, {"entry", "soup_can"}, {"place", region(0.93, 0.98, 0.15, 0.2)}});
+  j["objects"].push_back({{"name", "ball"}, {"entry", "tennis_ball"}, {"place", region(0.93, 0.98, -0.55, -0.5)}});
+  j["objects"].push_back({{"name", "crate"}, {"entry", "crate"},
+                          {"place", {{"between", {"can", "ball"}}, {"jitter_m", 0.01}}}});
+  j["objects"].push_back({{"name", "mat"}, {"entry", "place_mat"}, {"fixed", true},
+                          {"place", region(0.45, 0.47, 0.15, 0.17)}});
+  return j;
+}
+
+}  // namespace
+
+TEST(SimWorld, BuildsObjectsFromTheObjectLibrary) {
+  TempDir dir;
+  const fs::path path = dir.path() / "built.json";
+  WriteText(path, SceneWithBuiltObjects().dump());
+  SimOptions o;
+  o.scene_path = path.string();
+  o.seed = 3;
+  auto w = SimWorld::Create(o);
+  ASSERT_TRUE(w.ok()) << w.status().ToString();
+  const GroundTruth t = (*w)->ReadGroundTruth();
+  ASSERT_EQ(t.objects.size(), 7u);
+  const double top = t.table_top.X_WO.translation().z() + t.table_top.half_size_m.z();
+  // Independent answer: the library file's extents (full sizes) and the table top.
+  const std::map<std::string, Vec3> half = {{"can", Vec3(0.033, 0.033, 0.05)},
+                                            {"ball", Vec3(0.0335, 0.0335, 0.0335)},
+                                            {"crate", Vec3(0.06, 0.04, 0.03)},
+                                            {"mat", Vec3(0.075, 0.075, 0.002)}};
+  for (const auto& [name, h] : half) {
+    const BoxTruth& b = Box(t, name);
+    EXPECT_LT((b.half_size_m - h).norm(), 1e-9) << name;
+    EXPECT_NEAR(b.X_WO.translation().z(), top + h.z(), name == "mat" ? 1e-9 : 2e-3) << name;
+  }
+  const Vec3 can = Box(t, "can").X_WO.translation(), ball = Box(t, "ball").X_WO.translation();
+  const Vec3 crate = Box(t, "crate").X_WO.translation();
+  EXPECT_LT((crate.head<2>() - 0.5 * (can + ball).head<2>()).norm(), 0.01 * std::sqrt(2) + 3e-3);
+  EXPECT_GE(can.x(), 0.93 - 3e-3);
+  EXPECT_LE(can.y(), 0.2 + 3e-3);
+  // The hand-made items are where they were: the same seed, the same draws first.
+  SimOptions plain;
+  plain.scene_path = kScene;
+  plain.seed = 3;
+  auto p = SimWorld::Create(plain);
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ((*w)->placements()[0].x_m, (*p)->placements()[0].x_m);
+  // Every free built object has its own instance draw; the fixed mat none.
+  const InstanceTruth& inst = (*w)->ReadInstanceTruth();
+  ASSERT_EQ(inst.object_mass_scale.size(), 7u);
+  EXPECT_EQ(inst.object_mass_scale[6], 1.0);
+  EXPECT_NE(inst.object_mass_scale[3], 1.0);
+}
+
+TEST(SimWorld, BuiltObjectErrorsNameTheSceneAndTheObject) {
+  TempDir dir;
+  const fs::path path = dir.path() / "built.json";
+  nlohmann::json j = SceneWithBuiltObjects();
+  j["objects"][4]["entry"] = "no_such_entry";
+  WriteText(path, j.dump());
+  SimOptions o;
+  o.scene_path = path.string();
+  auto w = SimWorld::Create(o);
+  ASSERT_FALSE(w.ok());
+  EXPECT_NE(w.status().message().find("objects[4].entry"), std::string::npos) << w.status().message();
+  EXPECT_NE(w.status().message().find("no_such_entry"), std::string::npos) << w.status().message();
+  // An object both in the MJCF and built, or neither.
+  j = SceneWithBuiltObjects();
+  j["objects"][3]["body"] = "object";
+  WriteText(path, j.dump());
+  auto c = LoadSceneConfig(path.string());
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.status().message().find("objects[3]"), std::string::npos) << c.status().message();
+  // A between rule naming a later object.
+  j = SceneWithBuiltObjects();
+  j["objects"][5]["place"]["between"] = {"can", "mat"};
+  WriteText(path, j.dump());
+  c = LoadSceneConfig(path.string());
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.status().message().find("'mat' is not an object listed before"), std::string::npos)
+      << c.status().message();
+}
+
 }  // namespace autograsp::sim
