@@ -40,7 +40,11 @@ using Watchdog = std::function<Status()>;
 Pose MeasuredGripPose(TaskContext& ctx);
 
 /// Samples `path` (poses of G in B) into joint space from the measured joint
-/// angles, checking joint limits, steps and speeds before anything moves.
+/// angles, checking joint limits and steps before anything moves; a segment
+/// too fast for the robot's joint speed limits (its package's
+/// max_velocity_rad_s) is slowed down to them, and the arm's redundancy drifts
+/// toward the centres of its joint ranges as the tool travels
+/// (planning::SampleOptions).
 Result<planning::JointTrajectory> PlanPath(TaskContext& ctx, const planning::CartesianPath& path);
 
 /// A straight minimum-jerk line of G from its measured pose to X_BG_goal,

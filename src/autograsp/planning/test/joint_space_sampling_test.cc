@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "autograsp/robot/robot_model.h"
 
@@ -170,12 +173,26 @@ TEST(JointSpaceSamplingTest, UnreachableSegmentIsNamed) {
       << rj.status().message();
 }
 
-TEST(JointSpaceSamplingTest, TooFastSegmentExceedsVelocityLimit) {
+// Per joint, the peak |dq/dt| of a trajectory's interpolation, by central
+// differences on a fine grid (independent of the stored velocities).
+VectorXd DensePeakVelocity(const JointTrajectory& traj) {
+  const double h = 1e-4;
+  VectorXd peak = VectorXd::Zero(traj.num_joints());
+  for (double t = traj.start_time_s() + h; t < traj.end_time_s() - h; t += 0.002) {
+    const VectorXd v = (traj.Sample(t + h).q - traj.Sample(t - h).q) / (2 * h);
+    peak = peak.cwiseMax(v.cwiseAbs());
+  }
+  return peak;
+}
+
+TEST(JointSpaceSamplingTest, TooFastSegmentExceedsVelocityLimitWithoutTimeScaling) {
   const Pose X_TG_home = kX_BT.inverse() * RightArm().ForwardKinematics(HomeQ());
   CartesianPath path(X_TG_home);
   // 30 cm in 0.3 s: peak tool speed ~1.9 m/s.
   ASSERT_TRUE(path.AppendLine(sn::kRetreat, Translation(Vec3(0.3, 0, 0)) * X_TG_home, 0.3).ok());
-  auto r = SampleIntoJointSpace(path, RightArm(), HomeQ(), Options());
+  SampleOptions o = Options();
+  o.max_time_scale = 1;  // no slowing down
+  auto r = SampleIntoJointSpace(path, RightArm(), HomeQ(), o);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kLimitExceeded) << r.status().ToString();
   EXPECT_NE(r.status().message().find("segment 'retreat'"), std::string::npos);
@@ -183,7 +200,143 @@ TEST(JointSpaceSamplingTest, TooFastSegmentExceedsVelocityLimit) {
   // The same line slowed down is fine.
   CartesianPath slow(X_TG_home);
   ASSERT_TRUE(slow.AppendLine(sn::kRetreat, Translation(Vec3(0.3, 0, 0)) * X_TG_home, 3.0).ok());
-  EXPECT_TRUE(SampleIntoJointSpace(slow, RightArm(), HomeQ(), Options()).ok());
+  EXPECT_TRUE(SampleIntoJointSpace(slow, RightArm(), HomeQ(), o).ok());
+  // With time scaling allowed but not enough of it, the error says so.
+  CartesianPath medium(X_TG_home);
+  ASSERT_TRUE(medium.AppendLine(sn::kRetreat, Translation(Vec3(0.3, 0, 0)) * X_TG_home, 1.0).ok());
+  o.max_joint_velocity_radps = 0.1;
+  o.max_time_scale = 1.5;
+  auto r2 = SampleIntoJointSpace(medium, RightArm(), HomeQ(), o);
+  ASSERT_EQ(r2.status().code(), StatusCode::kLimitExceeded) << r2.status().ToString();
+  EXPECT_NE(r2.status().message().find("slow-down 1.5"), std::string::npos) << r2.status().message();
+}
+
+// A segment too fast for the speed limit is slowed down uniformly: the same
+// joint-space samples, its duration times r = (peak joint speed at the path's
+// timing) / limit, its peak joint speed the limit; a slow segment before it
+// keeps its timing.
+TEST(JointSpaceSamplingTest, TooFastSegmentIsTimeScaledToTheLimit) {
+  const Pose X_TG_home = kX_BT.inverse() * RightArm().ForwardKinematics(HomeQ());
+  CartesianPath path(X_TG_home);
+  ASSERT_TRUE(path.AppendLine(sn::kApproach, Translation(Vec3(0, 0, -0.05)) * X_TG_home, 2.0).ok());
+  // 30 cm in 1 s: peak tool speed 0.56 m/s.
+  ASSERT_TRUE(path.AppendLine(sn::kRetreat, Translation(Vec3(0.3, 0, 0)) * path.end_pose(), 1.0).ok());
+
+  // Unlimited: the path's own timing; its peak joint speed on the fast segment.
+  SampleOptions fast = Options();
+  fast.max_joint_velocity_radps = 1e3;
+  SampleDiagnostics diag_fast;
+  auto r_fast = SampleIntoJointSpace(path, RightArm(), HomeQ(), fast, &diag_fast);
+  ASSERT_TRUE(r_fast.ok()) << r_fast.status().ToString();
+  EXPECT_NEAR(r_fast->duration_s(), path.duration_s(), 1e-12);
+  EXPECT_EQ(diag_fast.segment_time_scales, std::vector<double>({1.0, 1.0}));
+  const VectorXd peak_fast = DensePeakVelocity(*r_fast);
+
+  SampleOptions o = Options();
+  o.max_joint_velocities_radps = VectorXd::Constant(7, 0.3);
+  o.max_joint_velocities_radps[0] = 0.2;  // per-joint limits
+  o.max_time_scale = 20;
+  SampleDiagnostics diag;
+  auto r = SampleIntoJointSpace(path, RightArm(), HomeQ(), o, &diag);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  const JointTrajectory& traj = *r;
+  const double ratio = peak_fast.cwiseQuotient(o.max_joint_velocities_radps).maxCoeff();
+  ASSERT_GT(ratio, 2.0);  // the fast segment really is too fast
+  ASSERT_EQ(diag.segment_time_scales.size(), 2u);
+  EXPECT_DOUBLE_EQ(diag.segment_time_scales[0], 1.0);
+  EXPECT_NEAR(diag.segment_time_scales[1], ratio, 0.02 * ratio);
+  EXPECT_NEAR(traj.duration_s(), 2.0 + 1.0 * diag.segment_time_scales[1], 1e-9);
+  ASSERT_EQ(traj.spans().size(), 2u);
+  EXPECT_DOUBLE_EQ(traj.spans()[0].t_end_s, 2.0);
+  EXPECT_DOUBLE_EQ(traj.spans()[1].t_start_s, 2.0);
+  EXPECT_NEAR(traj.spans()[1].t_end_s, traj.end_time_s(), 1e-9);
+  // Same geometry: the same samples in joint space.
+  ASSERT_EQ(traj.num_samples(), r_fast->num_samples());
+  for (int k = 0; k < traj.num_samples(); ++k) {
+    ASSERT_LT((traj.positions()[k] - r_fast->positions()[k]).norm(), 1e-12) << k;
+  }
+  // The peak joint speed of the interpolated motion is the limit (the joint
+  // that needed the largest slow-down reaches it, no joint exceeds its own).
+  const VectorXd peak = DensePeakVelocity(traj).cwiseQuotient(o.max_joint_velocities_radps);
+  EXPECT_NEAR(peak.maxCoeff(), 1.0, 0.02);
+  EXPECT_NEAR(diag.max_velocity_ratio, 1.0, 1e-9);
+  // Still at rest at both ends, and on the path.
+  EXPECT_LT(traj.velocities().back().norm(), 1e-12);
+  for (double t = 2.0; t < traj.end_time_s(); t += 0.05) {
+    const double t_path = 2.0 + (t - 2.0) / diag.segment_time_scales[1];
+    const Pose X_BG = RightArm().ForwardKinematics(traj.Sample(t).q);
+    EXPECT_LT((X_BG.translation() - (kX_BT * path.PoseAt(t_path)).translation()).norm(), 1e-3);
+  }
+}
+
+// Redundancy: while the tool travels, the self-motion drifts toward the
+// preferred posture; at a constrained minimum of |q - q_posture|^2 over the
+// self-motion (the known answer) the null-space part of q_posture - q is zero.
+// The tool's path is the same with and without it; at rest nothing drifts.
+TEST(JointSpaceSamplingTest, PostureDriftReachesTheSelfMotionOptimumOnThePath) {
+  const robot::ArmKinematics& arm = RightArm();
+  const Pose X_TG_home = kX_BT.inverse() * arm.ForwardKinematics(HomeQ());
+  CartesianPath path(X_TG_home);
+  // Out and back three times: 1.2 m of travel, ending where it started.
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(path.AppendLine(sn::kApproach, Translation(Vec3(0, 0.2, 0)) * X_TG_home, 1.5).ok());
+    ASSERT_TRUE(path.AppendLine(sn::kRetreat, X_TG_home, 1.5).ok());
+  }
+  auto null_space = [&](const VectorXd& q) {
+    const robot::Jacobian6X J = arm.Jacobian(q);
+    return Eigen::MatrixXd(Eigen::MatrixXd::Identity(7, 7) -
+                           J.completeOrthogonalDecomposition().pseudoInverse() * J);
+  };
+  // A preferred posture 1 rad along the self-motion from home.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(arm.Jacobian(HomeQ()), Eigen::ComputeFullV);
+  const VectorXd q_posture = HomeQ() + 1.0 * svd.matrixV().col(6);
+  auto null_gap = [&](const VectorXd& q) { return (null_space(q) * (q_posture - q)).norm(); };
+
+  SampleOptions off = Options();
+  off.posture_travel_m = 0;
+  auto r_off = SampleIntoJointSpace(path, arm, HomeQ(), off);
+  ASSERT_TRUE(r_off.ok()) << r_off.status().ToString();
+  SampleOptions on = Options();
+  on.posture_travel_m = 0.1;
+  on.q_posture = q_posture;
+  auto r_on = SampleIntoJointSpace(path, arm, HomeQ(), on);
+  ASSERT_TRUE(r_on.ok()) << r_on.status().ToString();
+  // Without q_posture: the centres of the joint ranges (models/robots/baxter_like/model.xml).
+  SampleOptions centres = on;
+  centres.q_posture.resize(0);
+  auto r_default = SampleIntoJointSpace(path, arm, HomeQ(), centres);
+  centres.q_posture = (VectorXd(7) << 0, -0.55, 0, 1.284, 0, 0.26165, 0).finished();
+  auto r_centres = SampleIntoJointSpace(path, arm, HomeQ(), centres);
+  ASSERT_TRUE(r_default.ok() && r_centres.ok());
+  EXPECT_LT((r_default->positions().back() - r_centres->positions().back()).norm(), 1e-9);
+
+  const double gap_start = null_gap(HomeQ());
+  const double gap_off = null_gap(r_off->positions().back());
+  const double gap_on = null_gap(r_on->positions().back());
+  ASSERT_GT(gap_start, 0.9);             // home is far from the optimum
+  EXPECT_GT(gap_off, 0.5 * gap_start);   // minimum norm keeps (about) the posture
+  // 12 e-foldings of travel: at the optimum, up to the drift's first-order
+  // lag behind it (the optimum moves with the tool; 0.019 here).
+  EXPECT_LT(gap_on, 0.04 * gap_start);
+  // The same tool path, samples and between them.
+  for (double t = 0; t <= path.duration_s(); t += 0.031) {
+    const Pose X_on = arm.ForwardKinematics(r_on->Sample(t).q);
+    EXPECT_LT((X_on.translation() - (kX_BT * path.PoseAt(t)).translation()).norm(), 1e-3) << t;
+    EXPECT_LT(RotationAngle(X_on.linear(), (kX_BT * path.PoseAt(t)).linear()), 5e-3) << t;
+  }
+  // The stored velocities include the drift: they integrate to the samples.
+  for (int k = 0; k + 1 < r_on->num_samples(); ++k) {
+    const double dt = r_on->times_s()[k + 1] - r_on->times_s()[k];
+    const VectorXd mid = 0.5 * (r_on->velocities()[k] + r_on->velocities()[k + 1]) * dt;
+    ASSERT_LT((mid - (r_on->positions()[k + 1] - r_on->positions()[k])).norm(), 2e-3) << k;
+  }
+
+  // A dwell: the tool rests, so the posture does not move.
+  CartesianPath dwell(X_TG_home);
+  ASSERT_TRUE(dwell.AppendDwell(sn::kGrasp, 1.0).ok());
+  auto r_dwell = SampleIntoJointSpace(dwell, arm, HomeQ(), on);
+  ASSERT_TRUE(r_dwell.ok());
+  for (const VectorXd& q : r_dwell->positions()) EXPECT_LT((q - HomeQ()).norm(), 1e-9);
 }
 
 TEST(JointSpaceSamplingTest, RejectsStartAwayFromArmAndBadOptions) {
