@@ -46,7 +46,7 @@ find_package(mujoco REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
-# libtorch 1.13 (Debian libtorch-dev): the orientation CNN (perception, private).
+# libtorch 1.13 (Debian libtorch-dev): the orientation CNN (perception/learned, private).
 find_package(Torch REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)

@@ -29,9 +29,9 @@
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/trial_recorder.h"
-#include "autograsp/perception/orientation_cnn.h"
-#include "autograsp/perception/orientation_cnn_training.h"
-#include "autograsp/perception/threads.h"
+#include "autograsp/perception/learned/orientation_cnn.h"
+#include "autograsp/perception/learned/orientation_cnn_training.h"
+#include "autograsp/perception/camera/threads.h"
 
 namespace ag = autograsp;
 

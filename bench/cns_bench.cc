@@ -17,8 +17,8 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "autograsp/perception/cns_image.h"
-#include "autograsp/perception/cns_response.h"
+#include "autograsp/perception/contour/cns_image.h"
+#include "autograsp/perception/contour/cns_response.h"
 
 namespace ag = autograsp;
 namespace perc = autograsp::perception;

@@ -14,10 +14,10 @@
 
 #include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/mug_clutter_scene.h"
-#include "autograsp/perception/cns_global_search.h"
-#include "autograsp/perception/cns_image.h"
-#include "autograsp/perception/cns_local_search.h"
-#include "autograsp/perception/mesh_model.h"
+#include "autograsp/perception/contour/cns_global_search.h"
+#include "autograsp/perception/contour/cns_image.h"
+#include "autograsp/perception/contour/cns_local_search.h"
+#include "autograsp/perception/contour/mesh_model.h"
 
 namespace ag = autograsp;
 namespace pc = autograsp::perception;

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "autograsp/perception/mesh_contour.h"
+#include "autograsp/perception/contour/mesh_contour.h"
 
 namespace ag = autograsp;
 namespace pc = autograsp::perception;

@@ -12,11 +12,11 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "autograsp/perception/calibration.h"
-#include "autograsp/perception/color_blob.h"
-#include "autograsp/perception/stereo.h"
-#include "autograsp/perception/stereo_box_locator.h"
-#include "autograsp/perception/threads.h"
+#include "autograsp/perception/camera/calibration.h"
+#include "autograsp/perception/color/color_blob.h"
+#include "autograsp/perception/stereo/stereo.h"
+#include "autograsp/perception/color/stereo_box_locator.h"
+#include "autograsp/perception/camera/threads.h"
 #include "autograsp/sim/sim_world.h"
 #include "autograsp/world/object_library.h"
 

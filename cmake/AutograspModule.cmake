@@ -4,14 +4,17 @@
 # One static library per module, built from every *.cc directly in the module
 # folder (except EXCLUDE_SOURCES, names without the folder), plus one GoogleTest
 # binary `autograsp_<name>_test` from test/*_test.cc. New files need no CMake
-# edit (CONFIGURE_DEPENDS re-globs on build).
+# edit (CONFIGURE_DEPENDS re-globs on build). A module folder may sit inside a
+# folder of modules (perception/camera/, NAME perception_camera): its headers
+# are autograsp/<folder below src/autograsp>/<file>.h.
 #
-# The honesty rule (docs/design.md): only sim/ and eval/ may include sim/
-# headers. The edge modules (AUTOGRASP_EDGE_MODULES) get src/ as their include
-# root. Every other module, an autonomy module, gets AUTOGRASP_AUTONOMY_INCLUDE_DIR
-# instead: a folder in the build tree holding autograsp/<module> as a symbolic
-# link to src/autograsp/<module> for the autonomy modules only, so that a
-# sim/ or eval/ header cannot be found from an autonomy target or its tests.
+# The honesty rule (docs/design.md): only sim/ and eval/ may include
+# sim/ headers. The edge modules (AUTOGRASP_EDGE_MODULES) get src/ as their
+# include root. Every other module, an autonomy module, gets
+# AUTOGRASP_AUTONOMY_INCLUDE_DIR instead: a folder in the build tree holding
+# autograsp/<folder> as a symbolic link to src/autograsp/<folder> for the
+# autonomy modules only, so that a sim/ or eval/ header cannot be
+# found from an autonomy target or its tests.
 # A target that links sim or eval inherits src/ from it (apps/, bench/, fuzz/).
 # An autonomy module's test that needs sim/ must say so: autograsp::sim in its
 # TEST_DEPS, with the reason in a comment there (no test needs it today).
@@ -25,8 +28,17 @@ function(autograsp_module)
     set(include_root ${PROJECT_SOURCE_DIR}/src)
   else()
     set(include_root ${AUTOGRASP_AUTONOMY_INCLUDE_DIR})
-    file(MAKE_DIRECTORY ${include_root}/autograsp)
-    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${include_root}/autograsp/${M_NAME} SYMBOLIC)
+    file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/src/autograsp ${CMAKE_CURRENT_SOURCE_DIR})
+    set(link ${include_root}/autograsp/${folder})
+    get_filename_component(link_parent ${link} DIRECTORY)
+    # In a build tree configured before a module folder became a folder of
+    # modules, its parent is still a link into the sources: replace it by a
+    # folder, or the new link would be made inside the source tree.
+    if(IS_SYMLINK ${link_parent})
+      file(REMOVE ${link_parent})
+    endif()
+    file(MAKE_DIRECTORY ${link_parent})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${link} SYMBOLIC)
   endif()
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
   foreach(name IN LISTS M_EXCLUDE_SOURCES)

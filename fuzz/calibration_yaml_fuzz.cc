@@ -1,4 +1,4 @@
-#include "autograsp/perception/calibration.h"
+#include "autograsp/perception/camera/calibration.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

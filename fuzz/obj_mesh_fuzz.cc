@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
-#include "autograsp/perception/mesh_contour.h"
-#include "autograsp/perception/mesh_edge_lut.h"
-#include "autograsp/perception/mesh_model.h"
+#include "autograsp/perception/contour/mesh_contour.h"
+#include "autograsp/perception/contour/mesh_edge_lut.h"
+#include "autograsp/perception/contour/mesh_model.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   namespace pc = autograsp::perception;

@@ -1,2 +1,2 @@
-autograsp_module(NAME eval DEPS autograsp::task autograsp::sim
+autograsp_module(NAME eval DEPS autograsp::task autograsp::perception_contour autograsp::sim
                  PRIVATE_DEPS nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -4,7 +4,7 @@
 
 #include "autograsp/common/rng.h"
 #include "autograsp/eval/board_views.h"
-#include "autograsp/perception/calibration.h"
+#include "autograsp/perception/camera/calibration.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_description.h"
 #include "autograsp/sim/sim_world.h"

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "autograsp/common/status.h"
-#include "autograsp/perception/calibration.h"
+#include "autograsp/perception/camera/calibration.h"
 #include "autograsp/task/camera_mount_calibration.h"
 
 namespace autograsp::sim {

@@ -12,8 +12,8 @@
 
 #include "autograsp/common/status.h"
 #include "autograsp/eval/board_views.h"
-#include "autograsp/perception/calibration.h"
-#include "autograsp/perception/cns_global_search.h"
+#include "autograsp/perception/camera/calibration.h"
+#include "autograsp/perception/contour/cns_global_search.h"
 
 namespace autograsp::eval {
 

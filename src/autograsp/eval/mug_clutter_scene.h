@@ -21,7 +21,7 @@
 
 #include "autograsp/common/status.h"
 #include "autograsp/math/pose.h"
-#include "autograsp/perception/cns_global_search.h"
+#include "autograsp/perception/contour/cns_global_search.h"
 #include "autograsp/robot/sensor_types.h"
 #include "autograsp/sim/ground_truth.h"
 

@@ -13,9 +13,9 @@
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/pick_place_trial.h"
-#include "autograsp/perception/cns_image.h"
-#include "autograsp/perception/mesh_edge_lut.h"
-#include "autograsp/perception/mesh_model.h"
+#include "autograsp/perception/contour/cns_image.h"
+#include "autograsp/perception/contour/mesh_edge_lut.h"
+#include "autograsp/perception/contour/mesh_model.h"
 #include "autograsp/sim/scene_renderer.h"
 
 namespace autograsp::eval {

@@ -27,7 +27,7 @@
 
 #include "autograsp/common/status.h"
 #include "autograsp/eval/report.h"
-#include "autograsp/perception/cns_local_search.h"
+#include "autograsp/perception/contour/cns_local_search.h"
 
 namespace autograsp::eval {
 

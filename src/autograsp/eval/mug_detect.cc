@@ -15,8 +15,8 @@
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/pick_place_trial.h"
-#include "autograsp/perception/cns_image.h"
-#include "autograsp/perception/mesh_contour.h"
+#include "autograsp/perception/contour/cns_image.h"
+#include "autograsp/perception/contour/mesh_contour.h"
 
 namespace autograsp::eval {
 namespace {

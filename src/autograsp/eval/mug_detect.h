@@ -25,7 +25,7 @@
 #include "autograsp/common/status.h"
 #include "autograsp/eval/mug_clutter_scene.h"
 #include "autograsp/eval/report.h"
-#include "autograsp/perception/cns_global_search.h"
+#include "autograsp/perception/contour/cns_global_search.h"
 
 namespace autograsp::eval {
 

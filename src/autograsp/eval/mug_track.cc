@@ -8,7 +8,7 @@
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/mug_detect.h"
-#include "autograsp/perception/cns_image.h"
+#include "autograsp/perception/contour/cns_image.h"
 
 namespace autograsp::eval {
 namespace {

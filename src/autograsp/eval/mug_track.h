@@ -33,7 +33,7 @@
 #include "autograsp/common/status.h"
 #include "autograsp/eval/mug_clutter_scene.h"
 #include "autograsp/eval/report.h"
-#include "autograsp/perception/cns_tracker.h"
+#include "autograsp/perception/contour/cns_tracker.h"
 
 namespace autograsp::eval {
 

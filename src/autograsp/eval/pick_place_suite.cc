@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "autograsp/perception/calibration.h"
+#include "autograsp/perception/camera/calibration.h"
 #include "autograsp/sim/sim_world.h"
 
 namespace autograsp::eval {

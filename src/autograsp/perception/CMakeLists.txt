@@ -1,20 +1,8 @@
+# Perception, one module per folder; dependencies point one way:
+#   camera <- stereo <- color <- learned;  camera <- contour
 # OpenCV and libtorch stay private: public headers take plain image structs.
-#
-# The AVX2 kernels (*_simd.cc, and the AVX2 blocks of cns_response.cc) exist only
-# on x86-64: elsewhere the *_simd.cc files are left out, AUTOGRASP_X86_SIMD is 0,
-# CnsHaveAvx2() is false and the scalar kernels run (simd_internal.h).
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  set(_autograsp_x86_simd 1)
-  set(_autograsp_simd_sources "")
-else()
-  set(_autograsp_x86_simd 0)
-  set(_autograsp_simd_sources cns_image_simd.cc mesh_contour_simd.cc)
-endif()
-autograsp_module(NAME perception DEPS autograsp::robot PRIVATE_DEPS ${OpenCV_LIBS} ${TORCH_LIBRARIES}
-                 EXCLUDE_SOURCES ${_autograsp_simd_sources})
-target_compile_definitions(autograsp_perception PRIVATE AUTOGRASP_X86_SIMD=${_autograsp_x86_simd})
-if(TARGET autograsp_perception_test)
-  # The kernel tests include the *_internal.h headers, which need the same value.
-  target_compile_definitions(autograsp_perception_test
-                             PRIVATE AUTOGRASP_X86_SIMD=${_autograsp_x86_simd})
-endif()
+add_subdirectory(camera)
+add_subdirectory(stereo)
+add_subdirectory(color)
+add_subdirectory(contour)
+add_subdirectory(learned)

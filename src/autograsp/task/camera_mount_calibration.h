@@ -9,8 +9,8 @@
 #include <cstdint>
 
 #include "autograsp/common/status.h"
-#include "autograsp/perception/calibration.h"
-#include "autograsp/perception/hand_eye.h"
+#include "autograsp/perception/camera/calibration.h"
+#include "autograsp/perception/camera/hand_eye.h"
 #include "autograsp/task/motion.h"
 
 namespace autograsp::task {

@@ -5,9 +5,9 @@
 #include "autograsp/control/gripper_controller.h"
 #include "autograsp/control/joint_controller.h"
 #include "autograsp/common/log.h"
-#include "autograsp/perception/calibration.h"
-#include "autograsp/perception/orientation_cnn.h"
-#include "autograsp/perception/orientation_estimator.h"
+#include "autograsp/perception/camera/calibration.h"
+#include "autograsp/perception/learned/orientation_cnn.h"
+#include "autograsp/perception/color/orientation_estimator.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_package.h"
 

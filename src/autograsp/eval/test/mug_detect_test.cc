@@ -15,9 +15,9 @@
 
 #include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/mug_clutter_scene.h"
-#include "autograsp/perception/cns_image.h"
-#include "autograsp/perception/cns_tracker.h"
-#include "autograsp/perception/mesh_model.h"
+#include "autograsp/perception/contour/cns_image.h"
+#include "autograsp/perception/contour/cns_tracker.h"
+#include "autograsp/perception/contour/mesh_model.h"
 
 namespace ag = autograsp;
 namespace ev = autograsp::eval;

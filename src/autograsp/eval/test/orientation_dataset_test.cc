@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "autograsp/eval/orientation_suite.h"
-#include "autograsp/perception/orientation_cnn.h"
-#include "autograsp/perception/orientation_cnn_training.h"
-#include "autograsp/perception/orientation_estimator.h"
+#include "autograsp/perception/learned/orientation_cnn.h"
+#include "autograsp/perception/learned/orientation_cnn_training.h"
+#include "autograsp/perception/color/orientation_estimator.h"
 
 namespace autograsp::eval {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
-#include "autograsp/perception/calibration.h"
+#include "autograsp/perception/camera/calibration.h"
 #include "autograsp/sim/sim_world.h"
 #include "autograsp/world/object_library.h"
 
