@@ -46,7 +46,8 @@ find_package(mujoco REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
-# libtorch 1.13 (Debian libtorch-dev): the orientation CNN (perception/learned, private).
+# libtorch 1.13 (Debian libtorch-dev): the orientation CNN (perception/learned and
+# learning, private).
 find_package(Torch REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
@@ -73,6 +74,7 @@ add_subdirectory(src/autograsp/planning)
 add_subdirectory(src/autograsp/control)
 add_subdirectory(src/autograsp/task)
 add_subdirectory(src/autograsp/sim)
+add_subdirectory(src/autograsp/learning)
 add_subdirectory(src/autograsp/eval)
 add_subdirectory(apps)
 if(AUTOGRASP_BUILD_TESTS)

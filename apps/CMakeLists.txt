@@ -2,4 +2,5 @@
 file(GLOB autograsp_app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(autograsp ${autograsp_app_srcs})
 target_include_directories(autograsp PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(autograsp PRIVATE autograsp::eval CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(autograsp PRIVATE autograsp::eval autograsp::learning CLI11::CLI11
+                      nlohmann_json::nlohmann_json)

@@ -29,9 +29,9 @@
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/trial_recorder.h"
-#include "autograsp/perception/learned/orientation_cnn.h"
-#include "autograsp/perception/learned/orientation_cnn_training.h"
+#include "autograsp/learning/orientation_cnn_training.h"
 #include "autograsp/perception/camera/threads.h"
+#include "autograsp/perception/learned/orientation_cnn.h"
 
 namespace ag = autograsp;
 
@@ -418,7 +418,7 @@ int main(int argc, char** argv) {
 
   if (*tr_or) {
     ag::perception::SetCnnThreads(tr_threads);
-    ag::perception::OrientationTrainingOptions o;
+    ag::learning::OrientationTrainingOptions o;
     auto head = ag::perception::ParseOrientationCnnOutput(tr_output);
     if (!head.ok()) return Fail(head.status());
     o.architecture.output = *head;
@@ -426,13 +426,13 @@ int main(int argc, char** argv) {
     o.seed = tr_seed;
     o.batch_size = tr_batch;
     o.max_steps_per_epoch = tr_steps;
-    auto set = ag::perception::LoadOrientationTrainingSet(ag::eval::ResolvePath(root, tr_data));
+    auto set = ag::learning::LoadOrientationTrainingSet(ag::eval::ResolvePath(root, tr_data));
     if (!set.ok()) return Fail(set.status());
     std::fprintf(stderr, "data: %zu train, %zu val, %zu test (%d skipped: no red blob)\n",
                  set->train.size(), set->val.size(), set->test.size(), set->skipped);
     const std::string out = ag::eval::ResolvePath(root, tr_out);
-    auto r = ag::perception::TrainOrientationCnn(
-        *set, o, out, [&](const ag::perception::OrientationEpochReport& e) {
+    auto r = ag::learning::TrainOrientationCnn(
+        *set, o, out, [&](const ag::learning::OrientationEpochReport& e) {
           std::fprintf(stderr,
                        "epoch %4d/%d  loss %10.4f  train ME %7.3f deg  val ME %7.3f deg  val p95 "
                        "%7.3f deg  (%.1f s)\n",

@@ -13,10 +13,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "autograsp/perception/camera/calibration.h"
-#include "autograsp/perception/color/color_blob.h"
-#include "autograsp/perception/stereo/stereo.h"
-#include "autograsp/perception/color/stereo_box_locator.h"
 #include "autograsp/perception/camera/threads.h"
+#include "autograsp/perception/color/color_blob.h"
+#include "autograsp/perception/color/stereo_box_locator.h"
+#include "autograsp/perception/stereo/stereo.h"
 #include "autograsp/sim/sim_world.h"
 #include "autograsp/world/object_library.h"
 

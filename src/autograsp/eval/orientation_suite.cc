@@ -7,8 +7,8 @@
 
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/pick_place_trial.h"
-#include "autograsp/perception/learned/orientation_cnn.h"
 #include "autograsp/perception/color/orientation_estimator.h"
+#include "autograsp/perception/learned/orientation_cnn.h"
 
 namespace autograsp::eval {
 

@@ -2,12 +2,12 @@
 
 #include <filesystem>
 
+#include "autograsp/common/log.h"
 #include "autograsp/control/gripper_controller.h"
 #include "autograsp/control/joint_controller.h"
-#include "autograsp/common/log.h"
 #include "autograsp/perception/camera/calibration.h"
-#include "autograsp/perception/learned/orientation_cnn.h"
 #include "autograsp/perception/color/orientation_estimator.h"
+#include "autograsp/perception/learned/orientation_cnn.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_package.h"
 

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "autograsp/eval/orientation_suite.h"
-#include "autograsp/perception/learned/orientation_cnn.h"
-#include "autograsp/perception/learned/orientation_cnn_training.h"
+#include "autograsp/learning/orientation_cnn_training.h"
 #include "autograsp/perception/color/orientation_estimator.h"
+#include "autograsp/perception/learned/orientation_cnn.h"
 
 namespace autograsp::eval {
 namespace {
@@ -65,8 +65,7 @@ TEST(OrientationDataset, WritesImagesAndLabelsTheTrainerReads) {
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 12);
   EXPECT_TRUE(fs::is_regular_file(dir / "images" / "000011.png"));
-  Result<perception::OrientationTrainingSet> set =
-      perception::LoadOrientationTrainingSet(dir.string());
+  Result<learning::OrientationTrainingSet> set = learning::LoadOrientationTrainingSet(dir.string());
   ASSERT_TRUE(set.ok()) << set.status().ToString();
   EXPECT_EQ(set->train.size() + set->val.size() + set->test.size() + set->skipped, 12u);
   EXPECT_GT(set->train.size(), 0u);

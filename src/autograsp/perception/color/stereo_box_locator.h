@@ -10,8 +10,8 @@
 
 #include "autograsp/common/status.h"
 #include "autograsp/math/pose.h"
-#include "autograsp/perception/color/box_localizer.h"
 #include "autograsp/perception/camera/calibration.h"
+#include "autograsp/perception/color/box_localizer.h"
 #include "autograsp/perception/color/color_blob.h"
 #include "autograsp/robot/sensor_types.h"
 

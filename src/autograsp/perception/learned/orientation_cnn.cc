@@ -177,23 +177,6 @@ torch::Tensor DecodeAngleDeg(const torch::Tensor& raw, OrientationCnnOutput outp
   return torch::remainder(a, 180.0);
 }
 
-torch::Tensor PeriodicSquaredErrorDeg2(const torch::Tensor& predicted_deg,
-                                       const torch::Tensor& true_deg) {
-  const torch::Tensor d = torch::remainder(predicted_deg - true_deg, 180.0);
-  const torch::Tensor e = torch::min(d, 180.0 - d);
-  return e * e;
-}
-
-torch::Tensor TrainingLoss(const torch::Tensor& raw, const torch::Tensor& true_deg,
-                           OrientationCnnOutput output) {
-  if (output == OrientationCnnOutput::kAngleModulo180) {
-    return PeriodicSquaredErrorDeg2(raw.select(1, 0), true_deg).mean();
-  }
-  const torch::Tensor t2 = true_deg * (M_PI / 90.0);
-  const torch::Tensor target = torch::stack({torch::cos(t2), torch::sin(t2)}, 1);
-  return (raw - target).pow(2).sum(1).mean();
-}
-
 namespace {
 constexpr int64_t kFormatVersion = 1;
 }

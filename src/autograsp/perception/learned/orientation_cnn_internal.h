@@ -1,6 +1,6 @@
 #pragma once
 /// The orientation network as a libtorch module, shared by inference
-/// (orientation_cnn.cc) and training (orientation_cnn_training.cc). Heavy
+/// (orientation_cnn.cc) and training (learning/orientation_cnn_training.cc). Heavy
 /// header (torch): include from .cc files only.
 #include <torch/torch.h>
 
@@ -25,15 +25,6 @@ TORCH_MODULE(OrientationNet);
 
 /// Angles (deg, [0, 180)) from forward()'s output, [N].
 torch::Tensor DecodeAngleDeg(const torch::Tensor& raw, OrientationCnnOutput output);
-
-/// Eq. 6 per sample: min(d, 180 - d)^2, d = (predicted - truth) mod 180, deg^2, [N].
-torch::Tensor PeriodicSquaredErrorDeg2(const torch::Tensor& predicted_deg,
-                                       const torch::Tensor& true_deg);
-
-/// The training loss of a batch (mean): eq. 6 on the decoded angle for
-/// kAngleModulo180; squared error of (cos 2t, sin 2t) for kDoubleAngleVector.
-torch::Tensor TrainingLoss(const torch::Tensor& raw, const torch::Tensor& true_deg,
-                           OrientationCnnOutput output);
 
 /// Writes the network and its architecture to `path` (torch archive).
 Status SaveOrientationNet(OrientationNet& net, const std::string& path);

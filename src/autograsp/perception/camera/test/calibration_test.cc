@@ -6,8 +6,8 @@
 #include <opencv2/calib3d.hpp>
 
 #include "autograsp/perception/camera/calibration_internal.h"
-#include "autograsp/perception/stereo/stereo.h"
 #include "autograsp/perception/camera/test/stereo_rig.h"
+#include "autograsp/perception/stereo/stereo.h"
 
 namespace autograsp::perception {
 namespace {

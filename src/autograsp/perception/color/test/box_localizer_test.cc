@@ -4,10 +4,10 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "autograsp/perception/color/color_blob.h"
-#include "autograsp/perception/stereo/stereo.h"
-#include "autograsp/perception/color/stereo_box_locator.h"
 #include "autograsp/perception/camera/test/stereo_rig.h"
+#include "autograsp/perception/color/color_blob.h"
+#include "autograsp/perception/color/stereo_box_locator.h"
+#include "autograsp/perception/stereo/stereo.h"
 
 namespace autograsp::perception {
 namespace {

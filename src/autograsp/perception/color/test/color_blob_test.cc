@@ -6,8 +6,8 @@
 #include <random>
 
 #include "autograsp/math/pose.h"
-#include "autograsp/perception/color/orientation_estimator.h"
 #include "autograsp/perception/camera/test/synthetic_images.h"
+#include "autograsp/perception/color/orientation_estimator.h"
 
 namespace autograsp::perception {
 namespace {

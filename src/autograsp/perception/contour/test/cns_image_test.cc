@@ -7,8 +7,8 @@
 #include <functional>
 #include <random>
 
-#include "autograsp/perception/contour/test/gray_images.h"
 #include "autograsp/perception/camera/test/synthetic_images.h"
+#include "autograsp/perception/contour/test/gray_images.h"
 
 namespace autograsp::perception {
 namespace {

@@ -1,5 +1,5 @@
 // Training of the orientation CNN (paper 002, Sec. 3.3).
-#include "autograsp/perception/learned/orientation_cnn_training.h"
+#include "autograsp/learning/orientation_cnn_training.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,8 +16,34 @@
 #include "autograsp/common/rng.h"
 #include "autograsp/perception/learned/orientation_cnn_internal.h"
 
-namespace autograsp::perception {
+namespace autograsp::learning {
 namespace {
+
+namespace internal = perception::internal;
+using perception::ColorBlob;
+using perception::ColorBlobOptions;
+using perception::OrientationInputFromContour;
+using perception::PeriodicAngleErrorDeg;
+
+/// Eq. 6 per sample: min(d, 180 - d)^2, d = (predicted - truth) mod 180, deg^2, [N].
+torch::Tensor PeriodicSquaredErrorDeg2(const torch::Tensor& predicted_deg,
+                                       const torch::Tensor& true_deg) {
+  const torch::Tensor d = torch::remainder(predicted_deg - true_deg, 180.0);
+  const torch::Tensor e = torch::min(d, 180.0 - d);
+  return e * e;
+}
+
+/// The training loss of a batch (mean): eq. 6 on the decoded angle for
+/// kAngleModulo180; squared error of (cos 2t, sin 2t) for kDoubleAngleVector.
+torch::Tensor TrainingLoss(const torch::Tensor& raw, const torch::Tensor& true_deg,
+                           perception::OrientationCnnOutput output) {
+  if (output == perception::OrientationCnnOutput::kAngleModulo180) {
+    return PeriodicSquaredErrorDeg2(raw.select(1, 0), true_deg).mean();
+  }
+  const torch::Tensor t2 = true_deg * (M_PI / 90.0);
+  const torch::Tensor target = torch::stack({torch::cos(t2), torch::sin(t2)}, 1);
+  return (raw - target).pow(2).sum(1).mean();
+}
 
 std::vector<std::string> SplitCsvLine(const std::string& line) {
   std::vector<std::string> out;
@@ -56,7 +82,7 @@ std::vector<double> Errors(internal::OrientationNet& net,
     const torch::Tensor y = torch::tensor(
         std::vector<double>(labels_deg.begin() + i, labels_deg.begin() + i + n), torch::kFloat);
     const torch::Tensor raw = net->forward(x);
-    loss_sum += internal::TrainingLoss(raw, y, net->arch.output).item<double>() * n;
+    loss_sum += TrainingLoss(raw, y, net->arch.output).item<double>() * n;
     const torch::Tensor pred = internal::DecodeAngleDeg(raw, net->arch.output);
     for (size_t k = 0; k < n; ++k) {
       errors.push_back(PeriodicAngleErrorDeg(pred[k].item<double>(), labels_deg[i + k]));
@@ -285,7 +311,7 @@ Result<OrientationTrainingResult> TrainOrientationCnn(
       const torch::Tensor y = torch::tensor(labels, torch::kFloat);
       optimizer.zero_grad();
       const torch::Tensor raw = net->forward(x);
-      const torch::Tensor loss = internal::TrainingLoss(raw, y, o.architecture.output);
+      const torch::Tensor loss = TrainingLoss(raw, y, o.architecture.output);
       loss.backward();
       optimizer.step();
       loss_sum += loss.item<double>() * n;
@@ -335,7 +361,7 @@ Result<double> PeriodicMseDeg2(const std::vector<double>& predicted_deg,
   AG_RETURN_IF_ERROR(PairsCheck(predicted_deg, true_deg).status());
   const torch::Tensor p = torch::tensor(predicted_deg, torch::kDouble);
   const torch::Tensor t = torch::tensor(true_deg, torch::kDouble);
-  return internal::PeriodicSquaredErrorDeg2(p, t).mean().item<double>();
+  return PeriodicSquaredErrorDeg2(p, t).mean().item<double>();
 }
 
 Result<double> PeriodicMeanErrorDeg(const std::vector<double>& predicted_deg,
@@ -347,4 +373,4 @@ Result<double> PeriodicMeanErrorDeg(const std::vector<double>& predicted_deg,
   return sum / predicted_deg.size();
 }
 
-}  // namespace autograsp::perception
+}  // namespace autograsp::learning

@@ -14,7 +14,7 @@
 #include "autograsp/perception/color/color_blob.h"
 #include "autograsp/perception/learned/orientation_cnn.h"
 
-namespace autograsp::perception {
+namespace autograsp::learning {
 
 /// One labelled sample: the object's outer contour in its image, px, and the
 /// true image angle, deg in [0, 180).
@@ -36,15 +36,16 @@ struct OrientationTrainingSet {
 /// malformed row (missing column, angle not a number in [0, 180], split not
 /// train/val/test) or an unreadable image; InvalidInput if no train sample remains.
 Result<OrientationTrainingSet> LoadOrientationTrainingSet(
-    const std::string& dir, const ColorBlobOptions& blob = CnnBlobOptions());
+    const std::string& dir,
+    const perception::ColorBlobOptions& blob = perception::CnnBlobOptions());
 
 /// Options of TrainOrientationCnn.
 struct OrientationTrainingOptions {
-  OrientationCnnArchitecture architecture;  ///< layer widths and head
-  int epochs = 40;                          ///< passes over the train split, >= 1
-  int batch_size = 64;                      ///< samples per step, >= 1
-  double learning_rate = 0.002;             ///< Adamax step size (the paper's), > 0
-  uint64_t seed = 1;                        ///< initial weights, shuffling, augmentation
+  perception::OrientationCnnArchitecture architecture;  ///< layer widths and head
+  int epochs = 40;                                      ///< passes over the train split, >= 1
+  int batch_size = 64;                                  ///< samples per step, >= 1
+  double learning_rate = 0.002;                         ///< Adamax step size (the paper's), > 0
+  uint64_t seed = 1;             ///< initial weights, shuffling, augmentation
   bool augment_rotation = true;  ///< rotate each train sample by U[-180, 180) deg per epoch
   int max_steps_per_epoch = 0;   ///< 0 = the whole split (tests use a few)
   /// InvalidInput naming the field if one is out of range.
@@ -73,7 +74,7 @@ struct OrientationTrainingResult {
 };
 
 /// Trains a network on `set.train`, chooses the epoch by `set.val`, writes its
-/// weights to `out_path` (CnnOrientationEstimator::Load reads them) and
+/// weights to `out_path` (perception::CnnOrientationEstimator::Load reads them) and
 /// scores `set.test`. `progress` is told each epoch. Errors: InvalidInput for
 /// bad options or an empty train split; Internal if the file cannot be written.
 Result<OrientationTrainingResult> TrainOrientationCnn(
@@ -89,4 +90,4 @@ Result<double> PeriodicMseDeg2(const std::vector<double>& predicted_deg,
 Result<double> PeriodicMeanErrorDeg(const std::vector<double>& predicted_deg,
                                     const std::vector<double>& true_deg);
 
-}  // namespace autograsp::perception
+}  // namespace autograsp::learning
