@@ -20,11 +20,11 @@
 #include <iostream>
 
 #include "apps/commands.h"
+#include "autograsp/common/files.h"
 #include "autograsp/common/log.h"
 #include "autograsp/eval/mug_convergence.h"
 #include "autograsp/eval/mug_detect.h"
 #include "autograsp/eval/mug_track.h"
-#include "autograsp/eval/orientation_dataset.h"
 #include "autograsp/eval/orientation_suite.h"
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
@@ -32,6 +32,7 @@
 #include "autograsp/learning/orientation_cnn_training.h"
 #include "autograsp/perception/camera/threads.h"
 #include "autograsp/perception/learned/orientation_cnn.h"
+#include "autograsp/scenes/orientation_dataset.h"
 
 namespace ag = autograsp;
 
@@ -271,8 +272,8 @@ int main(int argc, char** argv) {
     co.num_views = cal_views;
     co.root_dir = root;
     co.calibrate_mounts = cal_hand_eye->parsed();
-    const std::string out = ag::eval::ResolvePath(root, cal_out);
-    auto r = ag::eval::CalibrateAndSave(ag::eval::ResolvePath(root, scene), cal_seed, co, out,
+    const std::string out = ag::ResolvePath(root, cal_out);
+    auto r = ag::eval::CalibrateAndSave(ag::ResolvePath(root, scene), cal_seed, co, out,
                                         cal_noise, instance);
     if (!r.ok()) return Fail(r.status());
     std::printf(
@@ -306,7 +307,7 @@ int main(int argc, char** argv) {
                                   .string()
                             : (std::filesystem::path(record_dir) / "calibration.yml").string();
       if (!record_dir.empty()) {
-        ag::Status made = ag::eval::CreateDirectories(record_dir, "record directory");
+        ag::Status made = ag::CreateDirectories(record_dir, "record directory");
         if (!made.ok()) return Fail(made);
       }
       std::printf("calibrating this robot instance (stereo, then camera mounts) into %s\n",
@@ -402,13 +403,13 @@ int main(int argc, char** argv) {
   }
 
   if (*ds_or) {
-    ag::eval::OrientationDatasetOptions o;
+    ag::scenes::OrientationDatasetOptions o;
     o.num_samples = ds_n;
     o.seed = ds_seed;
     o.out_dir = ds_out;
     o.scene.root_dir = root;
     const bool tty = isatty(fileno(stderr));
-    const ag::Status s = ag::eval::GenerateOrientationDataset(o, [&](int done, int total) {
+    const ag::Status s = ag::scenes::GenerateOrientationDataset(o, [&](int done, int total) {
       if (tty && (done % 100 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
     });
     if (!s.ok()) return Fail(s);
@@ -426,11 +427,11 @@ int main(int argc, char** argv) {
     o.seed = tr_seed;
     o.batch_size = tr_batch;
     o.max_steps_per_epoch = tr_steps;
-    auto set = ag::learning::LoadOrientationTrainingSet(ag::eval::ResolvePath(root, tr_data));
+    auto set = ag::learning::LoadOrientationTrainingSet(ag::ResolvePath(root, tr_data));
     if (!set.ok()) return Fail(set.status());
     std::fprintf(stderr, "data: %zu train, %zu val, %zu test (%d skipped: no red blob)\n",
                  set->train.size(), set->val.size(), set->test.size(), set->skipped);
-    const std::string out = ag::eval::ResolvePath(root, tr_out);
+    const std::string out = ag::ResolvePath(root, tr_out);
     auto r = ag::learning::TrainOrientationCnn(
         *set, o, out, [&](const ag::learning::OrientationEpochReport& e) {
           std::fprintf(stderr,
@@ -472,7 +473,7 @@ int main(int argc, char** argv) {
   }
 
   // The mug scenes' robot instance is the head's mount (ClutterSceneOptions).
-  const auto ideal_head = [](ag::eval::ClutterSceneOptions* scene) {
+  const auto ideal_head = [](ag::scenes::ClutterSceneOptions* scene) {
     scene->head_mount_position_sigma_m = 0;
     scene->head_mount_rotation_sigma_rad = 0;
   };
@@ -480,7 +481,7 @@ int main(int argc, char** argv) {
     mt.root_dir = root;
     if (!instance.enabled) ideal_head(&mt.scene);
     // Fail before the run, not after it, if the output cannot be written.
-    if (const ag::Status s = ag::eval::CreateDirectories(mt_out); !s.ok()) return Fail(s);
+    if (const ag::Status s = ag::CreateDirectories(mt_out); !s.ok()) return Fail(s);
     const bool tty = isatty(fileno(stderr));
     auto r = ag::eval::RunMugTrack(mt, [&](int done, int total) {
       if (tty) std::fprintf(stderr, "[%d/%d]\n", done, total);
@@ -500,7 +501,7 @@ int main(int argc, char** argv) {
     md.root_dir = root;
     if (!instance.enabled) ideal_head(&md.scene);
     // Fail before the run, not after it, if the output cannot be written.
-    if (const ag::Status s = ag::eval::CreateDirectories(md_out); !s.ok()) return Fail(s);
+    if (const ag::Status s = ag::CreateDirectories(md_out); !s.ok()) return Fail(s);
     if (md_images) md.image_dir = md_out + "/images";
     const bool tty = isatty(fileno(stderr));
     auto r = ag::eval::RunMugDetect(md, [&](int done, int total) {

@@ -3,8 +3,8 @@
 #include <cstdio>
 
 #include "apps/commands.h"
+#include "autograsp/common/files.h"
 #include "autograsp/eval/head_calibration.h"
-#include "autograsp/eval/pick_place_trial.h"
 
 namespace autograsp::apps {
 
@@ -33,7 +33,7 @@ Command AddCalibrateStereoHeadCommand(CLI::App& calibrate) {
       std::fprintf(stderr, "autograsp: %s\n", r.status().ToString().c_str());
       return 1;
     }
-    const std::string out = eval::ResolvePath(root, s->out);
+    const std::string out = ResolvePath(root, s->out);
     const Status saved = perception::SaveStereoCalibration(out, r->calibration);
     if (!saved.ok()) {
       std::fprintf(stderr, "autograsp: %s\n", saved.ToString().c_str());

@@ -5,9 +5,10 @@
 #include <memory>
 #include <vector>
 
+#include "autograsp/common/files.h"
 #include "autograsp/common/rng.h"
-#include "autograsp/eval/camera_model.h"
 #include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/scenes/camera_model.h"
 #include "autograsp/sim/scene_renderer.h"
 
 namespace autograsp::eval {
@@ -84,15 +85,15 @@ Result<HeadCalibrationResult> CalibrateStereoHead(const HeadCalibrationOptions& 
   Rng noise(rng.NextSeed());
   std::vector<robot::CameraImage> views_l, views_r;
   for (int i = 0; i < o.num_views; ++i) {
-    const Pose X_W_board = SampleBoardView(*cam_l, *cam_r, span, o.views, &rng);
+    const Pose X_W_board = scenes::SampleBoardView(*cam_l, *cam_r, span, o.views, &rng);
     AG_RETURN_IF_ERROR(scene.SetFreeBodyPose("chessboard", X_W_board));
     for (auto [camera, views] : {std::pair{&o.left_camera, &views_l},
                                  std::pair{&o.right_camera, &views_r}}) {
       Result<robot::CameraImage> rendered = scene.Render(*camera);
       if (!rendered.ok()) return rendered.status();
       robot::CameraImage img = std::move(rendered).value();
-      BlurImage(&img, o.optics_blur_sigma_px);
-      AddPixelNoise(&img, o.pixel_noise_sigma, &noise);
+      scenes::BlurImage(&img, o.optics_blur_sigma_px);
+      scenes::AddPixelNoise(&img, o.pixel_noise_sigma, &noise);
       views->push_back(std::move(img));
     }
   }

@@ -9,6 +9,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "autograsp/common/files.h"
+#include "autograsp/common/format.h"
 #include "autograsp/common/rng.h"
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/head_calibration.h"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "autograsp/common/format.h"
 #include "autograsp/common/rng.h"
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/head_calibration.h"
@@ -66,12 +67,12 @@ Result<SuiteReport> RunMugTrack(const MugTrackOptions& options, const MugTrackPr
   AG_RETURN_IF_ERROR(options.Check());
   auto model = LoadDetectorModel(options.root_dir, options.mesh, options.asymmetric_label);
   if (!model.ok()) return model.status();
-  ClutterSceneOptions scene_options = options.scene;
+  scenes::ClutterSceneOptions scene_options = options.scene;
   scene_options.root_dir = options.root_dir;
   scene_options.mug_probability = 1;
-  auto created = MugClutterScene::Create(scene_options);
+  auto created = scenes::MugClutterScene::Create(scene_options);
   if (!created.ok()) return created.status();
-  MugClutterScene* world = created->get();
+  scenes::MugClutterScene* world = created->get();
   Result<perception::StereoRig> rig = LoadHeadRig(options.root_dir, options.calibration);
   if (!rig.ok()) return rig.status();
   const Vec3 c_O(0, 0, 0.5 * options.scene.mug_height_m);

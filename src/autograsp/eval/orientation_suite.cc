@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "autograsp/common/files.h"
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/perception/color/orientation_estimator.h"
@@ -37,8 +38,8 @@ Result<SuiteReport> RunOrientationEval(const OrientationEvalOptions& options,
     if (!cnn.ok()) return cnn.status();
     estimators.emplace_back(name, std::move(cnn).value());
   }
-  Result<std::unique_ptr<OrientationSampleRenderer>> renderer =
-      OrientationSampleRenderer::Create(options.scene);
+  Result<std::unique_ptr<scenes::OrientationSampleRenderer>> renderer =
+      scenes::OrientationSampleRenderer::Create(options.scene);
   if (!renderer.ok()) return renderer.status();
   SuiteReport report;
   report.suite = "orientation";
@@ -48,8 +49,8 @@ Result<SuiteReport> RunOrientationEval(const OrientationEvalOptions& options,
     const auto t0 = std::chrono::steady_clock::now();
     TrialRecord t;
     t.trial = i;
-    t.seed = OrientationSampleSeed(options.seed, i);
-    Result<OrientationSample> s = (*renderer)->Render(t.seed);
+    t.seed = scenes::OrientationSampleSeed(options.seed, i);
+    Result<scenes::OrientationSample> s = (*renderer)->Render(t.seed);
     if (!s.ok()) return s.status();
     const double truth_deg = s->angle_rad * 180 / M_PI;
     t.success = true;

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "autograsp/common/files.h"
 #include "autograsp/perception/camera/calibration.h"
 #include "autograsp/sim/sim_world.h"
 

@@ -4,6 +4,7 @@
 #include <optional>
 #include <tuple>
 
+#include "autograsp/common/files.h"
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/math/pose.h"
@@ -28,11 +29,6 @@ std::map<std::string, std::string> PickPlaceMetricUnits() {
           {"place_error_mm", "mm"},        {"calibration_rms_px", "px"},
           {"baseline_error_mm", "mm"},     {"object_position_error_mm", "mm"},
           {"hand_eye_error_mm", "mm"},     {"hand_eye_error_deg", "deg"}};
-}
-
-std::string ResolvePath(const std::string& root, const std::string& p) {
-  if (p.empty() || p[0] == '/') return p;
-  return root + "/" + p;
 }
 
 Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root,

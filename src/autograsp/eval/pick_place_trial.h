@@ -74,9 +74,6 @@ struct PickPlaceRobotDefaults {
 Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root,
                                                          const std::string& robot);
 
-/// `path` if absolute, else `root`/`path`.
-std::string ResolvePath(const std::string& root, const std::string& path);
-
 /// Units of the pick-and-place metrics.
 std::map<std::string, std::string> PickPlaceMetricUnits();
 

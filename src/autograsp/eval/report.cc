@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "autograsp/common/files.h"
 #include "autograsp/math/statistics.h"
 
 namespace autograsp::eval {
@@ -83,40 +84,12 @@ std::string SummaryJson(const SuiteReport& r) {
   return j.dump(2) + "\n";
 }
 
-Status WriteFileAtomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return InvalidInput(tmp + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) return Internal(tmp + ": write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return Internal(path + ": rename failed: " + ec.message());
-  return Status::Ok();
-}
-
-Status CreateDirectories(const std::string& dir, const std::string& what) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return InvalidInput(dir + ": cannot create " + what + ": " + ec.message());
-  return Status::Ok();
-}
-
 Status WriteSuiteReport(const std::string& dir, const SuiteReport& r) {
   AG_RETURN_IF_ERROR(CreateDirectories(dir, "output directory"));
   std::string lines;
   for (const auto& t : r.trials) lines += TrialToJsonLine(t) + "\n";
   AG_RETURN_IF_ERROR(WriteFileAtomic(dir + "/trials.jsonl", lines));
   return WriteFileAtomic(dir + "/summary.json", SummaryJson(r));
-}
-
-std::string FormatFixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
 }
 
 }  // namespace autograsp::eval

@@ -48,12 +48,4 @@ std::string SummaryJson(const SuiteReport& r);
 /// Writes DIR/summary.json and DIR/trials.jsonl (each through a temporary file
 /// and a rename, so a crash leaves no half-written report). Creates DIR.
 Status WriteSuiteReport(const std::string& dir, const SuiteReport& r);
-/// `v` in fixed notation with `digits` decimals ("%.*f"), for reports and messages.
-std::string FormatFixed(double v, int digits);
-/// Creates `dir` and its parents (nothing if they exist). Errors:
-/// InvalidInput "<dir>: cannot create <what>: <reason>".
-Status CreateDirectories(const std::string& dir, const std::string& what = "directory");
-/// Writes `text` to `path` atomically (temp file + rename).
-Status WriteFileAtomic(const std::string& path, const std::string& text);
-
 }  // namespace autograsp::eval

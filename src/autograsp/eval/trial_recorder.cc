@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "autograsp/common/files.h"
 #include "autograsp/eval/report.h"
 
 namespace autograsp::eval {

@@ -1,4 +1,4 @@
-# The world. Only sim/ and eval/ may include these headers or link this target.
+# The world. Only sim/, scenes/ and eval/ may include these headers or link this target.
 
 # Debian 12's libmujoco-dev exports /usr/include/libqhull_r/ as an include
 # directory of mujoco::mujoco without depending on libqhull-dev, and CMake

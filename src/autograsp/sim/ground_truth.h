@@ -1,7 +1,7 @@
 #pragma once
 /// Simulator ground truth. EVAL ONLY: the autonomy stack never sees these values
-/// (docs/design.md, "the one rule of honesty"); only sim/ and eval/ include this file,
-/// to score a trial or to check the sim itself. Units: metres, radians, seconds.
+/// (docs/design.md, "the one rule of honesty"); only sim/, scenes/ and eval/ include
+/// this file, to draw scenes, score a trial or check the sim itself. Units: metres, radians, seconds.
 #include <string>
 #include <vector>
 

@@ -1,13 +1,11 @@
 // The mug scenes' stereo head calibrated from rendered chessboards, against
-// the renderer's cameras; the rig file the mug evals read; the scenes' head
-// mount errors.
+// the renderer's cameras; the rig file the mug evals read.
 #include "autograsp/eval/head_calibration.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "autograsp/eval/mug_clutter_scene.h"
 #include "autograsp/sim/scene_renderer.h"
 
 namespace ag = autograsp;
@@ -82,35 +80,4 @@ TEST(HeadCalibration, BadInputIsRefused) {
   auto rig = pc::StereoRigFromCalibration(distorted);
   ASSERT_FALSE(rig.ok());
   EXPECT_NE(rig.status().message().find("'left'"), std::string::npos) << rig.status().message();
-}
-
-TEST(MugClutterScene, EachSceneIsANewHeadInstance) {
-  ev::ClutterSceneOptions o;
-  auto world = ev::MugClutterScene::Create(o);
-  ASSERT_TRUE(world.ok()) << world.status().ToString();
-  const ag::Vec3 up = (*world)->nominal_up_L();
-  ASSERT_TRUE((*world)->Render(5).ok());
-  const ag::Pose e5 = (*world)->head_mount_error();
-  const ag::Vec3 true_up5 = (*world)->left_camera().X_WC.linear().transpose() * ag::Vec3::UnitZ();
-  ASSERT_TRUE((*world)->Render(6).ok());
-  const ag::Pose e6 = (*world)->head_mount_error();
-  ASSERT_TRUE((*world)->Render(5).ok());
-  EXPECT_TRUE((*world)->head_mount_error().isApprox(e5, 0)) << "seeded";
-  EXPECT_FALSE(e5.isApprox(e6, 1e-9)) << "a new instance per scene";
-  EXPECT_TRUE((*world)->nominal_up_L().isApprox(up, 0)) << "the nominal mount does not move";
-  // The true "up" differs from the nominal one by about the mount error's
-  // rotation (sigma 0.5 deg per axis), and the error is within 5 sigma.
-  const double up_error_deg = std::acos(std::clamp(true_up5.dot(up), -1.0, 1.0)) * 180 / M_PI;
-  EXPECT_GT(up_error_deg, 0.0);
-  EXPECT_LT(up_error_deg, 4.5);
-  EXPECT_LT(e5.translation().norm(), 0.03);
-  // Sigmas 0: the nominal head.
-  o.head_mount_position_sigma_m = 0;
-  o.head_mount_rotation_sigma_rad = 0;
-  auto ideal = ev::MugClutterScene::Create(o);
-  ASSERT_TRUE(ideal.ok());
-  ASSERT_TRUE((*ideal)->Render(5).ok());
-  EXPECT_TRUE((*ideal)->head_mount_error().isApprox(ag::Pose::Identity(), 0));
-  o.head_mount_rotation_sigma_rad = -1;
-  EXPECT_EQ(ev::MugClutterScene::Create(o).status().code(), ag::StatusCode::kInvalidInput);
 }

@@ -14,10 +14,10 @@
 #include <sstream>
 
 #include "autograsp/eval/head_calibration.h"
-#include "autograsp/eval/mug_clutter_scene.h"
 #include "autograsp/perception/contour/cns_image.h"
 #include "autograsp/perception/contour/cns_tracker.h"
 #include "autograsp/perception/contour/mesh_model.h"
+#include "autograsp/scenes/mug_clutter_scene.h"
 
 namespace ag = autograsp;
 namespace ev = autograsp::eval;
@@ -36,11 +36,11 @@ const pc::CnsObjectModel& Model() {
   return m;
 }
 
-std::unique_ptr<ev::MugClutterScene> World(double mug_probability) {
-  ev::ClutterSceneOptions o;
+std::unique_ptr<ag::scenes::MugClutterScene> World(double mug_probability) {
+  ag::scenes::ClutterSceneOptions o;
   o.mug_probability = mug_probability;
   o.occlusion_probability = 0;
-  auto w = ev::MugClutterScene::Create(o);
+  auto w = ag::scenes::MugClutterScene::Create(o);
   if (!w.ok()) throw std::runtime_error(w.status().ToString());
   return std::move(w).value();
 }

@@ -29,7 +29,7 @@ namespace autograsp::sim {
 class SceneRenderer;
 }
 
-namespace autograsp::eval {
+namespace autograsp::scenes {
 
 /// What a cluttered scene may contain, and the camera model.
 struct ClutterSceneOptions {
@@ -111,4 +111,4 @@ class MugClutterScene {
   ClutterPair last_;  // truth of the last Render (images empty)
 };
 
-}  // namespace autograsp::eval
+}  // namespace autograsp::scenes

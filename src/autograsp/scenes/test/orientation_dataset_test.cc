@@ -1,19 +1,17 @@
 // The orientation data set: rendered samples are seeded, labelled consistently with the
 // image, written in the documented layout, and read back by the trainer's loader.
-#include "autograsp/eval/orientation_dataset.h"
+#include "autograsp/scenes/orientation_dataset.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 
-#include "autograsp/eval/orientation_suite.h"
 #include "autograsp/learning/orientation_cnn_training.h"
 #include "autograsp/perception/color/orientation_estimator.h"
 #include "autograsp/perception/learned/orientation_cnn.h"
 
-namespace autograsp::eval {
+namespace autograsp::scenes {
 namespace {
 
 namespace fs = std::filesystem;
@@ -73,14 +71,5 @@ TEST(OrientationDataset, WritesImagesAndLabelsTheTrainerReads) {
   EXPECT_FALSE(GenerateOrientationDataset(o).ok());
 }
 
-TEST(OrientationEval, MissingWeightsIsAClearError) {
-  OrientationEvalOptions o;
-  o.samples = 2;
-  o.cnns = {{"cnn", "/nonexistent/w.pt"}};
-  Result<SuiteReport> r = RunOrientationEval(o);
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.status().message().find("/nonexistent/w.pt"), std::string::npos);
-}
-
 }  // namespace
-}  // namespace autograsp::eval
+}  // namespace autograsp::scenes

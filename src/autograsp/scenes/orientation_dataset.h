@@ -13,7 +13,7 @@
 /// against the image plane (an oblique camera), a light intensity scale and a
 /// Gaussian pixel noise sigma. Every box corner stays inside the image.
 ///
-/// The label is ground truth (this is eval code): the image-frame angle of the
+/// The label is ground truth (scenes/ is edge code beside sim/): the image-frame angle of the
 /// box's x axis at its top face's centre, from projecting that centre and two
 /// points 1 mm either side along x through the true camera; rad in [0, pi),
 /// 0 = +u, towards +v (OrientationEstimator's convention).
@@ -31,7 +31,7 @@ namespace autograsp::sim {
 class SceneRenderer;
 }
 
-namespace autograsp::eval {
+namespace autograsp::scenes {
 
 /// The conditions of the rendered orientation images.
 struct OrientationSceneOptions {
@@ -122,4 +122,4 @@ struct OrientationDatasetOptions {
 Status GenerateOrientationDataset(const OrientationDatasetOptions& options,
                                   const std::function<void(int, int)>& progress = {});
 
-}  // namespace autograsp::eval
+}  // namespace autograsp::scenes

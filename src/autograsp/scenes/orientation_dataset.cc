@@ -1,5 +1,5 @@
 // Rendered orientation samples of the red object (paper 002, Sec. 3.3) and the data set writer.
-#include "autograsp/eval/orientation_dataset.h"
+#include "autograsp/scenes/orientation_dataset.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -12,12 +12,12 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "autograsp/common/files.h"
+#include "autograsp/common/format.h"
 #include "autograsp/common/rng.h"
-#include "autograsp/eval/pick_place_trial.h"
-#include "autograsp/eval/report.h"
 #include "autograsp/sim/scene_renderer.h"
 
-namespace autograsp::eval {
+namespace autograsp::scenes {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -270,4 +270,4 @@ Status GenerateOrientationDataset(const OrientationDatasetOptions& options,
   return WriteFileAtomic((fs::path(options.out_dir) / "labels.csv").string(), csv.str());
 }
 
-}  // namespace autograsp::eval
+}  // namespace autograsp::scenes

@@ -1,5 +1,5 @@
 // The cluttered-table world of the mug detector's eval (paper 000, Sec. V-A).
-#include "autograsp/eval/mug_clutter_scene.h"
+#include "autograsp/scenes/mug_clutter_scene.h"
 
 #include <algorithm>
 #include <array>
@@ -9,12 +9,12 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "autograsp/common/files.h"
 #include "autograsp/common/rng.h"
-#include "autograsp/eval/camera_model.h"
-#include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/scenes/camera_model.h"
 #include "autograsp/sim/scene_renderer.h"
 
-namespace autograsp::eval {
+namespace autograsp::scenes {
 namespace {
 
 constexpr double kHiddenZ = -5;  // bodies parked here are out of every camera's view
@@ -417,4 +417,4 @@ Result<ClutterPair> MugClutterScene::RenderFrame(const std::optional<Pose>& X_WO
   return pair;
 }
 
-}  // namespace autograsp::eval
+}  // namespace autograsp::scenes

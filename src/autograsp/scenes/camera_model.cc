@@ -1,10 +1,10 @@
-#include "autograsp/eval/camera_model.h"
+#include "autograsp/scenes/camera_model.h"
 
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-namespace autograsp::eval {
+namespace autograsp::scenes {
 
 void BlurImage(robot::CameraImage* img, double sigma_px) {
   if (sigma_px <= 0) return;
@@ -20,4 +20,4 @@ void AddPixelNoise(robot::CameraImage* img, double sigma, Rng* rng) {
   }
 }
 
-}  // namespace autograsp::eval
+}  // namespace autograsp::scenes
