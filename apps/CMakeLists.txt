@@ -1,4 +1,4 @@
-# The `autograsp` command line: main plus one file per subcommand moved out of it.
+# The `autograsp` command line: main registers the subcommands, one file each (commands.h).
 file(GLOB autograsp_app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(autograsp ${autograsp_app_srcs})
 target_include_directories(autograsp PRIVATE ${PROJECT_SOURCE_DIR})

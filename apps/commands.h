@@ -1,7 +1,8 @@
 #pragma once
-// The `autograsp` subcommands that live in their own files. Each Add*Command
-// registers its subcommand and its options on `app`; after parsing, main runs
-// the one that was given.
+// The `autograsp` subcommands, one file each (<group>_<name>_command.cc). Each
+// Add*Command registers its subcommand and its options on `app` (the command
+// line itself or the subcommand group it belongs to: calibrate, run, eval,
+// dataset, train); after parsing, main runs the one that was given.
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
@@ -20,8 +21,44 @@ struct Command {
 /// hands and sensors; exit status 1 if a package does not load.
 Command AddRobotsCommand(CLI::App& app);
 
+/// `autograsp calibrate stereo --seed S [--robot NAME] [--scene FILE] [--out FILE]`:
+/// chessboard stereo calibration and the table frame.
+Command AddCalibrateStereoCommand(CLI::App& calibrate);
+
+/// `autograsp calibrate hand-eye --seed S [--robot NAME] [--out FILE]`: the
+/// stereo calibration, then the camera mounts and encoder zeros.
+Command AddCalibrateHandEyeCommand(CLI::App& calibrate);
+
 /// `autograsp calibrate stereo-head [--seed S] [--views N] [--out FILE]`: the
 /// mug scenes' camera head calibrated from rendered chessboards.
 Command AddCalibrateStereoHeadCommand(CLI::App& calibrate);
+
+/// `autograsp run pick-place --seed S [--robot NAME] [--scene FILE] [--record DIR]
+/// [--calibration FILE]`: one trial; exit status 3 if it failed.
+Command AddRunPickPlaceCommand(CLI::App& run);
+
+/// `autograsp eval pick-place --trials N --seed S --out DIR [--robot NAME] [--scene FILE]`:
+/// the suite; exit status 3 if a trial failed.
+Command AddEvalPickPlaceCommand(CLI::App& eval);
+
+/// `autograsp eval mug-convergence --seed S --out DIR [--trials-per-cell N]`.
+Command AddEvalMugConvergenceCommand(CLI::App& eval);
+
+/// `autograsp eval mug-detect --images N --seed S --out DIR [--save-images]`.
+Command AddEvalMugDetectCommand(CLI::App& eval);
+
+/// `autograsp eval mug-track --sequences N --seed S --out DIR [--frames F] [--speed MM]`.
+Command AddEvalMugTrackCommand(CLI::App& eval);
+
+/// `autograsp eval orientation --samples N --seed S --out DIR [--weights FILE]
+/// [--variant FILE]`.
+Command AddEvalOrientationCommand(CLI::App& eval);
+
+/// `autograsp dataset orientation --n N --seed S --out DIR`.
+Command AddDatasetOrientationCommand(CLI::App& dataset);
+
+/// `autograsp train orientation --data DIR --epochs E --seed S --out FILE
+/// [--output modulo180|vector]`.
+Command AddTrainOrientationCommand(CLI::App& train);
 
 }  // namespace autograsp::apps

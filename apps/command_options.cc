@@ -1,0 +1,67 @@
+#include "apps/command_options.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/perception/camera/threads.h"
+#include "autograsp/perception/learned/orientation_cnn.h"
+
+namespace autograsp::apps {
+
+int Fail(const Status& s) {
+  std::fprintf(stderr, "autograsp: %s\n", s.ToString().c_str());
+  return 1;
+}
+
+bool StderrIsTerminal() { return isatty(fileno(stderr)); }
+
+void UseOneThreadForTimings() {
+  perception::SetImageThreads(1);
+  perception::SetCnnThreads(1);
+}
+
+void AddRobotOptions(CLI::App* cmd, RobotOptions* options) {
+  cmd->add_option(
+      "--robot", options->robot,
+      "robot package under models/robots/ (default: the one models/scenes/pick_place.json names)");
+  cmd->add_option("--scene", options->scene, "scene description (default: the robot package's)");
+}
+
+Status ApplyRobotDefaults(const std::string& root, RobotOptions* options,
+                          std::string* calibration) {
+  auto defaults = eval::PickPlaceDefaultsForRobot(root, options->robot);
+  if (!defaults.ok()) return defaults.status();
+  if (options->scene.empty()) options->scene = defaults->scene;
+  if (calibration != nullptr && calibration->empty()) *calibration = defaults->calibration_file;
+  return Status::Ok();
+}
+
+void AddInstanceErrorsOption(CLI::App* cmd, std::string* value) {
+  cmd->add_option("--instance-errors", *value,
+                  "robot-instance errors drawn from the seed (camera mounts, encoder offsets, "
+                  "object mass and friction): on, or off for the ideal robot")
+      ->check(CLI::IsMember({"on", "off"}));
+}
+
+sim::InstanceErrorOptions InstanceErrors(const std::string& value) {
+  sim::InstanceErrorOptions instance;
+  instance.enabled = value == "on";
+  return instance;
+}
+
+void AddWorldOptions(CLI::App* cmd, WorldOptions* options) {
+  cmd->add_option("--orientation", options->orientation,
+                  "orientation estimator: cnn (falls back to moments if the weights do not load) "
+                  "or moments")
+      ->check(CLI::IsMember({"cnn", "moments"}));
+  cmd->add_option("--orientation-weights", options->orientation_weights, "the CNN's weights file");
+  cmd->add_option("--noise", options->noise, "camera pixel noise sigma, intensity units");
+  cmd->add_flag("--lighting", options->lighting,
+                "randomize the lights' intensity from the trial seed");
+  cmd->add_option("--drop-frames", options->drop,
+                  "probability that a camera frame is lost (fault injection)");
+}
+
+}  // namespace autograsp::apps

@@ -1,0 +1,51 @@
+#pragma once
+// Options and helpers that several `autograsp` subcommands share.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "autograsp/common/status.h"
+#include "autograsp/sim/sim_options.h"
+
+namespace autograsp::apps {
+
+/// Prints "autograsp: <status>" on stderr; returns the exit status 1.
+int Fail(const Status& s);
+
+/// True if stderr is a terminal: long runs show progress there only then.
+bool StderrIsTerminal();
+
+/// Stage timings are one core's CPU time: OpenCV and libtorch run on the
+/// calling thread only.
+void UseOneThreadForTimings();
+
+/// --robot and --scene. The robot package names its default pick-place scene
+/// and calibration file (robot.json fields scenes.pick_place and
+/// calibrations.stereo); without --robot, the robot of the default pick-place scene.
+struct RobotOptions {
+  std::string robot;
+  std::string scene;
+};
+void AddRobotOptions(CLI::App* cmd, RobotOptions* options);
+
+/// Fills an empty options->scene and an empty *calibration (if not null) with
+/// the robot package's defaults. Errors: those of eval::PickPlaceDefaultsForRobot.
+Status ApplyRobotDefaults(const std::string& root, RobotOptions* options, std::string* calibration);
+
+/// --instance-errors on|off: robot-instance errors (camera mounts, encoder
+/// offsets, object mass and friction), drawn from the world's seed; on by default.
+void AddInstanceErrorsOption(CLI::App* cmd, std::string* value);
+/// The instance errors --instance-errors `value` asks for.
+sim::InstanceErrorOptions InstanceErrors(const std::string& value);
+
+/// World conditions shared by run and eval pick-place (all seeded).
+struct WorldOptions {
+  std::string orientation = "cnn";
+  std::string orientation_weights = "data/orientation_cnn.pt";
+  double noise = 0;
+  bool lighting = false;
+  double drop = 0;
+};
+/// --orientation, --orientation-weights, --noise, --lighting, --drop-frames.
+void AddWorldOptions(CLI::App* cmd, WorldOptions* options);
+
+}  // namespace autograsp::apps

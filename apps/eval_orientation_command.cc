@@ -1,0 +1,51 @@
+// autograsp eval orientation: paper 002 Sec. 3.3, the orientation estimators
+// (image moments, the CNN and optionally a second CNN) on fresh renders.
+#include <cstdio>
+#include <memory>
+
+#include "apps/command_options.h"
+#include "apps/commands.h"
+#include "autograsp/eval/orientation_suite.h"
+
+namespace autograsp::apps {
+
+Command AddEvalOrientationCommand(CLI::App& eval) {
+  struct Settings {
+    int samples = 500;
+    uint64_t seed = 5000;
+    std::string out, weights = "data/orientation_cnn.pt", variant;
+  };
+  auto s = std::make_shared<Settings>();
+  Command command;
+  command.app =
+      eval.add_subcommand("orientation", "orientation estimators (moments, CNN) on fresh renders");
+  CLI::App* cmd = command.app;
+  cmd->add_option("--samples", s->samples, "number of images");
+  cmd->add_option("--seed", s->seed, "image seed (use one no training set used)");
+  cmd->add_option("--out", s->out, "output directory")->required();
+  cmd->add_option("--weights", s->weights, "the CNN's weights (metrics cnn_*)");
+  cmd->add_option("--variant", s->variant, "a second CNN's weights (metrics cnn_variant_*)");
+  command.run = [s](const std::string& root) {
+    UseOneThreadForTimings();
+    eval::OrientationEvalOptions o;
+    o.samples = s->samples;
+    o.seed = s->seed;
+    o.root_dir = root;
+    o.scene.root_dir = root;
+    o.cnns = {{"cnn", s->weights}};
+    if (!s->variant.empty()) o.cnns.emplace_back("cnn_variant", s->variant);
+    const bool tty = StderrIsTerminal();
+    auto r = eval::RunOrientationEval(o, [&](int done, int total) {
+      if (tty && (done % 50 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
+    });
+    if (!r.ok()) return Fail(r.status());
+    const Status w = eval::WriteSuiteReport(s->out, *r);
+    if (!w.ok()) return Fail(w);
+    std::printf("%s\n", eval::SummaryJson(*r).c_str());
+    std::printf("wrote %s/summary.json and %s/trials.jsonl\n", s->out.c_str(), s->out.c_str());
+    return 0;
+  };
+  return command;
+}
+
+}  // namespace autograsp::apps
