@@ -2,7 +2,8 @@
 
 #include <filesystem>
 
-#include "autograsp/perception/calibration.h"
+#include "autograsp/common/files.h"
+#include "autograsp/perception/camera/calibration.h"
 #include "autograsp/sim/sim_world.h"
 
 namespace autograsp::eval {
