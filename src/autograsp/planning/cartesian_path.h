@@ -14,18 +14,6 @@
 
 namespace autograsp::planning {
 
-/// The segment names of a pick-and-place (paper 002's task order). Any
-/// non-empty name is accepted; these are the ones the task layer uses.
-namespace segment_names {
-inline constexpr const char* kApproach = "approach";
-inline constexpr const char* kGrasp = "grasp";
-inline constexpr const char* kLift = "lift";
-inline constexpr const char* kCarryOver = "carry_over";
-inline constexpr const char* kPlace = "place";
-inline constexpr const char* kRelease = "release";
-inline constexpr const char* kRetreat = "retreat";
-}  // namespace segment_names
-
 /// The motion of one segment.
 using SegmentMotion = std::variant<StraightSegment, LiftOverSegment>;
 
@@ -38,7 +26,7 @@ double MotionDuration(const SegmentMotion& motion);
 
 /// One named segment and where it sits on the path's clock.
 struct PathSegment {
-  std::string name;  ///< e.g. segment_names::kApproach
+  std::string name;  ///< the caller's name for it (any non-empty text, e.g. "approach")
   double t_start_s;  ///< path time at which it starts, s
   SegmentMotion motion;
 

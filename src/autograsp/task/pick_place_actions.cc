@@ -413,7 +413,7 @@ class CarryOver : public Action {
         planning::LiftOverSegment::Create(*spline, X_BO.linear(), 0.0, X_GO.inverse());
     if (!seg.ok()) return seg.status();
     planning::CartesianPath path;
-    AG_RETURN_IF_ERROR(path.Append(planning::segment_names::kCarryOver, *seg));
+    AG_RETURN_IF_ERROR(path.Append("carry_over", *seg));
     Result<planning::JointTrajectory> traj = PlanPath(ctx, path);
     if (!traj.ok()) return traj.status();
     return ExecuteTrajectory(ctx, *traj, "carry_over", {}, HoldingWatchdog(ctx, "carry_over"));

@@ -24,6 +24,18 @@ double PoseGap(const Pose& a, const Pose& b) {
 // Gripper pointing down (z_G = -z_T), like a top grasp.
 Mat3 DownRotation(double yaw) { return RotZ(yaw) * RotX(M_PI); }
 
+// The segments of a pick-and-place path, in paper 002's task order (the
+// names are the test's own; planning accepts any non-empty name).
+namespace sn {
+constexpr const char* kApproach = "approach";
+constexpr const char* kGrasp = "grasp";
+constexpr const char* kLift = "lift";
+constexpr const char* kCarryOver = "carry_over";
+constexpr const char* kPlace = "place";
+constexpr const char* kRelease = "release";
+constexpr const char* kRetreat = "retreat";
+}  // namespace sn
+
 TEST(StraightSegmentTest, EndpointsRestAndMonotoneProgress) {
   const Pose A = MakePose(DownRotation(0.1), Vec3(0.5, -0.2, 0.3));
   const Pose B = MakePose(DownRotation(1.2) * RotY(0.2), Vec3(0.6, 0.1, 0.15));
@@ -121,7 +133,6 @@ TEST(LiftOverSegmentTest, ToolFollowsObjectWithGraspOffsetAndYaw) {
 }
 
 TEST(CartesianPathTest, PickAndPlaceSequenceJoinsAndTimes) {
-  namespace sn = segment_names;
   const LiftOverSpline spline = PaperSpline();
   const Pose X_OG = Translation(Vec3(0, 0, 0.03)) * MakePose(RotX(M_PI), Vec3::Zero());
   const Mat3 R_TO = RotZ(0.3);
