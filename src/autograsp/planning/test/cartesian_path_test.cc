@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "autograsp/common/check.h"
+#include "autograsp/planning/test/pick_place_segment_names.h"
 
 namespace autograsp::planning {
 namespace {
@@ -24,17 +25,6 @@ double PoseGap(const Pose& a, const Pose& b) {
 // Gripper pointing down (z_G = -z_T), like a top grasp.
 Mat3 DownRotation(double yaw) { return RotZ(yaw) * RotX(M_PI); }
 
-// The segments of a pick-and-place path, in paper 002's task order (the
-// names are the test's own; planning accepts any non-empty name).
-namespace sn {
-constexpr const char* kApproach = "approach";
-constexpr const char* kGrasp = "grasp";
-constexpr const char* kLift = "lift";
-constexpr const char* kCarryOver = "carry_over";
-constexpr const char* kPlace = "place";
-constexpr const char* kRelease = "release";
-constexpr const char* kRetreat = "retreat";
-}  // namespace sn
 
 TEST(StraightSegmentTest, EndpointsRestAndMonotoneProgress) {
   const Pose A = MakePose(DownRotation(0.1), Vec3(0.5, -0.2, 0.3));

@@ -9,23 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "autograsp/planning/test/pick_place_segment_names.h"
 #include "autograsp/robot/robot_model.h"
 
 namespace autograsp::planning {
 namespace {
 
 using Eigen::VectorXd;
-// The segments of a pick-and-place path, in paper 002's task order (the
-// names are the test's own; planning accepts any non-empty name).
-namespace sn {
-constexpr const char* kApproach = "approach";
-constexpr const char* kGrasp = "grasp";
-constexpr const char* kLift = "lift";
-constexpr const char* kCarryOver = "carry_over";
-constexpr const char* kPlace = "place";
-constexpr const char* kRelease = "release";
-constexpr const char* kRetreat = "retreat";
-}  // namespace sn
 
 // The Baxter-like right arm, base B -> grasp site G (so X_PG = identity), and
 // the pick-and-place scene of models/scenes/pick_place.{xml,json}.
