@@ -5,7 +5,7 @@
 
 #include "apps/command_options.h"
 #include "apps/commands.h"
-#include "autograsp/scenes/orientation_dataset.h"
+#include "autograsp/sim/scenarios/orientation_dataset.h"
 
 namespace autograsp::apps {
 
@@ -25,13 +25,13 @@ Command AddDatasetOrientationCommand(CLI::App& dataset) {
   cmd->add_option("--out", s->out, "output directory (images/, labels.csv)")->required();
   command.run = [s](const std::string& root) {
     UseOneThreadForTimings();
-    scenes::OrientationDatasetOptions o;
+    sim::scenarios::OrientationDatasetOptions o;
     o.num_samples = s->n;
     o.seed = s->seed;
     o.out_dir = s->out;
     o.scene.root_dir = root;
     const bool tty = StderrIsTerminal();
-    const Status g = scenes::GenerateOrientationDataset(o, [&](int done, int total) {
+    const Status g = sim::scenarios::GenerateOrientationDataset(o, [&](int done, int total) {
       if (tty && (done % 100 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
     });
     if (!g.ok()) return Fail(g);

@@ -1,6 +1,6 @@
 #pragma once
 // What the mug evals' subcommands (mug-convergence, mug-detect, mug-track) share.
-#include "autograsp/scenes/mug_clutter_scene.h"
+#include "autograsp/sim/scenarios/mug_clutter_scene.h"
 
 namespace autograsp::apps {
 
@@ -10,7 +10,7 @@ inline constexpr const char* kHeadCalibrationHelp =
 
 /// The mug scenes' robot instance is the head's mount: --instance-errors off
 /// leaves it at its nominal pose.
-inline void UseIdealHead(scenes::ClutterSceneOptions* scene) {
+inline void UseIdealHead(sim::scenarios::ClutterSceneOptions* scene) {
   scene->head_mount_position_sigma_m = 0;
   scene->head_mount_rotation_sigma_rad = 0;
 }

@@ -17,7 +17,7 @@
 #include "autograsp/perception/contour/cns_image.h"
 #include "autograsp/perception/contour/cns_local_search.h"
 #include "autograsp/perception/contour/mesh_model.h"
-#include "autograsp/scenes/mug_clutter_scene.h"
+#include "autograsp/sim/scenarios/mug_clutter_scene.h"
 
 namespace ag = autograsp;
 namespace pc = autograsp::perception;
@@ -40,10 +40,10 @@ const SearchFixture& Fixture() {
     auto model = pc::CnsObjectModel::Build(std::move(mesh).value(), "handle");
     if (!model.ok()) throw std::runtime_error(model.status().ToString());
     s.model = std::move(model).value();
-    ag::scenes::ClutterSceneOptions o;
+    ag::sim::scenarios::ClutterSceneOptions o;
     o.mug_probability = 1;
     o.occlusion_probability = 0;
-    auto world = ag::scenes::MugClutterScene::Create(o);
+    auto world = ag::sim::scenarios::MugClutterScene::Create(o);
     if (!world.ok()) throw std::runtime_error(world.status().ToString());
     auto pair = (*world)->Render(11);
     if (!pair.ok()) throw std::runtime_error(pair.status().ToString());

@@ -8,17 +8,17 @@
 # folder of modules (perception/camera/, NAME perception_camera): its headers
 # are autograsp/<folder below src/autograsp>/<file>.h.
 #
-# The honesty rule (docs/design.md): only sim/, scenes/ and eval/ may include
-# sim/ headers. The edge modules (AUTOGRASP_EDGE_MODULES) get src/ as their
+# The honesty rule (docs/design.md): only sim/ (its scenarios/ included) and
+# eval/ may include sim/ headers. The edge modules (AUTOGRASP_EDGE_MODULES) get src/ as their
 # include root. Every other module, an autonomy module, gets
 # AUTOGRASP_AUTONOMY_INCLUDE_DIR instead: a folder in the build tree holding
 # autograsp/<folder> as a symbolic link to src/autograsp/<folder> for the
-# autonomy modules only, so that a sim/, scenes/ or eval/ header cannot be
+# autonomy modules only, so that a sim/ or eval/ header cannot be
 # found from an autonomy target or its tests.
-# A target that links sim, scenes or eval inherits src/ from it (apps/, bench/, fuzz/).
+# A target that links sim, sim_scenarios or eval inherits src/ from it (apps/, bench/, fuzz/).
 # An autonomy module's test that needs sim/ must say so: autograsp::sim in its
 # TEST_DEPS, with the reason in a comment there (no test needs it today).
-set(AUTOGRASP_EDGE_MODULES sim scenes eval)
+set(AUTOGRASP_EDGE_MODULES sim sim_scenarios eval)
 set(AUTOGRASP_AUTONOMY_INCLUDE_DIR ${CMAKE_BINARY_DIR}/include_autonomy)
 
 function(autograsp_module)

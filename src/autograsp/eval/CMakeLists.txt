@@ -1,3 +1,3 @@
-autograsp_module(NAME eval DEPS autograsp::task autograsp::perception_contour autograsp::scenes
+autograsp_module(NAME eval DEPS autograsp::task autograsp::perception_contour autograsp::sim_scenarios
                                 autograsp::sim
                  PRIVATE_DEPS nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -6,7 +6,7 @@
 #include "autograsp/perception/camera/calibration.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_description.h"
-#include "autograsp/scenes/board_views.h"
+#include "autograsp/sim/scenarios/board_views.h"
 #include "autograsp/sim/sim_world.h"
 #include "autograsp/task/task_context.h"
 
@@ -59,14 +59,14 @@ Result<CalibrationSessionResult> RunCalibrationSession(sim::SimWorld& world,
   const sim::GroundTruth at_start = world.ReadGroundTruth();
   const double table_top_z =
       at_start.table_top.X_WO.translation().z() + at_start.table_top.half_size_m.z();
-  scenes::BoardViewRanges ranges;
+  sim::scenarios::BoardViewRanges ranges;
   ranges.min_distance_m = o.min_distance_m;
   ranges.max_distance_m = o.max_distance_m;
   ranges.max_tilt_rad = o.max_tilt_rad;
   ranges.max_roll_rad = o.max_roll_rad;
   ranges.min_height_m = table_top_z + 0.08;  // the plate's border extends past the corners
   for (int i = 0; i < o.num_views; ++i) {
-    const Pose X_W_board = scenes::SampleBoardView(cam1, cam2, span, ranges, &rng);
+    const Pose X_W_board = sim::scenarios::SampleBoardView(cam1, cam2, span, ranges, &rng);
     world.SetChessboardPose(X_W_board);
     Result<robot::CameraImage> a = world.Capture(o.camera1, false);
     Result<robot::CameraImage> b = world.Capture(o.camera2, false);

@@ -8,7 +8,7 @@
 #include "autograsp/common/files.h"
 #include "autograsp/common/rng.h"
 #include "autograsp/eval/pick_place_trial.h"
-#include "autograsp/scenes/camera_model.h"
+#include "autograsp/sim/scenarios/camera_model.h"
 #include "autograsp/sim/scene_renderer.h"
 
 namespace autograsp::eval {
@@ -85,15 +85,15 @@ Result<HeadCalibrationResult> CalibrateStereoHead(const HeadCalibrationOptions& 
   Rng noise(rng.NextSeed());
   std::vector<robot::CameraImage> views_l, views_r;
   for (int i = 0; i < o.num_views; ++i) {
-    const Pose X_W_board = scenes::SampleBoardView(*cam_l, *cam_r, span, o.views, &rng);
+    const Pose X_W_board = sim::scenarios::SampleBoardView(*cam_l, *cam_r, span, o.views, &rng);
     AG_RETURN_IF_ERROR(scene.SetFreeBodyPose("chessboard", X_W_board));
     for (auto [camera, views] : {std::pair{&o.left_camera, &views_l},
                                  std::pair{&o.right_camera, &views_r}}) {
       Result<robot::CameraImage> rendered = scene.Render(*camera);
       if (!rendered.ok()) return rendered.status();
       robot::CameraImage img = std::move(rendered).value();
-      scenes::BlurImage(&img, o.optics_blur_sigma_px);
-      scenes::AddPixelNoise(&img, o.pixel_noise_sigma, &noise);
+      sim::scenarios::BlurImage(&img, o.optics_blur_sigma_px);
+      sim::scenarios::AddPixelNoise(&img, o.pixel_noise_sigma, &noise);
       views->push_back(std::move(img));
     }
   }

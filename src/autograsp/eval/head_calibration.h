@@ -13,7 +13,7 @@
 #include "autograsp/common/status.h"
 #include "autograsp/perception/camera/calibration.h"
 #include "autograsp/perception/contour/cns_global_search.h"
-#include "autograsp/scenes/board_views.h"
+#include "autograsp/sim/scenarios/board_views.h"
 
 namespace autograsp::eval {
 
@@ -27,15 +27,15 @@ struct HeadCalibrationOptions {
   int num_views = 24;  ///< board poses shown, >= 8
   /// The board poses relative to the level-looking head (min_height_m: above
   /// the table top, z = 0 in the scene).
-  scenes::BoardViewRanges views = [] {
-    scenes::BoardViewRanges r;
+  sim::scenarios::BoardViewRanges views = [] {
+    sim::scenarios::BoardViewRanges r;
     r.min_distance_m = 0.45;
     r.max_distance_m = 0.80;
     r.min_height_m = 0.02;
     return r;
   }();
-  double pixel_noise_sigma = 2;       ///< as scenes::ClutterSceneOptions, levels, [0, 50]
-  double optics_blur_sigma_px = 0.8;  ///< as scenes::ClutterSceneOptions, px, [0, 5]
+  double pixel_noise_sigma = 2;       ///< as sim::scenarios::ClutterSceneOptions, levels, [0, 50]
+  double optics_blur_sigma_px = 0.8;  ///< as sim::scenarios::ClutterSceneOptions, px, [0, 5]
   uint64_t seed = 1;                  ///< board poses and noise
   /// InvalidInput naming the field if one is out of range.
   Status Check() const;

@@ -95,11 +95,11 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
   AG_RETURN_IF_ERROR(options.Check());
   auto model = LoadDetectorModel(options.root_dir, options.mesh, options.asymmetric_label);
   if (!model.ok()) return model.status();
-  scenes::ClutterSceneOptions scene_options = options.scene;
+  sim::scenarios::ClutterSceneOptions scene_options = options.scene;
   scene_options.root_dir = options.root_dir;
-  auto created = scenes::MugClutterScene::Create(scene_options);
+  auto created = sim::scenarios::MugClutterScene::Create(scene_options);
   if (!created.ok()) return created.status();
-  scenes::MugClutterScene* world = created->get();
+  sim::scenarios::MugClutterScene* world = created->get();
   Result<perception::StereoRig> calibrated = LoadHeadRig(options.root_dir, options.calibration);
   if (!calibrated.ok()) return calibrated.status();
   const perception::StereoRig& rig = *calibrated;
@@ -135,7 +135,7 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
     const uint64_t seed = suite_rng.NextSeed();
     auto drawn = world->Render(seed);
     if (!drawn.ok()) return drawn.status();
-    const scenes::ClutterPair& pair = *drawn;
+    const sim::scenarios::ClutterPair& pair = *drawn;
     const bool has_mug = pair.has_mug, occluded = pair.occluded;
     const int num_distractors = pair.distractors;
     const robot::CameraImage& img_l = pair.left;

@@ -25,7 +25,7 @@
 #include "autograsp/common/status.h"
 #include "autograsp/eval/report.h"
 #include "autograsp/perception/contour/cns_global_search.h"
-#include "autograsp/scenes/mug_clutter_scene.h"
+#include "autograsp/sim/scenarios/mug_clutter_scene.h"
 
 namespace autograsp::eval {
 
@@ -47,7 +47,7 @@ struct MugDetectOptions {
   /// chessboards by `autograsp calibrate stereo-head` (head_calibration.h).
   std::string calibration = "data/calibration/stereo_mug_head.yml";
   /// The scenes (its root_dir is replaced by root_dir above).
-  scenes::ClutterSceneOptions scene;
+  sim::scenarios::ClutterSceneOptions scene;
   double threshold = 0.65;                 ///< the operating point reported, response units
   double true_positive_distance_m = 0.02;  ///< m, > 0
   perception::GlobalSearchOptions search;  ///< the detector under test

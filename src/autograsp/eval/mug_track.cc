@@ -67,12 +67,12 @@ Result<SuiteReport> RunMugTrack(const MugTrackOptions& options, const MugTrackPr
   AG_RETURN_IF_ERROR(options.Check());
   auto model = LoadDetectorModel(options.root_dir, options.mesh, options.asymmetric_label);
   if (!model.ok()) return model.status();
-  scenes::ClutterSceneOptions scene_options = options.scene;
+  sim::scenarios::ClutterSceneOptions scene_options = options.scene;
   scene_options.root_dir = options.root_dir;
   scene_options.mug_probability = 1;
-  auto created = scenes::MugClutterScene::Create(scene_options);
+  auto created = sim::scenarios::MugClutterScene::Create(scene_options);
   if (!created.ok()) return created.status();
-  scenes::MugClutterScene* world = created->get();
+  sim::scenarios::MugClutterScene* world = created->get();
   Result<perception::StereoRig> rig = LoadHeadRig(options.root_dir, options.calibration);
   if (!rig.ok()) return rig.status();
   const Vec3 c_O(0, 0, 0.5 * options.scene.mug_height_m);

@@ -33,7 +33,7 @@
 #include "autograsp/common/status.h"
 #include "autograsp/eval/report.h"
 #include "autograsp/perception/contour/cns_tracker.h"
-#include "autograsp/scenes/mug_clutter_scene.h"
+#include "autograsp/sim/scenarios/mug_clutter_scene.h"
 
 namespace autograsp::eval {
 
@@ -54,7 +54,7 @@ struct MugTrackOptions {
   std::string calibration = "data/calibration/stereo_mug_head.yml";
   std::string asymmetric_label = "handle";      ///< removed for the symmetric model
   /// The scenes (mug_probability is forced to 1, root_dir replaced).
-  scenes::ClutterSceneOptions scene;
+  sim::scenarios::ClutterSceneOptions scene;
   /// The tracker under test; the detection spread over 4 frames by default
   /// (the paper: one or two of the 100 patches a frame).
   perception::CnsTrackerOptions tracker = DefaultTracker();

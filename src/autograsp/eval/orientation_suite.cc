@@ -38,8 +38,8 @@ Result<SuiteReport> RunOrientationEval(const OrientationEvalOptions& options,
     if (!cnn.ok()) return cnn.status();
     estimators.emplace_back(name, std::move(cnn).value());
   }
-  Result<std::unique_ptr<scenes::OrientationSampleRenderer>> renderer =
-      scenes::OrientationSampleRenderer::Create(options.scene);
+  Result<std::unique_ptr<sim::scenarios::OrientationSampleRenderer>> renderer =
+      sim::scenarios::OrientationSampleRenderer::Create(options.scene);
   if (!renderer.ok()) return renderer.status();
   SuiteReport report;
   report.suite = "orientation";
@@ -49,8 +49,8 @@ Result<SuiteReport> RunOrientationEval(const OrientationEvalOptions& options,
     const auto t0 = std::chrono::steady_clock::now();
     TrialRecord t;
     t.trial = i;
-    t.seed = scenes::OrientationSampleSeed(options.seed, i);
-    Result<scenes::OrientationSample> s = (*renderer)->Render(t.seed);
+    t.seed = sim::scenarios::OrientationSampleSeed(options.seed, i);
+    Result<sim::scenarios::OrientationSample> s = (*renderer)->Render(t.seed);
     if (!s.ok()) return s.status();
     const double truth_deg = s->angle_rad * 180 / M_PI;
     t.success = true;

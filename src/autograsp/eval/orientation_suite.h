@@ -15,7 +15,7 @@
 
 #include "autograsp/common/status.h"
 #include "autograsp/eval/report.h"
-#include "autograsp/scenes/orientation_dataset.h"
+#include "autograsp/sim/scenarios/orientation_dataset.h"
 
 namespace autograsp::eval {
 
@@ -26,7 +26,7 @@ struct OrientationEvalOptions {
   std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< resolves the weights paths
   /// CNNs to run: (metric name prefix, weights file), e.g. ("cnn", "data/orientation_cnn.pt").
   std::vector<std::pair<std::string, std::string>> cnns = {{"cnn", "data/orientation_cnn.pt"}};
-  scenes::OrientationSceneOptions scene;  ///< the image conditions (defaults: the data set's)
+  sim::scenarios::OrientationSceneOptions scene;  ///< the image conditions (defaults: the data set's)
   Status Check() const;
 };
 

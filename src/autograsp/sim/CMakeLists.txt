@@ -1,4 +1,4 @@
-# The world. Only sim/, scenes/ and eval/ may include these headers or link this target.
+# The world. Only sim/ (with its scenarios/) and eval/ may include these headers or link this target.
 
 # Debian 12's libmujoco-dev exports /usr/include/libqhull_r/ as an include
 # directory of mujoco::mujoco without depending on libqhull-dev, and CMake
@@ -17,3 +17,7 @@ autograsp_module(NAME sim DEPS autograsp::robot autograsp::world
                  PRIVATE_DEPS mujoco::mujoco PkgConfig::OSMESA PkgConfig::TINYXML2
                               nlohmann_json::nlohmann_json
                  TEST_DEPS ${OpenCV_LIBS})
+
+# The scenario generators (scenarios/): the worlds the evals and data sets are
+# drawn from, a module of their own inside sim/.
+add_subdirectory(scenarios)

@@ -17,7 +17,7 @@
 #include "autograsp/perception/contour/cns_image.h"
 #include "autograsp/perception/contour/cns_tracker.h"
 #include "autograsp/perception/contour/mesh_model.h"
-#include "autograsp/scenes/mug_clutter_scene.h"
+#include "autograsp/sim/scenarios/mug_clutter_scene.h"
 
 namespace ag = autograsp;
 namespace ev = autograsp::eval;
@@ -36,11 +36,11 @@ const pc::CnsObjectModel& Model() {
   return m;
 }
 
-std::unique_ptr<ag::scenes::MugClutterScene> World(double mug_probability) {
-  ag::scenes::ClutterSceneOptions o;
+std::unique_ptr<ag::sim::scenarios::MugClutterScene> World(double mug_probability) {
+  ag::sim::scenarios::ClutterSceneOptions o;
   o.mug_probability = mug_probability;
   o.occlusion_probability = 0;
-  auto w = ag::scenes::MugClutterScene::Create(o);
+  auto w = ag::sim::scenarios::MugClutterScene::Create(o);
   if (!w.ok()) throw std::runtime_error(w.status().ToString());
   return std::move(w).value();
 }

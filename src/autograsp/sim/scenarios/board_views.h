@@ -7,7 +7,7 @@
 #include "autograsp/math/pose.h"
 #include "autograsp/sim/ground_truth.h"
 
-namespace autograsp::scenes {
+namespace autograsp::sim::scenarios {
 
 /// The ranges of the board poses shown. The viewpoint V lies midway between
 /// the two cameras and looks along their mean optical axis (x along camera
@@ -34,4 +34,4 @@ bool BoardInView(const sim::CameraTruth& cam, const Pose& X_W_board, const Vec3&
 Pose SampleBoardView(const sim::CameraTruth& cam1, const sim::CameraTruth& cam2,
                      const Vec3& span_B, const BoardViewRanges& ranges, Rng* rng);
 
-}  // namespace autograsp::scenes
+}  // namespace autograsp::sim::scenarios

@@ -1,5 +1,5 @@
 // The cluttered-table world of the mug detector's eval (paper 000, Sec. V-A).
-#include "autograsp/scenes/mug_clutter_scene.h"
+#include "autograsp/sim/scenarios/mug_clutter_scene.h"
 
 #include <algorithm>
 #include <array>
@@ -11,10 +11,10 @@
 
 #include "autograsp/common/files.h"
 #include "autograsp/common/rng.h"
-#include "autograsp/scenes/camera_model.h"
+#include "autograsp/sim/scenarios/camera_model.h"
 #include "autograsp/sim/scene_renderer.h"
 
-namespace autograsp::scenes {
+namespace autograsp::sim::scenarios {
 namespace {
 
 constexpr double kHiddenZ = -5;  // bodies parked here are out of every camera's view
@@ -417,4 +417,4 @@ Result<ClutterPair> MugClutterScene::RenderFrame(const std::optional<Pose>& X_WO
   return pair;
 }
 
-}  // namespace autograsp::scenes
+}  // namespace autograsp::sim::scenarios

@@ -21,7 +21,6 @@
 
 #include "autograsp/common/status.h"
 #include "autograsp/math/pose.h"
-#include "autograsp/perception/contour/cns_global_search.h"
 #include "autograsp/robot/sensor_types.h"
 #include "autograsp/sim/ground_truth.h"
 
@@ -29,7 +28,7 @@ namespace autograsp::sim {
 class SceneRenderer;
 }
 
-namespace autograsp::scenes {
+namespace autograsp::sim::scenarios {
 
 /// What a cluttered scene may contain, and the camera model.
 struct ClutterSceneOptions {
@@ -111,4 +110,4 @@ class MugClutterScene {
   ClutterPair last_;  // truth of the last Render (images empty)
 };
 
-}  // namespace autograsp::scenes
+}  // namespace autograsp::sim::scenarios

@@ -4,7 +4,7 @@
 #include "autograsp/common/rng.h"
 #include "autograsp/robot/sensor_types.h"
 
-namespace autograsp::scenes {
+namespace autograsp::sim::scenarios {
 
 /// The lens' point spread as a Gaussian of sigma_px (px; <= 0: none).
 void BlurImage(robot::CameraImage* image, double sigma_px);
@@ -12,4 +12,4 @@ void BlurImage(robot::CameraImage* image, double sigma_px);
 /// and clamped to [0, 255], drawn from `rng`.
 void AddPixelNoise(robot::CameraImage* image, double sigma, Rng* rng);
 
-}  // namespace autograsp::scenes
+}  // namespace autograsp::sim::scenarios

@@ -1,8 +1,8 @@
-#include "autograsp/scenes/board_views.h"
+#include "autograsp/sim/scenarios/board_views.h"
 
 #include <algorithm>
 
-namespace autograsp::scenes {
+namespace autograsp::sim::scenarios {
 
 bool BoardInView(const sim::CameraTruth& cam, const Pose& X_W_board, const Vec3& span,
                  double margin_px) {
@@ -54,4 +54,4 @@ Pose SampleBoardView(const sim::CameraTruth& cam1, const sim::CameraTruth& cam2,
   return X_W_board;
 }
 
-}  // namespace autograsp::scenes
+}  // namespace autograsp::sim::scenarios

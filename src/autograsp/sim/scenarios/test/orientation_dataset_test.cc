@@ -1,6 +1,6 @@
 // The orientation data set: rendered samples are seeded, labelled consistently with the
 // image, written in the documented layout, and read back by the trainer's loader.
-#include "autograsp/scenes/orientation_dataset.h"
+#include "autograsp/sim/scenarios/orientation_dataset.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include "autograsp/perception/color/orientation_estimator.h"
 #include "autograsp/perception/learned/orientation_cnn.h"
 
-namespace autograsp::scenes {
+namespace autograsp::sim::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
@@ -72,4 +72,4 @@ TEST(OrientationDataset, WritesImagesAndLabelsTheTrainerReads) {
 }
 
 }  // namespace
-}  // namespace autograsp::scenes
+}  // namespace autograsp::sim::scenarios

@@ -1,5 +1,5 @@
 // Rendered orientation samples of the red object (paper 002, Sec. 3.3) and the data set writer.
-#include "autograsp/scenes/orientation_dataset.h"
+#include "autograsp/sim/scenarios/orientation_dataset.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -17,7 +17,7 @@
 #include "autograsp/common/rng.h"
 #include "autograsp/sim/scene_renderer.h"
 
-namespace autograsp::scenes {
+namespace autograsp::sim::scenarios {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -270,4 +270,4 @@ Status GenerateOrientationDataset(const OrientationDatasetOptions& options,
   return WriteFileAtomic((fs::path(options.out_dir) / "labels.csv").string(), csv.str());
 }
 
-}  // namespace autograsp::scenes
+}  // namespace autograsp::sim::scenarios

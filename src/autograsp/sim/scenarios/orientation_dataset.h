@@ -31,7 +31,7 @@ namespace autograsp::sim {
 class SceneRenderer;
 }
 
-namespace autograsp::scenes {
+namespace autograsp::sim::scenarios {
 
 /// The conditions of the rendered orientation images.
 struct OrientationSceneOptions {
@@ -122,4 +122,4 @@ struct OrientationDatasetOptions {
 Status GenerateOrientationDataset(const OrientationDatasetOptions& options,
                                   const std::function<void(int, int)>& progress = {});
 
-}  // namespace autograsp::scenes
+}  // namespace autograsp::sim::scenarios

@@ -1,12 +1,12 @@
 // The mug scenes' head mount errors: each scene a new, seeded head instance.
-#include "autograsp/scenes/mug_clutter_scene.h"
+#include "autograsp/sim/scenarios/mug_clutter_scene.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace autograsp::scenes {
+namespace autograsp::sim::scenarios {
 namespace {
 
 TEST(MugClutterScene, EachSceneIsANewHeadInstance) {
@@ -41,4 +41,4 @@ TEST(MugClutterScene, EachSceneIsANewHeadInstance) {
 }
 
 }  // namespace
-}  // namespace autograsp::scenes
+}  // namespace autograsp::sim::scenarios

@@ -1,10 +1,10 @@
-#include "autograsp/scenes/camera_model.h"
+#include "autograsp/sim/scenarios/camera_model.h"
 
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-namespace autograsp::scenes {
+namespace autograsp::sim::scenarios {
 
 void BlurImage(robot::CameraImage* img, double sigma_px) {
   if (sigma_px <= 0) return;
@@ -20,4 +20,4 @@ void AddPixelNoise(robot::CameraImage* img, double sigma, Rng* rng) {
   }
 }
 
-}  // namespace autograsp::scenes
+}  // namespace autograsp::sim::scenarios
