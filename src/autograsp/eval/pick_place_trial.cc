@@ -194,13 +194,7 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   // Perception: each item's estimate against its true centre. The item is
   // scored against where it stood when perceived (it has moved since).
   const std::vector<sim::PlanarPose>& placed = sim.placements();
-  const auto placed_index = [&](const std::string& name) {
-    for (size_t i = 0; i < sim.scene().objects.size(); ++i) {
-      if (sim.scene().objects[i].name == name) return i;
-    }
-    return placed.size();
-  };
-  const sim::PlanarPose& item0 = placed[placed_index(roles->item)];
+  const sim::PlanarPose& item0 = placed[sim.scene().ObjectIndex(roles->item)];
   const double z_item0 = truth.table_top.X_WO.translation().z() +
                          truth.table_top.half_size_m.z() + item->box.half_size_m.z();
   const Vec3 p_W_item0(item0.x_m, item0.y_m, z_item0);

@@ -18,21 +18,16 @@ PlanarPose SampleIn(const PlanarRegion& r, Rng& rng) {
 std::vector<PlanarPose> SampleObjectPlacements(const SceneConfig& scene, uint64_t seed) {
   Rng rng(seed);
   std::vector<PlanarPose> out;
-  const auto index = [&](const std::string& name) {
-    for (size_t i = 0; i < out.size(); ++i) {
-      if (scene.objects[i].name == name) return i;
-    }
-    return out.size();  // LoadSceneConfig guarantees an earlier object
-  };
   for (const SceneObject& o : scene.objects) {
     const PlacementRule& rule = o.placement;
     if (rule.kind == PlacementRule::Kind::kRegion) {
       out.push_back(SampleIn(rule.region, rng));
       continue;
     }
-    const size_t a = index(rule.between_a), b = index(rule.between_b);
+    // LoadSceneConfig guarantees both are listed (and so placed) before.
+    const int a = scene.ObjectIndex(rule.between_a), b = scene.ObjectIndex(rule.between_b);
     PlanarPose p;
-    if (a < out.size() && b < out.size()) {
+    if (a >= 0 && b >= 0 && a < static_cast<int>(out.size()) && b < static_cast<int>(out.size())) {
       const double j = rule.jitter_m;
       p.x_m = 0.5 * (out[a].x_m + out[b].x_m) + rng.Uniform(-j, j);
       p.y_m = 0.5 * (out[a].y_m + out[b].y_m) + rng.Uniform(-j, j);

@@ -104,11 +104,16 @@ SceneConfig Parse(const json& root, const std::string& json_path) {
 
 }  // namespace
 
-const SceneObject* SceneConfig::FindObject(const std::string& name) const {
-  for (const SceneObject& o : objects) {
-    if (o.name == name) return &o;
+int SceneConfig::ObjectIndex(const std::string& name) const {
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (objects[i].name == name) return static_cast<int>(i);
   }
-  return nullptr;
+  return -1;
+}
+
+const SceneObject* SceneConfig::FindObject(const std::string& name) const {
+  const int i = ObjectIndex(name);
+  return i < 0 ? nullptr : &objects[i];
 }
 
 Result<SceneConfig> LoadSceneConfig(const std::string& json_path) {

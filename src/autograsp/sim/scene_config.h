@@ -77,6 +77,8 @@ struct SceneConfig {
   /// The object library the built objects come from (resolved against
   /// json_path's directory); empty when every object is in the MJCF.
   std::string object_library;
+  /// The index in `objects` of the object named `name`, or -1.
+  int ObjectIndex(const std::string& name) const;
   /// The object named `name`, or nullptr.
   const SceneObject* FindObject(const std::string& name) const;
 

@@ -53,4 +53,13 @@ Status InstanceErrorOptions::Check() const {
   return Status::Ok();
 }
 
+Pose DrawMountError(double sp, double sr, Rng* rng_ptr) {
+  Rng& rng = *rng_ptr;
+  const Vec3 dp(rng.Normal(sp), rng.Normal(sp), rng.Normal(sp));
+  const Vec3 dr(rng.Normal(sr), rng.Normal(sr), rng.Normal(sr));
+  const Mat3 R = dr.norm() > 0 ? Mat3(Eigen::AngleAxisd(dr.norm(), dr.normalized()))
+                               : Mat3::Identity();
+  return MakePose(R, dp);
+}
+
 }  // namespace autograsp::sim

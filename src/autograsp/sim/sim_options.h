@@ -3,7 +3,9 @@
 #include <cstdint>
 #include <string>
 
+#include "autograsp/common/rng.h"
 #include "autograsp/common/status.h"
+#include "autograsp/math/pose.h"
 
 namespace autograsp::sim {
 
@@ -52,5 +54,11 @@ struct SimOptions {
   /// Ok, or kInvalidInput naming the bad field.
   Status Check() const;
 };
+
+/// One mount error E (true mount = nominal * E): a rotation about a random
+/// axis, angle |r| with r ~ N(0, rotation_sigma_rad) per axis, then a
+/// translation N(0, position_sigma_m) per axis, both in the mounted frame;
+/// the translation is drawn first, each three draws from `rng`.
+Pose DrawMountError(double position_sigma_m, double rotation_sigma_rad, Rng* rng);
 
 }  // namespace autograsp::sim

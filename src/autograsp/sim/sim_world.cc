@@ -42,21 +42,39 @@ void SimWorld::Impl::UpdateContactFlags() {
     const int b2 = m->geom_bodyid[d->contact[i].geom2];
     const bool robot1 = m->body_rootid[b1] == base_body;
     const bool robot2 = m->body_rootid[b2] == base_body;
-    const int o1 = ObjectOfBody(b1), o2 = ObjectOfBody(b2);
+    const int o1 = body_object[b1], o2 = body_object[b2];
     if (o1 >= 0 && o2 >= 0 && o1 != o2) {
-      const std::string& a = scene.objects[std::min(o1, o2)].name;
-      const std::string& b = scene.objects[std::max(o1, o2)].name;
-      if (!flags.ObjectsTouched(a, b)) flags.objects_touched.emplace_back(a, b);
+      const int a = std::min(o1, o2), b = std::max(o1, o2);
+      char& seen = contacts.pair_seen[a * objects.size() + b];
+      if (!seen) contacts.object_pairs.emplace_back(a, b);
+      seen = 1;
     }
     for (auto [robot, o] : {std::pair{robot1, o2}, std::pair{robot2, o1}}) {
-      if (robot && o >= 0 && !flags.RobotTouched(scene.objects[o].name)) {
-        flags.robot_touched.push_back(scene.objects[o].name);
+      if (robot && o >= 0 && !contacts.robot_seen[o]) {
+        contacts.robot_seen[o] = 1;
+        contacts.robot_touched.push_back(o);
       }
     }
     if ((robot1 && b2 == table_body) || (robot2 && b1 == table_body)) {
-      flags.robot_touched_table = true;
+      contacts.robot_touched_table = true;
     }
   }
+}
+
+void SimWorld::Impl::ResetContacts() {
+  contacts = Contacts{};
+  contacts.pair_seen.assign(objects.size() * objects.size(), 0);
+  contacts.robot_seen.assign(objects.size(), 0);
+}
+
+ContactFlags SimWorld::Impl::NamedContacts() const {
+  ContactFlags f;
+  for (auto [a, b] : contacts.object_pairs) {
+    f.objects_touched.emplace_back(scene.objects[a].name, scene.objects[b].name);
+  }
+  for (int o : contacts.robot_touched) f.robot_touched.push_back(scene.objects[o].name);
+  f.robot_touched_table = contacts.robot_touched_table;
+  return f;
 }
 
 Status SimWorld::Impl::CheckWarnings() {
@@ -93,13 +111,6 @@ int SimWorld::Impl::CameraIndex(const std::string& camera) const {
   std::string known;
   for (const std::string& c : camera_names) known += (known.empty() ? "" : ", ") + c;
   throw UsageError("SimWorld: unknown camera '" + camera + "'; expected one of: " + known);
-}
-
-int SimWorld::Impl::ObjectOfBody(int b) const {
-  for (size_t i = 0; i < objects.size(); ++i) {
-    if (objects[i].body == b) return static_cast<int>(i);
-  }
-  return -1;
 }
 
 bool ContactFlags::ObjectsTouched(const std::string& a, const std::string& b) const {

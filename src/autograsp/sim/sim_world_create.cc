@@ -199,12 +199,7 @@ void SimWorld::Impl::ApplyInstanceErrors(const InstanceErrorOptions& o, Rng& rng
   const Mat3 F = Vec3(1, -1, -1).asDiagonal();
   for (size_t i = 0; i < w.camera_ids.size(); ++i) {
     const int c = w.camera_ids[i];
-    const Vec3 dp(rng.Normal(o.camera_position_sigma_m), rng.Normal(o.camera_position_sigma_m),
-                  rng.Normal(o.camera_position_sigma_m));
-    const Vec3 dr(rng.Normal(o.camera_rotation_sigma_rad), rng.Normal(o.camera_rotation_sigma_rad),
-                  rng.Normal(o.camera_rotation_sigma_rad));
-    const Mat3 R_err = dr.norm() > 0 ? Mat3(Eigen::AngleAxisd(dr.norm(), dr.normalized())) : Mat3::Identity();
-    const Pose E = MakePose(R_err, dp);
+    const Pose E = DrawMountError(o.camera_position_sigma_m, o.camera_rotation_sigma_rad, &rng);
     t.camera_mount_error[i] = E;
     const Quat q_nom = QuatFromWxyz({m->cam_quat[4 * c], m->cam_quat[4 * c + 1],
                                      m->cam_quat[4 * c + 2], m->cam_quat[4 * c + 3]});
@@ -287,8 +282,10 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   }
   w.table_body = r.Id(mjOBJ_BODY, s.table_body, "table.body");
   w.table_top_geom = r.BoxGeom(s.table_top_geom, "table.top_geom");
+  w.body_object.assign(m->nbody, -1);
   for (size_t i = 0; i < s.objects.size(); ++i) {
     w.objects.push_back(ResolveItem(r, m, s.objects[i].mjcf, "objects[" + std::to_string(i) + "]"));
+    if (w.objects.back().body >= 0) w.body_object[w.objects.back().body] = static_cast<int>(i);
   }
   w.board_body = r.Id(mjOBJ_BODY, s.chessboard.body, "chessboard.body");
   if (w.board_body >= 0) {
@@ -449,6 +446,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   std::unique_ptr<SimWorld> world(new SimWorld(std::move(impl)));
   world->HideChessboard();
 
+  w.ResetContacts();  // sized for the objects; cleared again after settling
   // ---- settle: items come to rest; the manipulator and fingers are held at home ----
   const int settle_steps = static_cast<int>(std::lround(s.settle_s / m->opt.timestep));
   for (int k = 0; k < settle_steps; ++k) {
@@ -463,7 +461,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
     }
   }
   d->time = 0;
-  w.flags = ContactFlags{};
+  w.ResetContacts();
   w.forward_dirty = true;
   return world;
 }

@@ -47,8 +47,7 @@ struct SimWorld::Impl {
   int grip_body = -1;        ///< the tool frame G when it is a body (URDF tool link), else -1
   double table_top_z_m = 0;  ///< world z of the table's support plane
   std::vector<ItemIds> objects;  ///< per scene object (SceneConfig::objects order)
-  /// The scene object index of MJCF body b, or -1.
-  int ObjectOfBody(int b) const;
+  std::vector<int> body_object;  ///< per MJCF body: its scene object index, or -1
   int board_body = -1, board_mocap = -1;
   bool board_visible = false;
 
@@ -69,7 +68,19 @@ struct SimWorld::Impl {
   InstanceTruth instance;          ///< this robot instance's errors (EVAL ONLY)
   Eigen::VectorXd encoder_offset;  ///< added to every manipulator joint reading, rad
 
-  ContactFlags flags;
+  /// Sticky contacts by scene object index, updated every physics step
+  /// (ReadGroundTruth names them as ContactFlags).
+  struct Contacts {
+    std::vector<std::pair<int, int>> object_pairs;  ///< i < j, first-touch order
+    std::vector<char> pair_seen;                    ///< n x n, row-major
+    std::vector<int> robot_touched;                 ///< first-touch order
+    std::vector<char> robot_seen;                   ///< per object
+    bool robot_touched_table = false;
+  } contacts;
+  /// Clears the contacts (after settling).
+  void ResetContacts();
+  /// The contacts by name.
+  ContactFlags NamedContacts() const;
   std::array<int, mjNWARNING> warning_seen{};  ///< warning counts already accounted for
   Status diverged;                             ///< ok until the physics diverged
   bool forward_dirty = true;                   ///< derived quantities lag qpos (after mj_step)

@@ -53,7 +53,7 @@ GroundTruth SimWorld::ReadGroundTruth() const {
     t.objects.push_back(std::move(o));
   }
   t.table_top = Box(m, d, w.scene.table_body, w.table_top_geom);
-  t.contacts = w.flags;
+  t.contacts = w.NamedContacts();
   t.chessboard_visible = w.board_visible;
   t.X_W_board = MakePose(RowMajor(d->xmat + 9 * w.board_body), Vec3(d->xpos + 3 * w.board_body));
   return t;

@@ -198,13 +198,8 @@ MugClutterScene::~MugClutterScene() = default;
 Status MugClutterScene::DrawHeadMount(uint64_t seed) {
   // Its own stream, so that the scene's draws do not depend on the sigmas.
   Rng rng(seed ^ 0x686561646d6f756eULL);
-  const double sp = options_.head_mount_position_sigma_m;
-  const double sr = options_.head_mount_rotation_sigma_rad;
-  const Vec3 dp(rng.Normal(sp), rng.Normal(sp), rng.Normal(sp));
-  const Vec3 dr(rng.Normal(sr), rng.Normal(sr), rng.Normal(sr));
-  const Mat3 R = dr.norm() > 0 ? Mat3(Eigen::AngleAxisd(dr.norm(), dr.normalized()))
-                               : Mat3::Identity();
-  head_error_ = MakePose(R, dp);
+  head_error_ = DrawMountError(options_.head_mount_position_sigma_m,
+                               options_.head_mount_rotation_sigma_rad, &rng);
   AG_RETURN_IF_ERROR(renderer_->SetBodyMount(options_.head_body, nominal_head_ * head_error_));
   auto cam_l = renderer_->Camera("left");
   if (!cam_l.ok()) return cam_l.status();

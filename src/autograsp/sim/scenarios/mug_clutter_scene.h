@@ -23,6 +23,7 @@
 #include "autograsp/math/pose.h"
 #include "autograsp/robot/sensor_types.h"
 #include "autograsp/sim/ground_truth.h"
+#include "autograsp/sim/sim_options.h"
 
 namespace autograsp::sim {
 class SceneRenderer;
@@ -50,8 +51,9 @@ struct ClutterSceneOptions {
   std::string head_body = "head";  ///< the cameras' mount: no joints, parent the world
   /// Per scene, the head's true mount = nominal * error (rotation, then
   /// translation, in the head frame), each axis N(0, sigma); 0 for none.
-  double head_mount_position_sigma_m = 0.003;                          ///< m, [0, 0.1]
-  double head_mount_rotation_sigma_rad = 0.5 * 3.14159265358979 / 180;  ///< rad, [0, 0.2]
+  /// Defaults: the robot-instance errors' camera-mount sigmas (3 mm, 0.5 deg).
+  double head_mount_position_sigma_m = InstanceErrorOptions{}.camera_position_sigma_m;  ///< m, [0, 0.1]
+  double head_mount_rotation_sigma_rad = InstanceErrorOptions{}.camera_rotation_sigma_rad;  ///< rad, [0, 0.2]
   /// InvalidInput naming the field if one is out of range.
   Status Check() const;
 };
