@@ -61,7 +61,22 @@ void AddWorldOptions(CLI::App* cmd, WorldOptions* options) {
   cmd->add_flag("--lighting", options->lighting,
                 "randomize the lights' intensity from the trial seed");
   cmd->add_option("--drop-frames", options->drop,
-                  "probability that a camera frame is lost (fault injection)");
+                  "probability that a camera frame is lost (fault injection)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--sensor-lag-ms", options->sensor_lag_ms,
+                  "delivery lag of every streamed sensor (encoders, hand, F/T, tactile), ms")
+      ->check(CLI::Range(0.0, 1000.0));
+  cmd->add_option("--sensor-drop", options->sensor_drop,
+                  "probability that a streamed sensor sample is lost (the previous one stays "
+                  "the latest)")
+      ->check(CLI::Range(0.0, 0.99));
+}
+
+sim::SensorStreamsOptions WorldOptions::Streams() const {
+  sim::SensorStreamOptions one;
+  one.lag_s = sensor_lag_ms / 1e3;
+  one.drop_probability = sensor_drop;
+  return {one, one, one, one};
 }
 
 }  // namespace autograsp::apps

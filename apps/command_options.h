@@ -44,8 +44,13 @@ struct WorldOptions {
   double noise = 0;
   bool lighting = false;
   double drop = 0;
+  double sensor_lag_ms = 0;  ///< every streamed sensor's delivery lag, ms
+  double sensor_drop = 0;    ///< probability a streamed sample is lost
+  /// The streamed sensors' timing faults these options ask for.
+  sim::SensorStreamsOptions Streams() const;
 };
-/// --orientation, --orientation-weights, --noise, --lighting, --drop-frames.
+/// --orientation, --orientation-weights, --noise, --lighting, --drop-frames,
+/// --sensor-lag-ms, --sensor-drop.
 void AddWorldOptions(CLI::App* cmd, WorldOptions* options);
 
 }  // namespace autograsp::apps

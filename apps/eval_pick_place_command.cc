@@ -44,6 +44,7 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
     so.trial.pixel_noise_sigma = s->world.noise;
     so.trial.randomize_lighting = s->world.lighting;
     so.trial.frame_drop_probability = s->world.drop;
+    so.trial.streams = s->world.Streams();
     so.trial.orientation_estimator = s->world.orientation;
     so.trial.orientation_weights = s->world.orientation_weights;
     const bool tty = StderrIsTerminal();

@@ -59,7 +59,7 @@ void PrintPackage(const robot::RobotPackage& p) {
                 f.max_force_N, f.max_torque_Nm);
   }
   for (const robot::TactileArrayDescription& t : d.tactile_arrays) {
-    std::printf("  tactile %-11s on %s, %dx%d cells of %.1f mm\n", t.name.c_str(), t.body.c_str(),
+    std::printf("  tactile %-11s at %s, %dx%d cells of %.1f mm\n", t.name.c_str(), t.frame.c_str(),
                 t.rows, t.cols, t.cell_m * 1e3);
   }
   if (!d.neck.empty()) std::printf("  neck   chain %s\n", d.neck.c_str());

@@ -67,6 +67,7 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
     to.pixel_noise_sigma = s->world.noise;
     to.randomize_lighting = s->world.lighting;
     to.frame_drop_probability = s->world.drop;
+    to.streams = s->world.Streams();
     to.orientation_estimator = s->world.orientation;
     to.orientation_weights = s->world.orientation_weights;
     to.keep_diagnostics = !record_dir.empty();

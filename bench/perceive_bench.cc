@@ -42,8 +42,8 @@ const Fixture& Get() {
     so.seed = 7;
     auto w = ag::sim::SimWorld::Create(so);
     if (!w.ok()) throw std::runtime_error(w.status().ToString());
-    f.img1 = (*w)->Capture("head_camera", false).value();
-    f.img2 = (*w)->Capture("left_hand_camera", false).value();
+    f.img1 = (*w)->camera("head_camera").Capture(false).value();
+    f.img2 = (*w)->camera("left_hand_camera").Capture(false).value();
     f.cal = ag::perception::LoadStereoCalibration(root + "/data/calibration/stereo.yml").value();
     f.lib = ag::world::LoadObjectLibrary(root + "/models/objects/pick_place_items.json").value();
     for (const auto& it : f.lib.items) {

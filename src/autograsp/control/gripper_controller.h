@@ -64,7 +64,7 @@ class GripperController {
 
   /// One control cycle: updates the detector with `s` and returns the finger
   /// force to command, N (positive closes, negative opens; see
-  /// RobotInterface::CommandGripperForce).
+  /// MeteredRobot::CommandGripperForce).
   double Update(const robot::GripperState& s);
   /// Updates the detector with `s` and returns the state. A sample whose stamp
   /// is not newer than the previous one does not count again.

@@ -68,8 +68,8 @@ Result<CalibrationSessionResult> RunCalibrationSession(sim::SimWorld& world,
   for (int i = 0; i < o.num_views; ++i) {
     const Pose X_W_board = sim::scenarios::SampleBoardView(cam1, cam2, span, ranges, &rng);
     world.SetChessboardPose(X_W_board);
-    Result<robot::CameraImage> a = world.Capture(o.camera1, false);
-    Result<robot::CameraImage> b = world.Capture(o.camera2, false);
+    Result<robot::CameraImage> a = world.camera(o.camera1).Capture(false);
+    Result<robot::CameraImage> b = world.camera(o.camera2).Capture(false);
     if (!a.ok()) return a.status();
     if (!b.ok()) return b.status();
     views1.push_back(std::move(a).value());
@@ -86,7 +86,7 @@ Result<CalibrationSessionResult> RunCalibrationSession(sim::SimWorld& world,
   const Vec3 p_W_centre(0.70, -0.22, z_top);
   const Pose X_W_board = MakePose(R_W_table_board, p_W_centre - R_W_table_board * board_centre_B);
   world.SetChessboardPose(X_W_board);
-  Result<robot::CameraImage> table_view = world.Capture(o.camera1, false);
+  Result<robot::CameraImage> table_view = world.camera(o.camera1).Capture(false);
   if (!table_view.ok()) return table_view.status();
   AG_RETURN_IF_ERROR(perception::AddTableFrame(&cal.value(), *table_view, spec));
 

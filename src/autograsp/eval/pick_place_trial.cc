@@ -137,6 +137,7 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   so.noise.pixel_sigma = o.pixel_noise_sigma;
   so.randomize_lighting = o.randomize_lighting;
   so.frame_drop_probability = o.frame_drop_probability;
+  so.streams = o.streams;
   so.instance_errors = o.instance_errors;
   Result<std::unique_ptr<sim::SimWorld>> world = sim::SimWorld::Create(so);
   if (!world.ok()) return world.status();

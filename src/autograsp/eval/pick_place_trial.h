@@ -1,7 +1,7 @@
 #pragma once
 /// One pick-and-place trial (paper 002) and the suite of many: a seeded
 /// SimWorld, the autonomy stack running tasks/pick_place.xml against it
-/// through RobotInterface, and scoring from ground truth afterwards.
+/// through robot::Robot, and scoring from ground truth afterwards.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -36,6 +36,9 @@ struct PickPlaceTrialOptions {
   double pixel_noise_sigma = 0;   ///< camera noise, intensity units (0 = off)
   bool randomize_lighting = false;
   double frame_drop_probability = 0;  ///< injected lost camera frames, [0, 1]
+  /// Lag and lost samples of the trial world's streamed sensors (encoders,
+  /// hands, F/T, tactile); the calibration world's are ideal.
+  sim::SensorStreamsOptions streams;
   bool keep_diagnostics = false;  ///< keep images and paths (for --record)
   /// TaskSettings::orientation_estimator: "cnn" (default, falls back to
   /// moments if the weights do not load) or "moments".

@@ -214,8 +214,8 @@ RobotDescription Parse(const nlohmann::json& root, const std::string& json_path)
   CheckUnique(d.ft_sensors, "ft_sensors");
   if (top.Has("tactile_arrays")) {
     for (const JsonFields& f : top.Objects("tactile_arrays")) {
-      f.CheckKnownKeys({"name", "body", "rows", "cols", "cell_m"});
-      d.tactile_arrays.push_back({f.String("name"), f.String("body"), f.PositiveInt("rows"),
+      f.CheckKnownKeys({"name", "frame", "rows", "cols", "cell_m"});
+      d.tactile_arrays.push_back({f.String("name"), f.String("frame"), f.PositiveInt("rows"),
                                   f.PositiveInt("cols"), f.Positive("cell_m")});
     }
   }

@@ -104,10 +104,12 @@ struct ForceTorqueSensorDescription {
   double max_force_N = 0, max_torque_Nm = 0;
 };
 
-/// A tactile pad: a grid of pressure cells on one body's surface.
+/// A tactile pad: a grid of pressure cells on one link's surface, laid out in
+/// the pad frame's x-y plane around its origin, facing out along its +z (see
+/// robot::TactileFrame for the cell layout).
 struct TactileArrayDescription {
   std::string name;
-  std::string body;     ///< the link carrying it
+  std::string frame;    ///< site of the pad frame; its body is the link carrying the pad
   int rows = 0, cols = 0;
   double cell_m = 0;    ///< cell pitch, m
 };

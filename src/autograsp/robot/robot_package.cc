@@ -189,7 +189,7 @@ Status CheckAgainstModel(const RobotDescription& d, const RobotModel& m) {
     c.Site(d.ft_sensors[i].frame, "ft_sensors[" + std::to_string(i) + "].frame");
   }
   for (size_t i = 0; i < d.tactile_arrays.size(); ++i) {
-    c.Body(d.tactile_arrays[i].body, "tactile_arrays[" + std::to_string(i) + "].body");
+    c.Site(d.tactile_arrays[i].frame, "tactile_arrays[" + std::to_string(i) + "].frame");
   }
   return c.status();
 }

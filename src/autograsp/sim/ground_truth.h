@@ -68,7 +68,7 @@ struct ObjectTruth {
 
 /// The world's state as the simulator knows it, at time_s.
 struct GroundTruth {
-  double time_s = 0;             ///< sim clock, s (same clock as RobotInterface::time_s)
+  double time_s = 0;             ///< sim clock, s (same clock as robot::Robot::time_s)
   Pose X_WB = Pose::Identity();  ///< robot base frame B in W
   Pose X_WG = Pose::Identity();  ///< gripper frame G (the tool frame: a site or a body) in W
   std::vector<ObjectTruth> objects;  ///< every scene object, SceneConfig::objects order

@@ -26,7 +26,22 @@ Status SimOptions::Check() const {
     return InvalidInput("SimOptions.frame_drop_probability: expected in [0, 1], got " +
                         std::to_string(frame_drop_probability));
   }
+  AG_RETURN_IF_ERROR(streams.encoders.Check("SimOptions.streams.encoders"));
+  AG_RETURN_IF_ERROR(streams.hands.Check("SimOptions.streams.hands"));
+  AG_RETURN_IF_ERROR(streams.force_torque.Check("SimOptions.streams.force_torque"));
+  AG_RETURN_IF_ERROR(streams.tactile.Check("SimOptions.streams.tactile"));
   return instance_errors.Check();
+}
+
+Status SensorStreamOptions::Check(const std::string& field) const {
+  if (!(lag_s >= 0 && lag_s <= 1)) {
+    return InvalidInput(field + ".lag_s: expected in [0, 1] s, got " + std::to_string(lag_s));
+  }
+  if (!(drop_probability >= 0 && drop_probability < 1)) {
+    return InvalidInput(field + ".drop_probability: expected in [0, 1), got " +
+                        std::to_string(drop_probability));
+  }
+  return Status::Ok();
 }
 
 Status InstanceErrorOptions::Check() const {

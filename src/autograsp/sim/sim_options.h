@@ -38,6 +38,25 @@ struct InstanceErrorOptions {
   Status Check() const;
 };
 
+/// Timing faults of one kind of streamed sensor (encoders, hands, F/T,
+/// tactile): every sample arrives lag_s after it was measured, and each is lost
+/// with drop_probability (the previous one then stays the latest). Drawn from a
+/// stream of its own seeded by SimOptions::seed. Zero means off.
+struct SensorStreamOptions {
+  double lag_s = 0;             ///< delivery delay, s, in [0, 1]
+  double drop_probability = 0;  ///< in [0, 1)
+  /// Ok, or kInvalidInput naming `field` (e.g. "SimOptions.streams.encoders").
+  Status Check(const std::string& field) const;
+};
+
+/// The streamed sensors' timing faults, by kind.
+struct SensorStreamsOptions {
+  SensorStreamOptions encoders;      ///< every chain's encoders
+  SensorStreamOptions hands;         ///< hand joint, effort and contact readings
+  SensorStreamOptions force_torque;  ///< wrist F/T sensors
+  SensorStreamOptions tactile;       ///< tactile pads
+};
+
 /// How to build a SimWorld.
 struct SimOptions {
   std::string scene_path;           ///< scene JSON, e.g. models/scenes/pick_place.json
@@ -49,6 +68,7 @@ struct SimOptions {
   /// Fault injection: each Capture() fails with kSensorFailure (a lost frame)
   /// with this probability, drawn from a stream seeded by `seed`; in [0, 1].
   double frame_drop_probability = 0;
+  SensorStreamsOptions streams;
   InstanceErrorOptions instance_errors;
 
   /// Ok, or kInvalidInput naming the bad field.

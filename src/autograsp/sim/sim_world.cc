@@ -1,4 +1,4 @@
-// SimWorld: stepping, sensing and commanding (RobotInterface), plus Impl helpers.
+// SimWorld: the clock, stepping and contact flags, plus Impl helpers.
 #include "autograsp/sim/sim_world.h"
 
 #include <algorithm>
@@ -14,6 +14,7 @@ namespace autograsp::sim {
 
 SimWorld::Impl::~Impl() {
   renderer.reset();  // frees GL objects before the model goes
+  if (scratch) mj_deleteData(scratch);
   if (d) mj_deleteData(d);
   if (m) mj_deleteModel(m);
 }
@@ -29,9 +30,11 @@ void SimWorld::Impl::EnsureForward() {
 Status SimWorld::Impl::Step() {
   mj_step(m, d);
   forward_dirty = true;
-  applied_arm_tau.resize(arm_dadr.size());
-  for (size_t i = 0; i < arm_dadr.size(); ++i) applied_arm_tau[i] = d->qfrc_actuator[arm_dadr[i]];
-  for (int i = 0; i < 2; ++i) applied_finger_force[i] = d->actuator_force[finger_act[i]];
+  for (ChainIds& c : chains) {
+    c.applied.resize(c.dadr.size());
+    for (size_t i = 0; i < c.dadr.size(); ++i) c.applied[i] = d->qfrc_actuator[c.dadr[i]];
+  }
+  for (int i = 0; i < 2; ++i) jaw.applied_force[i] = d->actuator_force[jaw.act[i]];
   UpdateContactFlags();
   return CheckWarnings();
 }
@@ -139,87 +142,22 @@ bool SimWorld::Impl::Touching(int body_a, int body_b) const {
   return false;
 }
 
-// ---- SimWorld: RobotInterface ----------------------------------------------------
+// ---- SimWorld: clock --------------------------------------------------------------
 
 SimWorld::SimWorld(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 SimWorld::~SimWorld() = default;
-
-int SimWorld::num_arm_joints() const { return static_cast<int>(impl_->arm_qadr.size()); }
 
 double SimWorld::control_period_s() const { return impl_->options.control_period_s; }
 
 double SimWorld::time_s() const { return impl_->d->time; }
 
-robot::ArmState SimWorld::ReadArmState() const {
-  const Impl& w = *impl_;
-  const int n = num_arm_joints();
-  robot::ArmState s;
-  s.stamp_s = w.d->time;
-  s.q.resize(n);
-  s.qd.resize(n);
-  s.tau.resize(n);
-  for (int i = 0; i < n; ++i) {
-    s.q[i] = w.d->qpos[w.arm_qadr[i]] + w.encoder_offset[i];
-    s.qd[i] = w.d->qvel[w.arm_dadr[i]];
-    s.tau[i] = w.applied_arm_tau.empty() ? 0.0 : w.applied_arm_tau[i];
-  }
-  return s;
-}
-
-robot::GripperState SimWorld::ReadGripperState() const {
-  const Impl& w = *impl_;
-  robot::GripperState g;
-  g.stamp_s = w.d->time;
-  g.width_m = w.finger_gap0_m + w.d->qpos[w.finger_qadr[0]] + w.d->qpos[w.finger_qadr[1]];
-  g.width_rate_mps = w.d->qvel[w.finger_dadr[0]] + w.d->qvel[w.finger_dadr[1]];
-  // Motor force is along the opening axis; closing force is its negative.
-  g.force_N = -0.5 * (w.applied_finger_force[0] + w.applied_finger_force[1]);
-  return g;
-}
-
-namespace {
-double ClipToCtrlRange(const mjModel* m, int a, double u) {
-  if (!m->actuator_ctrllimited[a]) return u;
-  return std::clamp(u, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
-}
-}  // namespace
-
-void SimWorld::CommandArmTorques(const Eigen::VectorXd& tau_Nm) {
-  Impl& w = *impl_;
-  if (tau_Nm.size() != num_arm_joints()) {
-    throw UsageError("SimWorld::CommandArmTorques: expected " + std::to_string(num_arm_joints()) +
-                     " torques (chain " +
-                     w.robot->description.manipulator + "), got " + std::to_string(tau_Nm.size()) +
-                     "; hint: size the vector with num_arm_joints()");
-  }
-  if (!tau_Nm.allFinite()) {
-    throw UsageError(
-        "SimWorld::CommandArmTorques: non-finite torque command; hint: check the "
-        "controller output before sending it");
-  }
-  for (int i = 0; i < num_arm_joints(); ++i) {
-    w.d->ctrl[w.arm_act[i]] = ClipToCtrlRange(w.m, w.arm_act[i], tau_Nm[i]);
-  }
-}
-
-void SimWorld::CommandGripperForce(double force_N) {
-  Impl& w = *impl_;
-  if (!std::isfinite(force_N)) {
-    throw UsageError("SimWorld::CommandGripperForce: non-finite force command");
-  }
-  for (int i = 0; i < 2; ++i) {
-    w.d->ctrl[w.finger_act[i]] = ClipToCtrlRange(w.m, w.finger_act[i], -force_N);
-  }
-}
-
 Status SimWorld::Advance() {
   Impl& w = *impl_;
   AG_RETURN_IF_ERROR(w.diverged);
   for (int k = 0; k < w.steps_per_period; ++k) AG_RETURN_IF_ERROR(w.Step());
+  w.SampleStreams();
   return Status::Ok();
 }
-
-std::vector<std::string> SimWorld::camera_names() const { return impl_->camera_names; }
 
 const SceneConfig& SimWorld::scene() const { return impl_->scene; }
 

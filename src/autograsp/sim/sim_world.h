@@ -1,14 +1,21 @@
 #pragma once
 /// SimWorld: the MuJoCo world of a scene (robot, table, items, cameras) behind
-/// robot::RobotInterface. Physics and rendering are headless (OSMesa). MuJoCo
-/// stays out of this header (pimpl). Only sim/, eval/ and apps/ use this class;
-/// the autonomy stack sees it only as a RobotInterface.
+/// robot::Robot. Physics and rendering are headless (OSMesa). MuJoCo stays out
+/// of this header (pimpl). Only sim/, eval/ and apps/ use this class; the
+/// autonomy stack sees it only as a robot::Robot.
 ///
-/// The robot is the scene's robot package (robot/robot_package.h): its
-/// manipulator chain is the arm of RobotInterface (joint torques), its hand the
-/// gripper (a parallel jaw), its other chains are held at their home_q by their
-/// position servos, its cameras (then the scene's world cameras) are
-/// camera_names().
+/// Devices, from the scene's robot package (robot/robot_package.h):
+/// - arm(chain) for every chain: the manipulator chain under joint torques,
+///   every other chain (a second arm, a neck) under its position servos, held
+///   at home_q until commanded; encoders stream (SimOptions::streams.encoders).
+/// - hand(name): the manipulator's parallel-jaw hand (two finger motors, force).
+/// - ft_sensor(name): the wrench the sensor's body receives from its parent,
+///   in the sensor's site frame (MuJoCo's force/torque sensor quantity).
+/// - tactile(name): contact normal forces on the pad's link binned into its
+///   cells, as pressure.
+/// - camera(name): the package's cameras, then the scene's world cameras.
+/// Streamed samples are measured at the end of every Advance() (and once at
+/// creation) and delivered with the configured lag and losses.
 ///
 /// Frames: world W = robot base B (identity X_WB for the scenes we ship); the
 /// gripper frame G is the package's tool frame; camera frames C are OpenCV
@@ -35,7 +42,7 @@ struct RenderStats {
   double mean_ms = 0;   ///< mean over all frames, ms
 };
 
-class SimWorld final : public robot::RobotInterface {
+class SimWorld final : public robot::Robot {
  public:
   /// Loads the scene JSON, its robot package and its MJCF, places the items from
   /// options.seed (same seed, same scene), puts the manipulator chain at its
@@ -45,46 +52,41 @@ class SimWorld final : public robot::RobotInterface {
   /// The clock then starts at 0 and the manipulator is limp: with no torque
   /// command it falls under gravity.
   /// Errors: kInvalidInput for bad options, a malformed scene file or robot
-  /// package, or a name or geometry the MJCF lacks (message names file and
-  /// field); kNotFound for a missing file; kInternal if physics diverges while
-  /// settling.
+  /// package, a device the sim cannot drive, or a name or geometry the MJCF
+  /// lacks (message names file and field); kNotFound for a missing file;
+  /// kInternal if physics diverges while settling.
   static Result<std::unique_ptr<SimWorld>> Create(const SimOptions& options);
   ~SimWorld() override;
   SimWorld(const SimWorld&) = delete;
   SimWorld& operator=(const SimWorld&) = delete;
 
-  // ---- RobotInterface --------------------------------------------------------
+  // ---- robot::Robot ----------------------------------------------------------
 
-  /// Joints of the manipulator chain.
-  int num_arm_joints() const override;
   /// SimOptions::control_period_s, s.
   double control_period_s() const override;
   /// Sim clock, s since Create() finished settling.
   double time_s() const override;
-  /// q (rad; the encoders: true angles plus this instance's offsets), qd
-  /// (rad/s) of the manipulator chain, base to tip; tau (N m) = the actuator torque applied
-  /// during the last physics step (the clipped command).
-  robot::ArmState ReadArmState() const override;
-  /// width_m = gap between the finger pads' inner faces, m; width_rate_mps its
-  /// rate; force_N = mean closing force of the two finger motors, N (positive closes).
-  robot::GripperState ReadGripperState() const override;
-  /// Torques for the manipulator chain's joints, N m, clipped to the motors' ctrlrange; held until
-  /// the next command. Wrong size or a non-finite entry: throws UsageError.
-  void CommandArmTorques(const Eigen::VectorXd& tau_Nm) override;
-  /// Closing force per finger, N (negative opens), clipped to the finger motors'
-  /// range; held until the next command. Non-finite: throws UsageError.
-  void CommandGripperForce(double force_N) override;
-  /// Steps physics for control_period_s, updating the contact flags every step.
-  /// kInternal if the physics diverged (MuJoCo's bad qpos/qvel/qacc warnings,
-  /// or a full contact/constraint buffer); once diverged, every later call fails.
+  /// Steps physics for control_period_s, updating the contact flags every
+  /// step, then samples the streamed sensors. kInternal if the physics
+  /// diverged (MuJoCo's bad qpos/qvel/qacc warnings, or a full
+  /// contact/constraint buffer); once diverged, every later call fails.
   Status Advance() override;
-  /// The robot package's cameras, then the scene's world cameras.
-  std::vector<std::string> camera_names() const override;
-  /// Renders `camera` now: RGB (and depth along the optical axis, m; 0 where
-  /// nothing is within the far plane), rows top-down, stamp = time_s(), with the
-  /// configured pixel noise. Unknown camera: throws UsageError. kSensorFailure if
-  /// the renderer cannot be set up (it is created on first use) or fails.
-  Result<robot::CameraImage> Capture(const std::string& camera, bool with_depth) override;
+  const robot::DeviceNames& devices() const override;
+  robot::ArmDriver& arm(const std::string& chain) override;
+  robot::HandDriver& hand(const std::string& hand) override;
+  robot::ForceTorqueDriver& ft_sensor(const std::string& sensor) override;
+  robot::TactileDriver& tactile(const std::string& pad) override;
+  /// Frames: RGB (and depth along the optical axis, m; 0 where nothing is
+  /// within the far plane), rows top-down, stamp = time_s(), with the
+  /// configured pixel noise; lost with SimOptions::frame_drop_probability.
+  /// kSensorFailure if the renderer cannot be set up (it is created on first
+  /// use) or fails.
+  robot::CameraDriver& camera(const std::string& camera) override;
+
+  /// The manipulator chain's driver and its hand's (the package's
+  /// manipulator), for callers that need no names.
+  robot::ArmDriver& manipulator_arm();
+  robot::HandDriver& manipulator_hand();
 
   // ---- Calibration support (what a person does with a printed board) ----------
 
@@ -120,8 +122,10 @@ class SimWorld final : public robot::RobotInterface {
   /// Render timings so far (diagnostics).
   RenderStats render_stats() const;
 
- private:
+  /// The world's state (sim_world_internal.h; its definition is private to sim/).
   struct Impl;
+
+ private:
   explicit SimWorld(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

@@ -8,9 +8,9 @@
 
 namespace autograsp::sim {
 
-Result<robot::CameraImage> SimWorld::Capture(const std::string& camera, bool with_depth) {
-  Impl& w = *impl_;
-  const int index = w.CameraIndex(camera);
+Result<robot::CameraImage> SimWorld::Impl::Capture(int index, bool with_depth) {
+  Impl& w = *this;
+  const std::string& camera = w.camera_names[index];
   if (w.options.frame_drop_probability > 0 && w.fault_rng.Uniform() < w.options.frame_drop_probability) {
     return SensorFailure("camera " + camera + ": frame lost (injected fault, t = " +
                          std::to_string(w.d->time) + " s)");

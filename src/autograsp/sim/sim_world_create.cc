@@ -185,13 +185,14 @@ void SimWorld::Impl::ApplyInstanceErrors(const InstanceErrorOptions& o, Rng& rng
   InstanceTruth& t = w.instance;
   t.enabled = o.enabled;
   t.cameras = w.camera_names;
-  const int n = static_cast<int>(w.arm_qadr.size());
-  w.encoder_offset = Eigen::VectorXd::Zero(n);
+  ChainIds& arm = w.chains[w.manipulator];
+  const int n = static_cast<int>(arm.qadr.size());
+  arm.encoder_offset = Eigen::VectorXd::Zero(n);
   t.camera_mount_error.assign(w.camera_ids.size(), Pose::Identity());
   t.object_mass_scale.assign(w.objects.size(), 1.0);
   t.object_friction_scale.assign(w.objects.size(), 1.0);
   if (!o.enabled) {
-    t.encoder_offset_rad = w.encoder_offset;
+    t.encoder_offset_rad = arm.encoder_offset;
     return;
   }
   // MuJoCo's camera frame (looks along -z, y up) and the optical frame C differ
@@ -211,8 +212,8 @@ void SimWorld::Impl::ApplyInstanceErrors(const InstanceErrorOptions& o, Rng& rng
     for (int k = 0; k < 3; ++k) m->cam_pos[3 * c + k] = X_body_mj_true.translation()[k];
     for (int k = 0; k < 4; ++k) m->cam_quat[4 * c + k] = wxyz[k];
   }
-  for (int i = 0; i < n; ++i) w.encoder_offset[i] = rng.Normal(o.encoder_offset_sigma_rad);
-  t.encoder_offset_rad = w.encoder_offset;
+  for (int i = 0; i < n; ++i) arm.encoder_offset[i] = rng.Normal(o.encoder_offset_sigma_rad);
+  t.encoder_offset_rad = arm.encoder_offset;
   // Each object that moves gets its own mass and friction, in scene order.
   for (size_t i = 0; i < w.objects.size(); ++i) {
     const ItemIds& item = w.objects[i];
@@ -293,24 +294,21 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
     if (w.board_mocap < 0)
       r.Fail("chessboard.body", "body " + s.chessboard.body + " must be mocap");
   }
-  const size_t arm_index = ChainIndex(rd, arm.name);
-  ResolveJoints(r, m, arm.joints, arm.actuators, rpath,
-                "chains[" + std::to_string(arm_index) + "]", w.arm_qadr, w.arm_dadr, w.arm_act);
-  w.arm_home_q = arm.home_q;
+  w.manipulator = ChainIndex(rd, arm.name);
   for (size_t c = 0; c < rd.chains.size(); ++c) {
     const robot::ChainDescription& chain = rd.chains[c];
-    if (c == arm_index) continue;
-    if (chain.control != robot::ControlMode::kPosition) {
-      return InvalidInput("robot description " + rpath + ": field 'chains[" + std::to_string(c) +
-                          "].control': the sim holds chains other than the manipulator with "
+    const std::string field = "chains[" + std::to_string(c) + "]";
+    if (c != w.manipulator && chain.control != robot::ControlMode::kPosition) {
+      return InvalidInput("robot description " + rpath + ": field '" + field +
+                          ".control': the sim drives chains other than the manipulator with "
                           "position servos only; chain " + chain.name + " is '" +
                           robot::ControlModeName(chain.control) + "'");
     }
-    HeldChain held;
-    ResolveJoints(r, m, chain.joints, chain.actuators, rpath, "chains[" + std::to_string(c) + "]",
-                  held.qadr, held.dadr, held.act);
-    held.hold_q = chain.home_q;
-    w.held.push_back(std::move(held));
+    ChainIds ids;
+    ids.description = &chain;
+    ResolveJoints(r, m, chain.joints, chain.actuators, rpath, field, ids.qadr, ids.dadr, ids.act);
+    ids.encoder_offset = Eigen::VectorXd::Zero(static_cast<int>(chain.joints.size()));
+    w.chains.push_back(std::move(ids));
   }
   const size_t hand_index = static_cast<size_t>(
       std::find_if(rd.hands.begin(), rd.hands.end(),
@@ -319,14 +317,32 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   const std::string hand_field = "hands[" + std::to_string(hand_index) + "]";
   std::vector<int> fq, fd, fa;
   ResolveJoints(r, m, hand.joints, hand.actuators, rpath, hand_field, fq, fd, fa);
-  w.finger_home_m = hand.home_opening_m;
-  std::array<int, 2> pads{};
+  w.jaw.description = &hand;
+  w.jaw.home_m = hand.home_opening_m;
+  std::array<int, 2>& pads = w.jaw.pad_geom;
   for (int i = 0; i < 2; ++i) {
     pads[i] = r.RobotId(mjOBJ_GEOM, hand.pads[i], rpath, hand_field + ".pads[" + std::to_string(i) + "]");
     if (pads[i] >= 0 && m->geom_type[pads[i]] != mjGEOM_BOX) {
       r.Fail("robot", "finger pad " + hand.pads[i] + " must be a box geom (robot description " +
                           rpath + ")");
     }
+    if (pads[i] >= 0) w.jaw.finger_body[i] = m->geom_bodyid[pads[i]];
+  }
+  for (size_t i = 0; i < rd.ft_sensors.size(); ++i) {
+    ForceTorqueIds f;
+    f.description = &rd.ft_sensors[i];
+    f.site = r.RobotId(mjOBJ_SITE, rd.ft_sensors[i].frame, rpath,
+                       "ft_sensors[" + std::to_string(i) + "].frame");
+    if (f.site >= 0) f.body = m->site_bodyid[f.site];
+    w.ft_sensors.push_back(f);
+  }
+  for (size_t i = 0; i < rd.tactile_arrays.size(); ++i) {
+    TactileIds t;
+    t.description = &rd.tactile_arrays[i];
+    t.site = r.RobotId(mjOBJ_SITE, rd.tactile_arrays[i].frame, rpath,
+                       "tactile_arrays[" + std::to_string(i) + "].frame");
+    if (t.site >= 0) t.body = m->site_bodyid[t.site];
+    w.tactile_pads.push_back(t);
   }
   for (size_t i = 0; i < rd.cameras.size(); ++i) {
     w.camera_names.push_back(rd.cameras[i].name);
@@ -339,9 +355,9 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   }
   AG_RETURN_IF_ERROR(r.status());
   for (int i = 0; i < 2; ++i) {
-    w.finger_qadr[i] = fq[i];
-    w.finger_dadr[i] = fd[i];
-    w.finger_act[i] = fa[i];
+    w.jaw.qadr[i] = fq[i];
+    w.jaw.dadr[i] = fd[i];
+    w.jaw.act[i] = fa[i];
   }
   for (size_t i = 0; i < rd.cameras.size(); ++i) {
     const robot::CameraDescription& cam = rd.cameras[i];
@@ -375,6 +391,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   w.noise_rng = Rng(master.NextSeed());
   w.fault_rng = Rng(master.NextSeed());
   Rng instance_rng(master.NextSeed());
+  w.stream_rng = Rng(master.NextSeed());
   w.placements = SampleObjectPlacements(s, placement_seed);
   w.ApplyInstanceErrors(options.instance_errors, instance_rng);
 
@@ -396,11 +413,10 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
 
   // ---- initial state ----
   mj_resetData(m, d);
-  for (size_t i = 0; i < w.arm_qadr.size(); ++i) d->qpos[w.arm_qadr[i]] = w.arm_home_q[i];
-  for (const HeldChain& held : w.held) {
-    for (size_t i = 0; i < held.qadr.size(); ++i) d->qpos[held.qadr[i]] = held.hold_q[i];
+  for (const ChainIds& c : w.chains) {
+    for (size_t i = 0; i < c.qadr.size(); ++i) d->qpos[c.qadr[i]] = c.description->home_q[i];
   }
-  for (int i = 0; i < 2; ++i) d->qpos[w.finger_qadr[i]] = w.finger_home_m;
+  for (int i = 0; i < 2; ++i) d->qpos[w.jaw.qadr[i]] = w.jaw.home_m;
   mj_forward(m, d);
   {
     const Mat3 R = RowMajor(d->geom_xmat + 9 * w.table_top_geom);
@@ -413,14 +429,14 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
     const Vec3 pl(d->geom_xpos + 3 * pads[0]);
     const Vec3 pr(d->geom_xpos + 3 * pads[1]);
     const Vec3 a = (pl - pr).normalized();
-    const Vec3 axis_l(d->xaxis + 3 * m->actuator_trnid[2 * w.finger_act[0]]);
-    const Vec3 axis_r(d->xaxis + 3 * m->actuator_trnid[2 * w.finger_act[1]]);
+    const Vec3 axis_l(d->xaxis + 3 * m->actuator_trnid[2 * w.jaw.act[0]]);
+    const Vec3 axis_r(d->xaxis + 3 * m->actuator_trnid[2 * w.jaw.act[1]]);
     if (axis_l.dot(a) < 0.999 || axis_r.dot(a) > -0.999) {
       r.Fail("robot", "the finger joints of hand " + hand.name + " must slide apart along the pad-to-pad axis");
     }
     const double gap_now =
         (pl - pr).dot(a) - HalfExtentAlong(m, d, pads[0], a) - HalfExtentAlong(m, d, pads[1], a);
-    w.finger_gap0_m = gap_now - d->qpos[w.finger_qadr[0]] - d->qpos[w.finger_qadr[1]];
+    w.jaw.gap0_m = gap_now - d->qpos[w.jaw.qadr[0]] - d->qpos[w.jaw.qadr[1]];
   }
   AG_RETURN_IF_ERROR(r.status());
 
@@ -429,18 +445,9 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   }
   mj_forward(m, d);
 
-  // Held chains: servos with gravity feed-forward, ctrl = q_hold + g(q_hold) / kp,
-  // so that at rest kp (ctrl - q) balances gravity exactly at q_hold.
-  for (const HeldChain& held : w.held) {
-    for (size_t i = 0; i < held.act.size(); ++i) {
-      const int a = held.act[i];
-      const double kp = m->actuator_gainprm[a * mjNGAIN];
-      double ctrl = held.hold_q[i] + (kp > 0 ? d->qfrc_bias[held.dadr[i]] / kp : 0.0);
-      if (m->actuator_ctrllimited[a]) {
-        ctrl = std::clamp(ctrl, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
-      }
-      d->ctrl[a] = ctrl;
-    }
+  // Held chains: servos with gravity feed-forward at their home_q.
+  for (size_t c = 0; c < w.chains.size(); ++c) {
+    if (c != w.manipulator) w.SetServoTargets(w.chains[c], w.chains[c].description->home_q);
   }
 
   std::unique_ptr<SimWorld> world(new SimWorld(std::move(impl)));
@@ -451,18 +458,22 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   const int settle_steps = static_cast<int>(std::lround(s.settle_s / m->opt.timestep));
   for (int k = 0; k < settle_steps; ++k) {
     AG_RETURN_IF_ERROR(w.Step());
-    for (size_t i = 0; i < w.arm_qadr.size(); ++i) {
-      d->qpos[w.arm_qadr[i]] = w.arm_home_q[i];
-      d->qvel[w.arm_dadr[i]] = 0;
+    const ChainIds& arm_ids = w.chains[w.manipulator];
+    for (size_t i = 0; i < arm_ids.qadr.size(); ++i) {
+      d->qpos[arm_ids.qadr[i]] = arm.home_q[i];
+      d->qvel[arm_ids.dadr[i]] = 0;
     }
     for (int i = 0; i < 2; ++i) {
-      d->qpos[w.finger_qadr[i]] = w.finger_home_m;
-      d->qvel[w.finger_dadr[i]] = 0;
+      d->qpos[w.jaw.qadr[i]] = w.jaw.home_m;
+      d->qvel[w.jaw.dadr[i]] = 0;
     }
   }
   d->time = 0;
   w.ResetContacts();
   w.forward_dirty = true;
+  w.CreateDrivers();
+  w.EnsureForward();  // the first samples describe the settled state
+  w.SampleStreams();
   return world;
 }
 

@@ -11,6 +11,7 @@
 #include "autograsp/common/rng.h"
 #include "autograsp/robot/robot_package.h"
 #include "autograsp/sim/offscreen_renderer_internal.h"
+#include "autograsp/sim/sim_devices_internal.h"
 #include "autograsp/sim/sim_world.h"
 
 namespace autograsp::sim {
@@ -24,10 +25,33 @@ struct ItemIds {
   int mocap = -1;     ///< mocap index, or -1
 };
 
-/// A chain the sim holds still with its position servos (gravity feed-forward).
-struct HeldChain {
-  std::vector<int> qadr, dadr, act;
-  Eigen::VectorXd hold_q;  ///< rad
+/// One chain of the robot package in the compiled model.
+struct ChainIds {
+  const robot::ChainDescription* description = nullptr;
+  std::vector<int> qadr, dadr, act;  ///< base to tip
+  Eigen::VectorXd encoder_offset;    ///< added to every reading, rad (the manipulator's instance error)
+  std::vector<double> applied;       ///< actuator effort on each joint during the last step, N m
+};
+
+/// The parallel-jaw hand: two slide joints, positive opens.
+struct JawIds {
+  const robot::HandDescription* description = nullptr;
+  std::array<int, 2> qadr{}, dadr{}, act{}, pad_geom{}, finger_body{};
+  double gap0_m = 0;   ///< pad gap with both finger joints at 0, m
+  double home_m = 0;   ///< each finger joint at start, m
+  std::array<double, 2> applied_force{};  ///< N along each finger's opening axis, last step
+};
+
+/// A force/torque sensor: the site of its frame and the body it measures.
+struct ForceTorqueIds {
+  const robot::ForceTorqueSensorDescription* description = nullptr;
+  int site = -1, body = -1;
+};
+
+/// A tactile pad: the site of its pad frame and the link carrying it.
+struct TactileIds {
+  const robot::TactileArrayDescription* description = nullptr;
+  int site = -1, body = -1;
 };
 
 struct SimWorld::Impl {
@@ -40,6 +64,7 @@ struct SimWorld::Impl {
 
   mjModel* m = nullptr;
   mjData* d = nullptr;
+  mjData* scratch = nullptr;  ///< for computations off the world's state (SetServoTargets)
   int steps_per_period = 1;
 
   int base_body = -1, table_body = -1, table_top_geom = -1;
@@ -51,22 +76,27 @@ struct SimWorld::Impl {
   int board_body = -1, board_mocap = -1;
   bool board_visible = false;
 
-  std::vector<int> arm_qadr, arm_dadr, arm_act;  ///< the manipulator chain, base to tip
-  Eigen::VectorXd arm_home_q;                    ///< rad
-  std::array<int, 2> finger_qadr{}, finger_dadr{}, finger_act{};
-  double finger_gap0_m = 0;     ///< pad gap with both finger joints at 0, m
-  double finger_home_m = 0;     ///< each finger joint at start, m
-  std::vector<HeldChain> held;  ///< the other chains, held at their home_q
+  /// Every chain of the package, in its order; chains[manipulator] is under
+  /// torque control, the others under position servos (held at home_q until
+  /// commanded).
+  std::vector<ChainIds> chains;
+  size_t manipulator = 0;
+  JawIds jaw;  ///< the manipulator's hand
+  std::vector<ForceTorqueIds> ft_sensors;
+  std::vector<TactileIds> tactile_pads;
   std::vector<std::string> camera_names;  ///< the robot's cameras, then the scene's
   std::vector<int> camera_ids;            ///< MJCF camera id per camera_names entry
 
-  /// Actuator efforts applied during the last physics step (mj_forward on a
-  /// later read would recompute them from a command not yet applied).
-  std::vector<double> applied_arm_tau;           ///< N m, per arm joint
-  std::array<double, 2> applied_finger_force{};  ///< N along each finger's opening axis
+  /// The drivers (sim_devices.cc), one per device, in robot::DeviceNames order.
+  robot::DeviceNames device_names;
+  std::vector<std::unique_ptr<internal::SimArm>> arm_drivers;
+  std::vector<std::unique_ptr<internal::SimHand>> hand_drivers;
+  std::vector<std::unique_ptr<internal::SimForceTorque>> ft_drivers;
+  std::vector<std::unique_ptr<internal::SimTactile>> tactile_drivers;
+  std::vector<std::unique_ptr<internal::SimCamera>> camera_drivers;
+  Rng stream_rng{0};  ///< lost samples of the streamed sensors
 
   InstanceTruth instance;          ///< this robot instance's errors (EVAL ONLY)
-  Eigen::VectorXd encoder_offset;  ///< added to every manipulator joint reading, rad
 
   /// Sticky contacts by scene object index, updated every physics step
   /// (ReadGroundTruth names them as ContactFlags).
@@ -110,6 +140,16 @@ struct SimWorld::Impl {
   Status CheckWarnings();
   /// Index into camera_names of `camera`; throws UsageError if unknown.
   int CameraIndex(const std::string& camera) const;
+  /// Creates the drivers (after the ids are resolved).
+  void CreateDrivers();
+  /// Measures every streamed sensor now and delivers what has arrived (after
+  /// creation and after every Advance()).
+  void SampleStreams();
+  /// Renders camera `index` now (sim_world_capture.cc).
+  Result<robot::CameraImage> Capture(int index, bool with_depth);
+  /// Position-servo control that holds chain c at q (gravity feed-forward,
+  /// so that at rest the servo balances gravity at q), clipped to ctrlrange.
+  void SetServoTargets(const ChainIds& c, const Eigen::VectorXd& q);
   /// Whether bodies body_a and body_b touch in the current contact list.
   bool Touching(int body_a, int body_b) const;
 };

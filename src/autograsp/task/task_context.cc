@@ -65,7 +65,7 @@ std::string TaskSettings::Resolve(const std::string& path) const {
   return (std::filesystem::path(root_dir) / path).string();
 }
 
-TaskContext::TaskContext(robot::RobotInterface& robot, TaskSettings settings)
+TaskContext::TaskContext(robot::Robot& robot, TaskSettings settings)
     : robot_(robot), settings_(std::move(settings)) {}
 
 TaskContext::~TaskContext() = default;
@@ -108,6 +108,7 @@ Status TaskContext::Initialize() {
       robot::ArmKinematics::Create(package_->model, settings_.arm_root, settings_.arm_tip);
   if (!arm.ok()) return arm.status();
   arm_ = std::make_unique<robot::ArmKinematics>(std::move(arm).value());
+  AG_RETURN_IF_ERROR(robot_.Bind(d.manipulator, d.hand));
   if (arm_->num_joints() != robot_.num_arm_joints()) {
     return InvalidInput(d.model_path + ": the chain " + settings_.arm_root + " -> " +
                         settings_.arm_tip + " has " + std::to_string(arm_->num_joints()) +

@@ -1,5 +1,5 @@
 #pragma once
-/// The blackboard a task runs against: the robot (through RobotInterface
+/// The blackboard a task runs against: the robot (through robot::Robot
 /// only), the robot's own description and kinematics, the object library, the
 /// world model perception builds, the plan, and diagnostics for reports.
 /// Nothing here comes from the simulator.
@@ -85,7 +85,7 @@ struct GraspPlan {
 class TaskContext {
  public:
   /// The robot must outlive the context.
-  TaskContext(robot::RobotInterface& robot, TaskSettings settings);
+  TaskContext(robot::Robot& robot, TaskSettings settings);
   ~TaskContext();
   TaskContext(const TaskContext&) = delete;
   TaskContext& operator=(const TaskContext&) = delete;

@@ -269,7 +269,7 @@ TEST(SimWorld, RenderedItemsAppearWhereTheyProject) {
   ASSERT_TRUE(w);
   const GroundTruth t = w->ReadGroundTruth();
   for (const std::string cam : {"head_camera", "left_hand_camera"}) {
-    auto img = w->Capture(cam, false);
+    auto img = w->camera(cam).Capture(false);
     ASSERT_TRUE(img.ok()) << img.status().ToString();
     ASSERT_EQ(img->width, 640);
     ASSERT_EQ(img->height, 480);
@@ -323,7 +323,7 @@ TEST(SimWorld, DepthMatchesTrueDistanceAlongTheOpticalAxis) {
   ASSERT_TRUE(w);
   const GroundTruth t = w->ReadGroundTruth();
   for (const std::string cam : {"head_camera", "left_hand_camera"}) {
-    auto img = w->Capture(cam, true);
+    auto img = w->camera(cam).Capture(true);
     ASSERT_TRUE(img.ok()) << img.status().ToString();
     ASSERT_EQ(img->depth_m.size(), 640u * 480u);
     const CameraTruth c = w->ReadCameraTruth(cam);
@@ -355,8 +355,8 @@ TEST(SimWorld, PixelNoiseIsSeededAndHasTheRequestedSigma) {
   noisy.noise.pixel_sigma = 6.0;
   auto a = MakeWorld(3, noisy), b = MakeWorld(3, noisy), clean = MakeWorld(3);
   ASSERT_TRUE(a && b && clean);
-  auto ia = a->Capture("left_hand_camera", false), ib = b->Capture("left_hand_camera", false),
-       ic = clean->Capture("left_hand_camera", false);
+  auto ia = a->camera("left_hand_camera").Capture(false), ib = b->camera("left_hand_camera").Capture(false),
+       ic = clean->camera("left_hand_camera").Capture(false);
   ASSERT_TRUE(ia.ok() && ib.ok() && ic.ok());
   EXPECT_EQ(ia->rgb, ib->rgb);
   double sum2 = 0;
@@ -376,7 +376,7 @@ TEST(SimWorld, PixelNoiseIsSeededAndHasTheRequestedSigma) {
 /// (OpenCV may order a board either way). Negative if no board was found.
 double WorstCornerErrorPx(SimWorld& w, const std::string& cam, const Pose& X_W_board) {
   const ChessboardSpec& spec = w.chessboard_spec();
-  auto img = w.Capture(cam, false);
+  auto img = w.camera(cam).Capture(false);
   if (!img.ok()) return -1;
   cv::Mat rgb(img->height, img->width, CV_8UC3, img->rgb.data()), gray;
   cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
@@ -423,7 +423,7 @@ TEST(SimWorld, ChessboardCornersAreWhereTheBoardFrameSaysOnBothCameras) {
     const double err = WorstCornerErrorPx(*w, cam, X_W_board);
     EXPECT_GE(err, 0) << cam << ": board not found";
     EXPECT_LT(err, 1.0) << cam;
-    auto img = w->Capture(cam, false);
+    auto img = w->camera(cam).Capture(false);
     ASSERT_TRUE(img.ok());
     cv::Mat rgb(img->height, img->width, CV_8UC3, img->rgb.data()), gray;
     cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
@@ -438,7 +438,7 @@ TEST(SimWorld, ChessboardCornersAreWhereTheBoardFrameSaysOnBothCameras) {
   }
   w->HideChessboard();
   EXPECT_FALSE(w->ReadGroundTruth().chessboard_visible);
-  auto img = w->Capture("head_camera", false);
+  auto img = w->camera("head_camera").Capture(false);
   ASSERT_TRUE(img.ok());
   cv::Mat rgb(img->height, img->width, CV_8UC3, img->rgb.data()), gray;
   cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
@@ -453,8 +453,8 @@ TEST(SimWorld, LightingJitterIsSeeded) {
   lit.light_intensity_jitter = 0.5;
   auto a = MakeWorld(12, lit), b = MakeWorld(12, lit), plain = MakeWorld(12);
   ASSERT_TRUE(a && b && plain);
-  auto ia = a->Capture("head_camera", false), ib = b->Capture("head_camera", false),
-       ip = plain->Capture("head_camera", false);
+  auto ia = a->camera("head_camera").Capture(false), ib = b->camera("head_camera").Capture(false),
+       ip = plain->camera("head_camera").Capture(false);
   ASSERT_TRUE(ia.ok() && ib.ok() && ip.ok());
   EXPECT_EQ(ia->rgb, ib->rgb);
   EXPECT_NE(ia->rgb, ip->rgb);
@@ -490,14 +490,14 @@ TEST(SimWorld, CamerasSitWhereDesignedAndTheLeftArmHoldsStill) {
 TEST(SimWorld, RenderTimePerFrame) {
   auto w = MakeWorld(9);
   ASSERT_TRUE(w);
-  for (const std::string& cam : w->camera_names()) ASSERT_TRUE(w->Capture(cam, false).ok()) << cam;
+  for (const std::string& cam : w->devices().cameras) ASSERT_TRUE(w->camera(cam).Capture(false).ok()) << cam;
   const int n = 3;
   double rgb_ms = 0, rgbd_ms = 0;
   for (int k = 0; k < n; ++k) {
-    for (const std::string& cam : w->camera_names()) {
-      ASSERT_TRUE(w->Capture(cam, false).ok());
+    for (const std::string& cam : w->devices().cameras) {
+      ASSERT_TRUE(w->camera(cam).Capture(false).ok());
       rgb_ms += w->render_stats().last_ms;
-      ASSERT_TRUE(w->Capture(cam, true).ok());
+      ASSERT_TRUE(w->camera(cam).Capture(true).ok());
       rgbd_ms += w->render_stats().last_ms;
     }
   }
@@ -508,10 +508,10 @@ TEST(SimWorld, RenderTimePerFrame) {
   noisy.noise.pixel_sigma = 3.0;
   auto wn = MakeWorld(9, noisy);
   ASSERT_TRUE(wn);
-  ASSERT_TRUE(wn->Capture("head_camera", false).ok());
+  ASSERT_TRUE(wn->camera("head_camera").Capture(false).ok());
   double noisy_ms = 0;
   for (int k = 0; k < n; ++k) {
-    ASSERT_TRUE(wn->Capture("head_camera", false).ok());
+    ASSERT_TRUE(wn->camera("head_camera").Capture(false).ok());
     noisy_ms += wn->render_stats().last_ms;
   }
   printf("[ info ] head_camera RGB with pixel noise: %.1f ms per frame\n", noisy_ms / n);
@@ -579,7 +579,7 @@ TEST(SimWorld, InstanceErrorsAreOnByDefaultSeededAndWhatTheyClaim) {
   // The scene itself does not change with the instance (its own stream).
   EXPECT_EQ(a->placements()[0].x_m, ideal->placements()[0].x_m);
   // Encoders read the true angle plus the offset (both arms rest at home).
-  EXPECT_TRUE((a->ReadArmState().q - ideal->ReadArmState().q).isApprox(ta.encoder_offset_rad, 1e-9));
+  EXPECT_TRUE((a->manipulator_arm().Read().q - ideal->manipulator_arm().Read().q).isApprox(ta.encoder_offset_rad, 1e-9));
   for (size_t i = 0; i < ta.cameras.size(); ++i) {
     const Pose& E = ta.camera_mount_error[i];
     EXPECT_GT(E.translation().norm(), 0) << ta.cameras[i];
@@ -599,52 +599,52 @@ TEST(SimWorld, InstanceErrorsAreOnByDefaultSeededAndWhatTheyClaim) {
 TEST(SimWorld, LimpArmFallsAndTorquesAreClipped) {
   auto w = MakeWorld(1, Ideal());
   ASSERT_TRUE(w);
-  ASSERT_EQ(w->num_arm_joints(), 7);
-  const robot::ArmState s0 = w->ReadArmState();
+  ASSERT_EQ(w->manipulator_arm().num_joints(), 7);
+  const robot::ArmState s0 = w->manipulator_arm().Read();
   ASSERT_TRUE(s0.q.isApprox(HomeQ(), 1e-9));
   EXPECT_EQ(w->time_s(), 0.0);
   for (int k = 0; k < 100; ++k) ASSERT_TRUE(w->Advance().ok());
   EXPECT_NEAR(w->time_s(), 0.2, 1e-9);
-  const robot::ArmState s1 = w->ReadArmState();
+  const robot::ArmState s1 = w->manipulator_arm().Read();
   EXPECT_GT((s1.q - s0.q).norm(), 0.01) << "a limp arm should sag under gravity";
   EXPECT_LT(s1.tau.norm(), 1e-12);
 
   Eigen::VectorXd tau = Eigen::VectorXd::Constant(7, 1000.0);
   tau[6] = -1000.0;
-  w->CommandArmTorques(tau);
+  w->manipulator_arm().Command(robot::ControlMode::kTorque, tau);
   w->ReadGroundTruth();  // observing does not apply the command early
-  EXPECT_LT(w->ReadArmState().tau.norm(), 1e-12);
+  EXPECT_LT(w->manipulator_arm().Read().tau.norm(), 1e-12);
   ASSERT_TRUE(w->Advance().ok());
-  const robot::ArmState s2 = w->ReadArmState();
+  const robot::ArmState s2 = w->manipulator_arm().Read();
   for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(s2.tau[i], 50.0);
   EXPECT_DOUBLE_EQ(s2.tau[4], 15.0);
   EXPECT_DOUBLE_EQ(s2.tau[6], -15.0);
-  EXPECT_THROW(w->CommandArmTorques(Eigen::VectorXd::Zero(6)), UsageError);
-  EXPECT_THROW(w->CommandArmTorques(Eigen::VectorXd::Constant(7, NAN)), UsageError);
+  EXPECT_THROW(w->manipulator_arm().Command(robot::ControlMode::kTorque, Eigen::VectorXd::Zero(6)), UsageError);
+  EXPECT_THROW(w->manipulator_arm().Command(robot::ControlMode::kTorque, Eigen::VectorXd::Constant(7, NAN)), UsageError);
 }
 
 TEST(SimWorld, GripperClosesUnderPositiveForce) {
   auto w = MakeWorld(1, Ideal());
   ASSERT_TRUE(w);
-  const robot::GripperState g0 = w->ReadGripperState();
+  const robot::GripperState g0 = w->manipulator_hand().Read().jaw;
   // Two fingers at 0.04 m each plus the pads' gap at zero travel.
   EXPECT_NEAR(g0.width_m, 0.08 + 0.01, 1e-6);
   const Eigen::VectorXd q_home = HomeQ();
-  w->CommandGripperForce(10.0);
+  w->manipulator_hand().CommandActuators(robot::ControlMode::kForce, Eigen::Vector2d::Constant(10.0));
   double min_rate = 0;
   for (int k = 0; k < 150; ++k) {
-    const robot::ArmState s = w->ReadArmState();  // hold the arm near home with a stiff PD
-    w->CommandArmTorques(400.0 * (q_home - s.q) - 20.0 * s.qd);
+    const robot::ArmState s = w->manipulator_arm().Read();  // hold the arm near home with a stiff PD
+    w->manipulator_arm().Command(robot::ControlMode::kTorque, 400.0 * (q_home - s.q) - 20.0 * s.qd);
     ASSERT_TRUE(w->Advance().ok());
-    min_rate = std::min(min_rate, w->ReadGripperState().width_rate_mps);
+    min_rate = std::min(min_rate, w->manipulator_hand().Read().jaw.width_rate_mps);
   }
-  const robot::GripperState g1 = w->ReadGripperState();
+  const robot::GripperState g1 = w->manipulator_hand().Read().jaw;
   EXPECT_LT(g1.width_m, g0.width_m - 0.05);
   EXPECT_LT(min_rate, -0.05);
   EXPECT_NEAR(g1.force_N, 10.0, 1e-9);
-  w->CommandGripperForce(-1000.0);  // opens, clipped to the motors' 40 N
+  w->manipulator_hand().CommandActuators(robot::ControlMode::kForce, Eigen::Vector2d::Constant(-1000.0));  // opens, clipped to the motors' 40 N
   ASSERT_TRUE(w->Advance().ok());
-  EXPECT_NEAR(w->ReadGripperState().force_N, -40.0, 1e-9);
+  EXPECT_NEAR(w->manipulator_hand().Read().jaw.force_N, -40.0, 1e-9);
   EXPECT_FALSE(w->ReadGroundTruth().contacts.robot_touched_table);
 }
 

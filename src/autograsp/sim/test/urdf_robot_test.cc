@@ -178,14 +178,14 @@ TEST(UrdfRobot, SimWorldRunsTheUrdfPackage) {
   const robot::ArmKinematics arm =
       robot::ArmKinematics::Create(package->model, chain.base, package->description.tool_frame)
           .value();
-  ASSERT_EQ(world.num_arm_joints(), 6);
-  EXPECT_EQ(world.camera_names(), std::vector<std::string>{"overview"});
+  ASSERT_EQ(world.manipulator_arm().num_joints(), 6);
+  EXPECT_EQ(world.devices().cameras, std::vector<std::string>{"overview"});
 
   // At start: the chain at home_q, the hand open at 2 x home_opening_m, and the tool
   // frame where the stack's kinematics put it.
-  const robot::ArmState s0 = world.ReadArmState();
+  const robot::ArmState s0 = world.manipulator_arm().Read();
   EXPECT_LT((s0.q - chain.home_q).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_NEAR(world.ReadGripperState().width_m, 0.06, 1e-9);
+  EXPECT_NEAR(world.manipulator_hand().Read().jaw.width_m, 0.06, 1e-9);
   const GroundTruth t0 = world.ReadGroundTruth();
   EXPECT_TRUE(t0.X_WB.isApprox(Translation(Vec3(0.25, -0.22, 0.72)), 1e-12));
   const Pose X_WG = t0.X_WB * arm.ForwardKinematics(s0.q);
@@ -198,20 +198,20 @@ TEST(UrdfRobot, SimWorldRunsTheUrdfPackage) {
   // at their ref, so that they neither slide nor shift the hand's centre of mass.
   const int steps = static_cast<int>(std::lround(0.5 / world.control_period_s()));
   for (int k = 0; k < steps; ++k) {
-    const robot::ArmState s = world.ReadArmState();
-    world.CommandArmTorques(arm.GravityTorques(s.q));
-    world.CommandGripperForce(-5);
+    const robot::ArmState s = world.manipulator_arm().Read();
+    world.manipulator_arm().Command(robot::ControlMode::kTorque, arm.GravityTorques(s.q));
+    world.manipulator_hand().CommandActuators(robot::ControlMode::kForce, Eigen::Vector2d::Constant(-5));
     ASSERT_TRUE(world.Advance().ok());
   }
-  const robot::ArmState s1 = world.ReadArmState();
+  const robot::ArmState s1 = world.manipulator_arm().Read();
   EXPECT_LT((s1.q - chain.home_q).cwiseAbs().maxCoeff(), 0.002) << s1.q.transpose();
 
   // Without them it falls.
   for (int k = 0; k < steps; ++k) {
-    world.CommandArmTorques(Eigen::VectorXd::Zero(6));
+    world.manipulator_arm().Command(robot::ControlMode::kTorque, Eigen::VectorXd::Zero(6));
     ASSERT_TRUE(world.Advance().ok());
   }
-  EXPECT_GT((world.ReadArmState().q - chain.home_q).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_GT((world.manipulator_arm().Read().q - chain.home_q).cwiseAbs().maxCoeff(), 0.1);
 }
 
 TEST(UrdfRobot, ASceneThatDoesNotIncludeTheUrdfSaysSo) {

@@ -2,6 +2,7 @@
 // blocking actions run through the adapter.
 #include <gtest/gtest.h>
 
+#include "autograsp/common/check.h"
 #include "autograsp/task/executor.h"
 #include "autograsp/task/task_context.h"
 #include "scripted_nodes.h"
@@ -129,27 +130,27 @@ TEST(SleepTest, RunsForItsTimeOnTheTreeClock) {
             std::string::npos);
 }
 
-/// A robot whose clock advances by its control period on Advance().
-class ClockRobot : public robot::RobotInterface {
+/// A robot with no devices whose clock advances by its control period on Advance().
+class ClockRobot : public robot::Robot {
  public:
-  int num_arm_joints() const override { return 0; }
   double control_period_s() const override { return 0.002; }
   double time_s() const override { return cycles_ * 0.002; }
-  robot::ArmState ReadArmState() const override { return {}; }
-  robot::GripperState ReadGripperState() const override { return {}; }
-  void CommandArmTorques(const Eigen::VectorXd&) override {}
-  void CommandGripperForce(double) override {}
   Status Advance() override {
     ++cycles_;
     return Status::Ok();
   }
-  std::vector<std::string> camera_names() const override { return {}; }
-  Result<robot::CameraImage> Capture(const std::string&, bool) override {
-    return NotFound("no cameras");
+  const robot::DeviceNames& devices() const override { return names_; }
+  robot::ArmDriver& arm(const std::string& n) override { throw UsageError("no chain " + n); }
+  robot::HandDriver& hand(const std::string& n) override { throw UsageError("no hand " + n); }
+  robot::ForceTorqueDriver& ft_sensor(const std::string& n) override {
+    throw UsageError("no sensor " + n);
   }
+  robot::TactileDriver& tactile(const std::string& n) override { throw UsageError("no pad " + n); }
+  robot::CameraDriver& camera(const std::string& n) override { throw UsageError("no camera " + n); }
 
  private:
   long cycles_ = 0;
+  robot::DeviceNames names_;
 };
 
 /// A blocking action that advances the robot `cycles` times, then returns `result`.
