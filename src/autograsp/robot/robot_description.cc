@@ -1,5 +1,6 @@
 #include "autograsp/robot/robot_description.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -68,6 +69,12 @@ FingerDescription ReadFinger(const JsonFields& f) {
   }
   d.actuator = f.String("actuator");
   d.strain_sensor = f.String("strain_sensor", "");
+  if (!d.strain_sensor.empty() &&
+      std::find(d.joints.begin(), d.joints.end(), d.strain_sensor) == d.joints.end()) {
+    throw FieldError{f.Name("strain_sensor"), "'" + d.strain_sensor +
+                                                  "' is not one of the finger's joints (the "
+                                                  "strain gauge measures one of them)"};
+  }
   return d;
 }
 

@@ -61,7 +61,9 @@ struct FingerDescription {
   std::vector<std::string> joints;  ///< proximal first
   std::vector<double> coupling;     ///< one ratio per joint (1 for the driven joint)
   std::string actuator;             ///< the finger's one motor
-  std::string strain_sensor;        ///< a joint-torque sensor name, or empty
+  /// The joint whose drive torque a strain gauge measures (one of `joints`),
+  /// or empty.
+  std::string strain_sensor;
 };
 
 /// The hand (end effector) of a manipulator chain.

@@ -7,7 +7,7 @@
 #include "autograsp/sim/sim_world_internal.h"
 
 namespace autograsp::sim {
-namespace {
+namespace internal {
 
 double ClipToCtrlRange(const mjModel* m, int a, double u) {
   if (!m->actuator_ctrllimited[a]) return u;
@@ -28,6 +28,24 @@ void CheckCommand(const std::string& who, robot::ControlMode expected, robot::Co
     throw UsageError(who + ": non-finite command; hint: check the controller output before sending it");
   }
 }
+
+bool TouchesOutsideRobot(const SimWorld::Impl& w, int body) {
+  const mjModel* m = w.m;
+  const mjData* d = w.d;
+  for (int k = 0; k < d->ncon; ++k) {
+    const int b1 = m->geom_bodyid[d->contact[k].geom1];
+    const int b2 = m->geom_bodyid[d->contact[k].geom2];
+    const int other = b1 == body ? b2 : (b2 == body ? b1 : -1);
+    if (other >= 0 && m->body_rootid[other] != w.base_body) return true;
+  }
+  return false;
+}
+
+}  // namespace internal
+
+namespace {
+using internal::CheckCommand;
+using internal::ClipToCtrlRange;
 
 template <class Named>
 std::string KnownNames(const std::vector<std::unique_ptr<Named>>& drivers) {
@@ -93,20 +111,20 @@ void SimArm::Sample(Rng& rng) {
   stream_.Push(std::move(s), w_.d->time, rng);
 }
 
-// ---- SimHand (parallel jaw) -----------------------------------------------------
+// ---- SimParallelJaw -----------------------------------------------------
 
-SimHand::SimHand(SimWorld::Impl& world, const SensorStreamOptions& stream)
+SimParallelJaw::SimParallelJaw(SimWorld::Impl& world, const SensorStreamOptions& stream)
     : w_(world), stream_(stream) {}
 
-const std::string& SimHand::name() const { return w_.jaw.description->name; }
+const std::string& SimParallelJaw::name() const { return w_.jaw.description->name; }
 
-const std::vector<std::string>& SimHand::actuator_names() const {
+const std::vector<std::string>& SimParallelJaw::actuator_names() const {
   return w_.jaw.description->actuators;
 }
 
-const std::vector<std::string>& SimHand::joint_names() const { return w_.jaw.description->joints; }
+const std::vector<std::string>& SimParallelJaw::joint_names() const { return w_.jaw.description->joints; }
 
-void SimHand::CommandActuators(robot::ControlMode mode, const Eigen::VectorXd& values) {
+void SimParallelJaw::CommandActuators(robot::ControlMode mode, const Eigen::VectorXd& values) {
   CheckCommand("SimWorld hand " + name(), control_mode(), mode, 2, values);
   // The finger motors push along the opening axis; a closing force is its negative.
   for (int i = 0; i < 2; ++i) {
@@ -114,7 +132,7 @@ void SimHand::CommandActuators(robot::ControlMode mode, const Eigen::VectorXd& v
   }
 }
 
-void SimHand::Sample(Rng& rng) {
+void SimParallelJaw::Sample(Rng& rng) {
   const JawIds& j = w_.jaw;
   const mjModel* m = w_.m;
   const mjData* d = w_.d;
@@ -233,7 +251,13 @@ void SimWorld::Impl::CreateDrivers() {
     arm_drivers.push_back(std::make_unique<internal::SimArm>(*this, c, st.encoders));
     device_names.arms.push_back(arm_drivers.back()->name());
   }
-  hand_drivers.push_back(std::make_unique<internal::SimHand>(*this, st.hands));
+  if (jaw.description) {
+    jaw_driver = std::make_unique<internal::SimParallelJaw>(*this, st.hands);
+    hand_drivers.push_back(jaw_driver.get());
+  } else {
+    multi_driver = std::make_unique<internal::SimMultiFingerHand>(*this, st.hands);
+    hand_drivers.push_back(multi_driver.get());
+  }
   device_names.hands.push_back(hand_drivers.back()->name());
   for (size_t i = 0; i < ft_sensors.size(); ++i) {
     ft_drivers.push_back(std::make_unique<internal::SimForceTorque>(*this, i, st.force_torque));
@@ -254,7 +278,8 @@ void SimWorld::Impl::SampleStreams() {
   // started from, and qpos/qvel the state it ended in; every sample mixes
   // them as a real bus does not, but within one physics step (<= 2 ms).
   for (auto& a : arm_drivers) a->Sample(stream_rng);
-  for (auto& h : hand_drivers) h->Sample(stream_rng);
+  if (jaw_driver) jaw_driver->Sample(stream_rng);
+  if (multi_driver) multi_driver->Sample(stream_rng);
   if (!ft_drivers.empty()) {
     mj_rnePostConstraint(m, d);  // body interaction forces (cfrc_int)
     for (auto& f : ft_drivers) f->Sample(stream_rng);
@@ -289,7 +314,11 @@ robot::ArmDriver& SimWorld::arm(const std::string& chain) {
 }
 
 robot::HandDriver& SimWorld::hand(const std::string& hand) {
-  return FindDriver(impl_->hand_drivers, hand, "hand");
+  for (robot::HandDriver* h : impl_->hand_drivers) {
+    if (h->name() == hand) return *h;
+  }
+  throw UsageError("SimWorld: no hand '" + hand + "'; the robot has: " +
+                   impl_->hand_drivers.front()->name());
 }
 
 robot::ForceTorqueDriver& SimWorld::ft_sensor(const std::string& sensor) {

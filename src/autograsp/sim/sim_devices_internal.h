@@ -11,7 +11,19 @@
 #include "autograsp/sim/sim_options.h"
 #include "autograsp/sim/sim_world.h"
 
+struct mjModel_;
+typedef struct mjModel_ mjModel;
+
 namespace autograsp::sim::internal {
+
+/// u clipped to actuator a's ctrlrange (if limited).
+double ClipToCtrlRange(const mjModel* m, int a, double u);
+/// Throws UsageError (naming `who`) unless mode == expected and values has
+/// expected_size finite entries.
+void CheckCommand(const std::string& who, robot::ControlMode expected, robot::ControlMode mode,
+                  size_t expected_size, const Eigen::VectorXd& values);
+/// Whether any geom of `body` touches a body outside the robot now.
+bool TouchesOutsideRobot(const SimWorld::Impl& w, int body);
 
 /// Delivery of one sensor's samples: each sample measured at stamp_s arrives
 /// at stamp_s + lag_s unless it is lost (drop_probability); Latest() is the
@@ -73,12 +85,31 @@ class SimArm final : public robot::ArmDriver {
 };
 
 /// The manipulator's parallel-jaw hand: two finger motors (force).
-class SimHand final : public robot::HandDriver {
+class SimParallelJaw final : public robot::HandDriver {
  public:
-  SimHand(SimWorld::Impl& world, const SensorStreamOptions& stream);
+  SimParallelJaw(SimWorld::Impl& world, const SensorStreamOptions& stream);
   const std::string& name() const override;
   robot::HandKind kind() const override { return robot::HandKind::kParallelJaw; }
   robot::ControlMode control_mode() const override { return robot::ControlMode::kForce; }
+  const std::vector<std::string>& actuator_names() const override;
+  const std::vector<std::string>& joint_names() const override;
+  robot::HandState Read() const override { return stream_.Latest(); }
+  void CommandActuators(robot::ControlMode mode, const Eigen::VectorXd& values) override;
+  void Sample(Rng& rng);
+
+ private:
+  SimWorld::Impl& w_;
+  SampleStream<robot::HandState> stream_;
+};
+
+/// The manipulator's multi-finger hand: one motor per finger (then the
+/// spread motor) in the hand's control mode, positive closes.
+class SimMultiFingerHand final : public robot::HandDriver {
+ public:
+  SimMultiFingerHand(SimWorld::Impl& world, const SensorStreamOptions& stream);
+  const std::string& name() const override;
+  robot::HandKind kind() const override { return robot::HandKind::kMultiFinger; }
+  robot::ControlMode control_mode() const override;
   const std::vector<std::string>& actuator_names() const override;
   const std::vector<std::string>& joint_names() const override;
   robot::HandState Read() const override { return stream_.Latest(); }

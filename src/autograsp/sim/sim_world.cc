@@ -34,7 +34,15 @@ Status SimWorld::Impl::Step() {
     c.applied.resize(c.dadr.size());
     for (size_t i = 0; i < c.dadr.size(); ++i) c.applied[i] = d->qfrc_actuator[c.dadr[i]];
   }
-  for (int i = 0; i < 2; ++i) jaw.applied_force[i] = d->actuator_force[jaw.act[i]];
+  if (jaw.description) {
+    for (int i = 0; i < 2; ++i) jaw.applied_force[i] = d->actuator_force[jaw.act[i]];
+  }
+  if (multi.description) {
+    for (size_t i = 0; i < multi.actuators.size(); ++i) {
+      multi.applied[i] = d->actuator_force[multi.actuators[i]];
+    }
+    UpdateBreakaway();
+  }
   UpdateContactFlags();
   return CheckWarnings();
 }

@@ -127,6 +127,105 @@ void ResolveJoints(Resolver& r, const mjModel* m, const std::vector<std::string>
   }
 }
 
+/// The multi-finger hand's joints, motors, couplings (joint equality
+/// constraints among a finger's joints) and strain gauges.
+void ResolveMultiFingerHand(Resolver& r, const mjModel* m, const robot::HandDescription& hand,
+                            const std::string& rpath, const std::string& field, MultiHandIds& h) {
+  h.description = &hand;
+  for (size_t f = 0; f < hand.fingers.size(); ++f) {
+    const robot::FingerDescription& fd = hand.fingers[f];
+    const std::string ff = field + ".fingers[" + std::to_string(f) + "]";
+    FingerIds ids;
+    ids.description = &fd;
+    std::vector<int> joint_ids;
+    for (size_t k = 0; k < fd.joints.size(); ++k) {
+      const int j = r.RobotId(mjOBJ_JOINT, fd.joints[k], rpath, ff + ".joints[" + std::to_string(k) + "]");
+      if (j < 0) return;
+      joint_ids.push_back(j);
+      ids.qadr.push_back(m->jnt_qposadr[j]);
+      ids.dadr.push_back(m->jnt_dofadr[j]);
+      ids.body.push_back(m->jnt_bodyid[j]);
+      h.joint_names.push_back(fd.joints[k]);
+    }
+    ids.act = r.RobotId(mjOBJ_ACTUATOR, fd.actuator, rpath, ff + ".actuator");
+    if (ids.act < 0) return;
+    h.actuator_names.push_back(fd.actuator);
+    h.actuators.push_back(ids.act);
+    for (int e = 0; e < m->neq; ++e) {
+      const auto in_finger = [&](int j) {
+        return std::find(joint_ids.begin(), joint_ids.end(), j) != joint_ids.end();
+      };
+      if (m->eq_type[e] == mjEQ_JOINT && in_finger(m->eq_obj1id[e]) && in_finger(m->eq_obj2id[e])) {
+        // joint1 = a1 * joint2 must be the description's coupling[i1] / coupling[i2].
+        const auto index = [&](int j) {
+          return static_cast<size_t>(std::find(joint_ids.begin(), joint_ids.end(), j) - joint_ids.begin());
+        };
+        const double expected = fd.coupling[index(m->eq_obj1id[e])] / fd.coupling[index(m->eq_obj2id[e])];
+        const double a1 = m->eq_data[e * mjNEQDATA + 1];
+        if (std::fabs(a1 - expected) > 1e-6) {
+          const char* name = mj_id2name(m, mjOBJ_EQUALITY, e);
+          r.Fail("robot", "robot description " + rpath + ", field '" + ff +
+                              ".coupling': the model's coupling constraint " +
+                              (name ? name : std::to_string(e)) + " has ratio " +
+                              std::to_string(a1) + ", the description " + std::to_string(expected));
+          return;
+        }
+        ids.couplings.push_back(e);
+        ids.nominal_offset.push_back(m->eq_data[e * mjNEQDATA]);
+      }
+    }
+    if (!fd.strain_sensor.empty()) {
+      const auto it = std::find(fd.joints.begin(), fd.joints.end(), fd.strain_sensor);
+      if (it == fd.joints.end()) {
+        r.Fail("robot", "robot description " + rpath + ", field '" + ff +
+                            ".strain_sensor': '" + fd.strain_sensor +
+                            "' is not one of the finger's joints (the gauged joint)");
+        return;
+      }
+      ids.strain_dof = ids.dadr[static_cast<size_t>(it - fd.joints.begin())];
+    }
+    h.fingers.push_back(std::move(ids));
+  }
+  if (!hand.spread_joint.empty()) {
+    const int j = r.RobotId(mjOBJ_JOINT, hand.spread_joint, rpath, field + ".spread_joint");
+    const int a = r.RobotId(mjOBJ_ACTUATOR, hand.spread_actuator, rpath, field + ".spread_actuator");
+    if (j < 0 || a < 0) return;
+    h.spread_qadr = m->jnt_qposadr[j];
+    h.spread_dadr = m->jnt_dofadr[j];
+    h.spread_act = a;
+    h.joint_names.push_back(hand.spread_joint);
+    h.actuator_names.push_back(hand.spread_actuator);
+    h.actuators.push_back(a);
+  }
+  h.applied.assign(h.actuators.size(), 0.0);
+}
+
+/// Puts the hand at its start, at rest: a parallel jaw's fingers at
+/// home_opening_m; a multi-finger hand's joints at 0 (open), within their limits.
+void SetHandHome(const mjModel* m, mjData* d, const SimWorld::Impl& w) {
+  if (w.jaw.description) {
+    for (int i = 0; i < 2; ++i) {
+      d->qpos[w.jaw.qadr[i]] = w.jaw.home_m;
+      d->qvel[w.jaw.dadr[i]] = 0;
+    }
+    return;
+  }
+  const auto home = [&](int qadr, int dadr) {
+    double q = 0;
+    for (int j = 0; j < m->njnt; ++j) {
+      if (m->jnt_qposadr[j] == qadr && m->jnt_limited[j]) {
+        q = std::clamp(q, m->jnt_range[2 * j], m->jnt_range[2 * j + 1]);
+      }
+    }
+    d->qpos[qadr] = q;
+    d->qvel[dadr] = 0;
+  };
+  for (const FingerIds& f : w.multi.fingers) {
+    for (size_t k = 0; k < f.qadr.size(); ++k) home(f.qadr[k], f.dadr[k]);
+  }
+  if (w.multi.spread_qadr >= 0) home(w.multi.spread_qadr, w.multi.spread_dadr);
+}
+
 /// Index of the named chain in the description.
 size_t ChainIndex(const robot::RobotDescription& d, const std::string& name) {
   for (size_t i = 0; i < d.chains.size(); ++i) {
@@ -268,10 +367,6 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
                         arm.name + " by joint torques only; its control is '" +
                         robot::ControlModeName(arm.control) + "'");
   }
-  if (hand.kind != robot::HandKind::kParallelJaw) {
-    return InvalidInput("robot description " + rpath + ": the sim drives parallel-jaw hands only; hand " +
-                        hand.name + " is '" + robot::HandKindName(hand.kind) + "'");
-  }
 
   // ---- names -> ids ----
   Resolver r(m, s);
@@ -316,17 +411,21 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
       rd.hands.begin());
   const std::string hand_field = "hands[" + std::to_string(hand_index) + "]";
   std::vector<int> fq, fd, fa;
-  ResolveJoints(r, m, hand.joints, hand.actuators, rpath, hand_field, fq, fd, fa);
-  w.jaw.description = &hand;
-  w.jaw.home_m = hand.home_opening_m;
-  std::array<int, 2>& pads = w.jaw.pad_geom;
-  for (int i = 0; i < 2; ++i) {
-    pads[i] = r.RobotId(mjOBJ_GEOM, hand.pads[i], rpath, hand_field + ".pads[" + std::to_string(i) + "]");
-    if (pads[i] >= 0 && m->geom_type[pads[i]] != mjGEOM_BOX) {
-      r.Fail("robot", "finger pad " + hand.pads[i] + " must be a box geom (robot description " +
-                          rpath + ")");
+  if (hand.kind == robot::HandKind::kParallelJaw) {
+    ResolveJoints(r, m, hand.joints, hand.actuators, rpath, hand_field, fq, fd, fa);
+    w.jaw.description = &hand;
+    w.jaw.home_m = hand.home_opening_m;
+    std::array<int, 2>& pads = w.jaw.pad_geom;
+    for (int i = 0; i < 2; ++i) {
+      pads[i] = r.RobotId(mjOBJ_GEOM, hand.pads[i], rpath, hand_field + ".pads[" + std::to_string(i) + "]");
+      if (pads[i] >= 0 && m->geom_type[pads[i]] != mjGEOM_BOX) {
+        r.Fail("robot", "finger pad " + hand.pads[i] + " must be a box geom (robot description " +
+                            rpath + ")");
+      }
+      if (pads[i] >= 0) w.jaw.finger_body[i] = m->geom_bodyid[pads[i]];
     }
-    if (pads[i] >= 0) w.jaw.finger_body[i] = m->geom_bodyid[pads[i]];
+  } else {
+    ResolveMultiFingerHand(r, m, hand, rpath, hand_field, w.multi);
   }
   for (size_t i = 0; i < rd.ft_sensors.size(); ++i) {
     ForceTorqueIds f;
@@ -354,7 +453,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
     w.camera_ids.push_back(r.Id(mjOBJ_CAMERA, cam, "world_cameras"));
   }
   AG_RETURN_IF_ERROR(r.status());
-  for (int i = 0; i < 2; ++i) {
+  for (size_t i = 0; i < fq.size(); ++i) {
     w.jaw.qadr[i] = fq[i];
     w.jaw.dadr[i] = fd[i];
     w.jaw.act[i] = fa[i];
@@ -416,7 +515,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   for (const ChainIds& c : w.chains) {
     for (size_t i = 0; i < c.qadr.size(); ++i) d->qpos[c.qadr[i]] = c.description->home_q[i];
   }
-  for (int i = 0; i < 2; ++i) d->qpos[w.jaw.qadr[i]] = w.jaw.home_m;
+  SetHandHome(m, d, w);
   mj_forward(m, d);
   {
     const Mat3 R = RowMajor(d->geom_xmat + 9 * w.table_top_geom);
@@ -425,7 +524,8 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
         d->geom_xpos[3 * w.table_top_geom + 2] + m->geom_size[3 * w.table_top_geom + 2];
   }
   // Pad gap at zero finger travel: the fingers slide along the pad-to-pad axis.
-  {
+  if (w.jaw.description) {
+    const std::array<int, 2>& pads = w.jaw.pad_geom;
     const Vec3 pl(d->geom_xpos + 3 * pads[0]);
     const Vec3 pr(d->geom_xpos + 3 * pads[1]);
     const Vec3 a = (pl - pr).normalized();
@@ -463,10 +563,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
       d->qpos[arm_ids.qadr[i]] = arm.home_q[i];
       d->qvel[arm_ids.dadr[i]] = 0;
     }
-    for (int i = 0; i < 2; ++i) {
-      d->qpos[w.jaw.qadr[i]] = w.jaw.home_m;
-      d->qvel[w.jaw.dadr[i]] = 0;
-    }
+    SetHandHome(m, d, w);
   }
   d->time = 0;
   w.ResetContacts();

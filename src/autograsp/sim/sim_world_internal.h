@@ -42,6 +42,32 @@ struct JawIds {
   std::array<double, 2> applied_force{};  ///< N along each finger's opening axis, last step
 };
 
+/// One finger of a multi-finger hand. Its joints close in their positive
+/// direction; the coupling of its later joints to the first is the model's
+/// (mjEQ_JOINT equality constraints between the finger's joints, with the
+/// finger's motor on a fixed tendon over them), and the sim emulates the
+/// breakaway clutch by switching those constraints off (see
+/// SimWorld::Impl::UpdateBreakaway).
+struct FingerIds {
+  const robot::FingerDescription* description = nullptr;
+  std::vector<int> qadr, dadr, body;  ///< per joint, proximal first
+  int act = -1;                       ///< the finger's motor
+  std::vector<int> couplings;         ///< its joint equality constraints
+  std::vector<double> nominal_offset; ///< each constraint's polycoef a0 in the model, rad
+  int strain_dof = -1;                ///< dof of the strain-gauged joint, or -1
+  bool broken_away = false;           ///< the clutch has slipped: couplings off
+};
+
+/// The manipulator's multi-finger hand.
+struct MultiHandIds {
+  const robot::HandDescription* description = nullptr;
+  std::vector<FingerIds> fingers;
+  int spread_qadr = -1, spread_dadr = -1, spread_act = -1;
+  std::vector<std::string> actuator_names, joint_names;  ///< HandDriver order
+  std::vector<int> actuators;                            ///< ids, actuator_names order
+  std::vector<double> applied;  ///< actuator_force per actuator, last step
+};
+
 /// A force/torque sensor: the site of its frame and the body it measures.
 struct ForceTorqueIds {
   const robot::ForceTorqueSensorDescription* description = nullptr;
@@ -81,7 +107,8 @@ struct SimWorld::Impl {
   /// commanded).
   std::vector<ChainIds> chains;
   size_t manipulator = 0;
-  JawIds jaw;  ///< the manipulator's hand
+  JawIds jaw;  ///< the manipulator's hand when a parallel jaw (description set)
+  MultiHandIds multi;  ///< the manipulator's hand when multi-finger (description set)
   std::vector<ForceTorqueIds> ft_sensors;
   std::vector<TactileIds> tactile_pads;
   std::vector<std::string> camera_names;  ///< the robot's cameras, then the scene's
@@ -90,7 +117,9 @@ struct SimWorld::Impl {
   /// The drivers (sim_devices.cc), one per device, in robot::DeviceNames order.
   robot::DeviceNames device_names;
   std::vector<std::unique_ptr<internal::SimArm>> arm_drivers;
-  std::vector<std::unique_ptr<internal::SimHand>> hand_drivers;
+  std::unique_ptr<internal::SimParallelJaw> jaw_driver;       ///< or
+  std::unique_ptr<internal::SimMultiFingerHand> multi_driver;
+  std::vector<robot::HandDriver*> hand_drivers;  ///< the one above
   std::vector<std::unique_ptr<internal::SimForceTorque>> ft_drivers;
   std::vector<std::unique_ptr<internal::SimTactile>> tactile_drivers;
   std::vector<std::unique_ptr<internal::SimCamera>> camera_drivers;
@@ -140,6 +169,13 @@ struct SimWorld::Impl {
   Status CheckWarnings();
   /// Index into camera_names of `camera`; throws UsageError if unknown.
   int CameraIndex(const std::string& camera) const;
+  /// The breakaway clutches of the multi-finger hand after a physics step: a
+  /// finger whose proximal link touches something outside the robot and has
+  /// stopped (< 0.05 rad/s) while its motor closes slips (its couplings go
+  /// off, so the motor's tendon drives the later joints alone); when its motor
+  /// opens, the couplings come back with the offset they have then, which
+  /// returns to the model's at 1 rad/s while it keeps opening.
+  void UpdateBreakaway();
   /// Creates the drivers (after the ids are resolved).
   void CreateDrivers();
   /// Measures every streamed sensor now and delivers what has arrived (after

@@ -178,6 +178,28 @@ TEST(RobotPackage, MultiFingerHandsAreCheckedAgainstTheModel) {
                            j["hands"][1]["fingers"][0]["coupling"] = {1.0};
                          }),
               "hands[1].fingers[0].coupling", "expected an array of 2 numbers");
+  ExpectError(LoadEdited("multi_finger_strain",
+                         [&](json& j) {
+                           three_fingers(j);
+                           j["hands"][1]["fingers"][0]["strain_sensor"] = "f1_tip";
+                         }),
+              "hands[1].fingers[0].strain_sensor", "'f1_tip' is not one of the finger's joints");
+}
+
+TEST(RobotPackage, TheTestHandAndSensorRigPackagesLoad) {
+  Result<RobotPackage> hand = LoadRobotPackage(std::string(AUTOGRASP_SOURCE_DIR) +
+                                               "/models/robots/test_three_finger_hand");
+  ASSERT_TRUE(hand.ok()) << hand.status().ToString();
+  const HandDescription& h = hand->description.manipulator_hand();
+  EXPECT_EQ(h.kind, HandKind::kMultiFinger);
+  ASSERT_EQ(h.fingers.size(), 3u);
+  EXPECT_EQ(h.fingers[2].strain_sensor, "f3_distal_joint");
+  Result<RobotPackage> rig =
+      LoadRobotPackage(std::string(AUTOGRASP_SOURCE_DIR) + "/models/robots/test_sensor_rig");
+  ASSERT_TRUE(rig.ok()) << rig.status().ToString();
+  ASSERT_EQ(rig->description.tactile_arrays.size(), 1u);
+  EXPECT_EQ(rig->description.tactile_arrays[0].frame, "palm_tactile");
+  EXPECT_EQ(rig->description.ft_sensors[0].frame, "wrist_ft");
 }
 
 }  // namespace

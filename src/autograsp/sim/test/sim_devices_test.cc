@@ -6,8 +6,14 @@
 // tactile cell (force, torque about the sensor, the cell that reads it).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "autograsp/common/check.h"
@@ -19,6 +25,8 @@ namespace {
 const std::string kSourceDir = AUTOGRASP_SOURCE_DIR;
 const std::string kPickPlace = kSourceDir + "/models/scenes/pick_place.json";
 const std::string kRig = kSourceDir + "/src/autograsp/sim/test/data/sensor_rig_scene.json";
+const std::string kHandScene = kSourceDir + "/src/autograsp/sim/test/data/three_finger_scene.json";
+const std::string kHandPackage = kSourceDir + "/models/robots/test_three_finger_hand";
 constexpr double kG = 9.81;
 
 std::unique_ptr<SimWorld> Make(const std::string& scene, SimOptions options = {}) {
@@ -195,6 +203,110 @@ TEST(SimDevices, APushOntoTheBumpReadsInItsCellAndAtTheWrist) {
   EXPECT_NEAR(f.torque_Nm.x(), 0.025 * push_N, 0.05 * 0.025 * push_N) << f.torque_Nm.transpose();
   EXPECT_NEAR(f.torque_Nm.y(), 0.015 * push_N, 0.05 * 0.015 * push_N) << f.torque_Nm.transpose();
   EXPECT_LT(std::fabs(f.torque_Nm.z()), 0.01);
+}
+
+// ---- the multi-finger hand -----------------------------------------------------
+
+/// The three-finger scene with the package description edited: a copy of it
+/// and of the scene file in a scratch folder, pointing at the original model
+/// files.
+std::string HandSceneVariant(const std::string& dir, const std::function<void(nlohmann::json&)>& edit) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir + "/pkg");
+  nlohmann::json robot = nlohmann::json::parse(std::ifstream(kHandPackage + "/robot.json"));
+  robot["model"] = kHandPackage + "/model.xml";
+  edit(robot);
+  std::ofstream(dir + "/pkg/robot.json") << robot.dump(2);
+  nlohmann::json scene = nlohmann::json::parse(std::ifstream(kHandScene));
+  scene["mjcf"] = fs::path(kHandScene).parent_path().string() + "/three_finger_scene.xml";
+  scene["robot"] = dir + "/pkg";
+  std::ofstream(dir + "/scene.json") << scene.dump(2);
+  return dir + "/scene.json";
+}
+
+/// Closes every finger with `torque_Nm` for `periods`, the wrist held; returns
+/// the largest |distal - proximal| seen while every proximal was below 0.25 rad.
+double CloseFingers(SimWorld& w, double torque_Nm, int periods) {
+  robot::HandDriver& hand = w.manipulator_hand();
+  hand.CommandActuators(robot::ControlMode::kTorque, Eigen::Vector3d::Constant(torque_Nm));
+  double coupled_error = 0;
+  for (int k = 0; k < periods; ++k) {
+    const robot::ArmState s = w.manipulator_arm().Read();
+    w.manipulator_arm().Command(robot::ControlMode::kTorque, -5.0 * s.q - 0.5 * s.qd);
+    if (!w.Advance().ok()) return NAN;
+    const robot::HandState h = hand.Read();
+    if (h.q[0] < 0.25 && h.q[2] < 0.25 && h.q[4] < 0.25) {
+      for (int f = 0; f < 3; ++f) {
+        coupled_error = std::max(coupled_error, std::fabs(h.q[2 * f + 1] - h.q[2 * f]));
+      }
+    }
+  }
+  return coupled_error;
+}
+
+constexpr double kProximalStop = 0.329;  // rad, three_finger_scene.xml
+
+TEST(SimDevices, MultiFingerHandBreaksAwayAndWrapsItsDistalLinks) {
+  auto w = Make(kHandScene);
+  ASSERT_TRUE(w);
+  robot::HandDriver& hand = w->manipulator_hand();
+  EXPECT_EQ(hand.kind(), robot::HandKind::kMultiFinger);
+  EXPECT_EQ(hand.control_mode(), robot::ControlMode::kTorque);
+  EXPECT_EQ(hand.actuator_names(), (std::vector<std::string>{"f1_motor", "f2_motor", "f3_motor"}));
+  ASSERT_EQ(hand.joint_names().size(), 6u);
+  EXPECT_EQ(hand.joint_names()[1], "f1_distal_joint");
+  EXPECT_THROW(hand.CommandActuators(robot::ControlMode::kTorque, Eigen::Vector2d::Zero()),
+               UsageError);
+  EXPECT_THROW(hand.CommandActuators(robot::ControlMode::kPosition, Eigen::Vector3d::Zero()),
+               UsageError);
+  const double torque = 0.3;
+  const double coupled_error = CloseFingers(*w, torque, 1500);
+  EXPECT_LT(coupled_error, 0.005);  // 1:1 until the proximal links stop
+  const robot::HandState h = hand.Read();
+  for (int f = 0; f < 3; ++f) {
+    EXPECT_NEAR(h.q[2 * f], kProximalStop, 0.02) << "finger " << f;  // stopped by the disk
+    EXPECT_NEAR(h.q[2 * f + 1], 1.0, 0.02) << "finger " << f;        // distal on at its limit
+    EXPECT_EQ(h.finger_contact[f], 1) << "finger " << f;
+    // The gauge reads the motor's torque on the distal joint (its stop is not the drive).
+    EXPECT_NEAR(h.strain_Nm[f], torque, 0.01) << "finger " << f;
+    EXPECT_NEAR(h.actuator_effort[f], torque, 1e-9);
+  }
+  // Opening couples the links again and brings both home.
+  hand.CommandActuators(robot::ControlMode::kTorque, Eigen::Vector3d::Constant(-torque));
+  for (int k = 0; k < 1500; ++k) ASSERT_TRUE(w->Advance().ok());
+  const robot::HandState open = hand.Read();
+  EXPECT_LT(open.q.cwiseAbs().maxCoeff(), 0.02) << open.q.transpose();
+  EXPECT_EQ(open.finger_contact, (std::vector<uint8_t>{0, 0, 0}));
+}
+
+TEST(SimDevices, WithoutBreakawayTheCoupledFingerStallsWithTheProximal) {
+  char tmpl[] = "/tmp/autograsp_hand_XXXXXX";
+  ASSERT_NE(mkdtemp(tmpl), nullptr);
+  const std::string dir = tmpl;
+  auto w = Make(HandSceneVariant(dir, [](nlohmann::json& j) { j["hands"][0]["breakaway"] = false; }));
+  SimOptions o;
+  o.scene_path = HandSceneVariant(dir, [](nlohmann::json& j) {
+    j["hands"][0]["fingers"][1]["coupling"] = {1.0, 0.5};
+  });
+  Result<std::unique_ptr<SimWorld>> mismatch = SimWorld::Create(o);
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(w);
+  ASSERT_FALSE(mismatch.ok());
+  EXPECT_NE(mismatch.status().message().find(
+                "field 'hands[0].fingers[1].coupling': the model's coupling constraint f2_coupling "
+                "has ratio 1.000000, the description 0.500000"),
+            std::string::npos)
+      << mismatch.status().message();
+  const double torque = 0.3;
+  EXPECT_LT(CloseFingers(*w, torque, 1500), 0.005);
+  const robot::HandState h = w->manipulator_hand().Read();
+  for (int f = 0; f < 3; ++f) {
+    EXPECT_NEAR(h.q[2 * f], kProximalStop, 0.02) << "finger " << f;
+    EXPECT_NEAR(h.q[2 * f + 1], h.q[2 * f], 0.005) << "finger " << f;  // still coupled
+    // The coupling holds the distal link back: the drive's net torque on it is
+    // only what holds its own weight.
+    EXPECT_LT(std::fabs(h.strain_Nm[f]), 0.02) << "finger " << f;
+  }
 }
 
 }  // namespace
