@@ -52,6 +52,16 @@ Command AddEvalMugDetectCommand(CLI::App& eval) {
                   "full refinement: contour point spacing, px");
   cmd->add_option("--full-restarts", md.search.full_refine.max_restarts,
                   "full refinement: restarts");
+  cmd->add_option("--verify-refine-evals", md.search.verify_refine.max_evaluations,
+                  "verification refinement: most scores evaluated (0: off)");
+  cmd->add_option("--verify-refine-step", md.search.verify_refine.initial_step_px,
+                  "verification refinement: first step, px");
+  cmd->add_option("--verify-refine-min-step", md.search.verify_refine.min_step_px,
+                  "verification refinement: last step, px");
+  cmd->add_option("--yaw-verify", md.search.yaw_verify_hypotheses,
+                  "handle rotations verified per candidate (1: step 3's best only)");
+  cmd->add_option("--yaw-verify-separation", md.search.yaw_verify_separation_deg,
+                  "least angle between verified handle rotations, deg");
   cmd->add_option("--candidates", md.search.max_candidates, "peaks refined (symmetric model)");
   cmd->add_option("--full-candidates", md.search.max_full_candidates,
                   "of those, refined with the full model");

@@ -114,7 +114,9 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
   report.metric_units = {{"score", "response"},
                          {"position_error_mm", "mm"},
                          {"refined_score", "response"},
+                         {"unrefined_score", "response"},
                          {"true_pose_score", "response"},
+                         {"true_pose_verified_score", "response"},
                          {"true_distance_m", "m"},
                          {"true_centre_px", "px"},
                          {"found_centre_px", "px"},
@@ -170,6 +172,7 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
       t.timings_ms["full_refine"] = {found->full_ms};
       t.metrics["score"] = {score};
       t.metrics["refined_score"] = {best.refined_score};
+      t.metrics["unrefined_score"] = {best.unrefined_score};
       t.metrics["candidates"] = {static_cast<double>(found->candidates.size())};
       if (has_mug) {
         distance_m = (best.X_LO * c_O - X_LO_true * c_O).norm();
@@ -210,6 +213,13 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
                                                      options.search.verify_raster);
       if (!at_truth.ok()) return at_truth.status();
       t.metrics["true_pose_score"] = {*at_truth};
+      // The detector's confidence at the true pose (sectors dropped as in
+      // verification): what a perfect pose would score.
+      auto verified_truth = perception::VerifiedStereoScore(
+          *model, rig, *cns_l, *cns_r, X_LO_true, options.search.verify_raster,
+          options.search.verify_sectors, options.search.verify_drop_sectors);
+      if (!verified_truth.ok()) return verified_truth.status();
+      t.metrics["true_pose_verified_score"] = {*verified_truth};
       const Vec3 c_true = X_LO_true * c_O;
       t.metrics["true_distance_m"] = {c_true.norm()};
       t.metrics["true_centre_px"] = {cam_l->fx * c_true.x() / c_true.z() + cam_l->cx,

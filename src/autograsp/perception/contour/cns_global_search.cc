@@ -54,61 +54,31 @@ Pose RotateAboutZ(const Pose& X_LO, const Vec3& c_O, double angle) {
   return X_LO * Translation(c_O) * Pose(RotZ(angle)) * Translation(-c_O);
 }
 
-}  // namespace
-
-Result<double> VerifiedStereoScore(const CnsObjectModel& m, const StereoRig& rig,
-                                   const CnsImage& cns_left, const CnsImage& cns_right,
-                                   const Pose& X_LO, const RasterOptions& raster, int sectors,
-                                   int drop_sectors) {
-  if (sectors < 1 || sectors > 64 || drop_sectors < 0 || drop_sectors >= sectors) {
-    return InvalidInput(
-        "VerifiedStereoScore: need 1 <= sectors <= 64 and 0 <= drop_sectors < sectors");
+// Indices of the best `count` local maxima of the circular score list
+// `scores` (best first), each at least separation_deg from better ones; the
+// overall best always first.
+std::vector<int> BestYaws(const std::vector<double>& scores, int count, double separation_deg) {
+  const int n = static_cast<int>(scores.size());
+  std::vector<int> order(n);
+  for (int k = 0; k < n; ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return scores[a] > scores[b]; });
+  std::vector<int> out;
+  for (int k : order) {
+    if (static_cast<int>(out.size()) >= count) break;
+    const bool is_max = n < 3 || (scores[k] >= scores[(k + 1) % n] &&
+                                  scores[k] >= scores[(k + n - 1) % n]);
+    if (!out.empty() && !is_max) continue;
+    const bool near = std::any_of(out.begin(), out.end(), [&](int j) {
+      const int d = std::abs(j - k);
+      return std::min(d, n - d) * 360.0 / n < separation_deg;
+    });
+    if (!near) out.push_back(k);
   }
-  AG_RETURN_IF_ERROR(CheckPair(rig, cns_left, cns_right));
-  if (!IsFinite(X_LO)) return InvalidInput("VerifiedStereoScore: X_LO is not finite");
-  const int kept = sectors - drop_sectors;
-  const std::array<Pose, 2> X_CL = {Pose::Identity(), rig.X_LR.inverse()};
-  double score = 0;
-  for (int c = 0; c < 2; ++c) {
-    const CameraIntrinsics& K = c == 0 ? rig.left : rig.right;
-    const Pose X_CO = X_CL[c] * X_LO;
-    auto pts = RasterizeContour(m.full, m.full_lut, K, X_CO, raster);
-    if (!pts.ok()) return pts.status();
-    if (pts->empty()) continue;
-    // Points by sector of their direction from the object centre's image.
-    const Vec3 q = X_CO * m.centre_O;
-    if (!(q.z() > 0)) continue;
-    const double cu = K.K(0, 0) * q.x() / q.z() + K.K(0, 2);
-    const double cv = K.K(1, 1) * q.y() / q.z() + K.K(1, 2);
-    std::vector<std::vector<MeshContourPoint>> by_sector(sectors);
-    for (const auto& p : *pts) {
-      const double a = std::atan2(p.px.y() - cv, p.px.x() - cu) + M_PI;  // [0, 2 pi]
-      const int k = std::min(sectors - 1, static_cast<int>(a / (2 * M_PI) * sectors));
-      by_sector[k].push_back(p);
-    }
-    // (mean response, points) per sector; the best `kept` sectors count,
-    // weighted by their points.
-    std::vector<std::pair<double, size_t>> per_sector;
-    for (const auto& sec : by_sector) {
-      if (sec.empty()) continue;
-      auto contour = internal::ToResponseContour(sec);
-      if (!contour.ok()) return contour.status();
-      per_sector.push_back(
-          {ContourResponse(c == 0 ? cns_left : cns_right, *contour, 0, 0), sec.size()});
-    }
-    std::sort(per_sector.begin(), per_sector.end(),
-              [](const auto& a, const auto& b) { return a.first > b.first; });
-    const size_t use = static_cast<size_t>(kept);
-    double sum = 0;
-    size_t n = 0;
-    for (size_t k = 0; k < per_sector.size() && k < use; ++k) {
-      sum += per_sector[k].first * per_sector[k].second;
-      n += per_sector[k].second;
-    }
-    if (n > 0) score += 0.5 * sum / n;
-  }
-  return score;
+  return out;
 }
+
+}  // namespace
 
 bool IsPlausiblePose(const CnsObjectModel& model, const GlobalSearchOptions& options,
                      const Pose& X_LO, const Vec3& up_L) {
@@ -184,6 +154,8 @@ RasterOptions GlobalSearchOptions::DefaultVerifyRaster() {
   return r;
 }
 
+VerifyRefineOptions GlobalSearchOptions::DefaultVerifyRefine() { return VerifyRefineOptions{}; }
+
 Status GlobalSearchOptions::Check() const {
   const auto patch_ok = [](int p) { return p >= 16 && p <= 256 && p % 16 == 0; };
   if (!patch_ok(patch_width_px) || !patch_ok(patch_height_px)) {
@@ -233,12 +205,19 @@ Status GlobalSearchOptions::Check() const {
     return InvalidInput("GlobalSearchOptions.right_checks must be in [0, 64], got " +
                         std::to_string(right_checks));
   }
+  if (yaw_verify_hypotheses < 1 || yaw_verify_hypotheses > yaw_hypotheses) {
+    return InvalidInput("GlobalSearchOptions.yaw_verify_hypotheses must be in [1, yaw_hypotheses]");
+  }
+  if (!(yaw_verify_separation_deg >= 0) || !(yaw_verify_separation_deg <= 180)) {
+    return InvalidInput("GlobalSearchOptions.yaw_verify_separation_deg must be in [0, 180]");
+  }
   if (yaw_hypotheses < 1 || yaw_hypotheses > 360) {
     return InvalidInput("GlobalSearchOptions.yaw_hypotheses must be in [1, 360], got " +
                         std::to_string(yaw_hypotheses));
   }
   AG_RETURN_IF_ERROR(coarse_raster.Check());
   AG_RETURN_IF_ERROR(verify_raster.Check());
+  AG_RETURN_IF_ERROR(verify_refine.Check());
   if (symmetric_refine.refine_z_rotation) {
     return InvalidInput(
         "GlobalSearchOptions.symmetric_refine.refine_z_rotation must be false (the symmetric "
@@ -551,8 +530,7 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
         body_sum[c] = ContourResponse(c == 0 ? cns_left : cns_right, *contour, 0, 0) * body_n[c];
       }
     }
-    Pose best_yaw = X_sym;
-    double best_score = -1;
+    std::vector<double> yaw_scores(options_.yaw_hypotheses, -1.0);
     for (int k = 0; k < options_.yaw_hypotheses; ++k) {
       const Pose X = RotateAboutZ(X_sym, m.centre_O, 2 * M_PI * k / options_.yaw_hypotheses);
       double score = 0;
@@ -573,11 +551,12 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
                 : 0.0;
         score += 0.5 * (body_sum[c] + handle_sum) / n;
       }
-      if (score > best_score) {
-        best_score = score;
-        best_yaw = X;
-      }
+      yaw_scores[k] = score;
     }
+    const std::vector<int> yaws = BestYaws(yaw_scores, options_.yaw_verify_hypotheses,
+                                           options_.yaw_verify_separation_deg);
+    const double yaw_step = 2 * M_PI / options_.yaw_hypotheses;
+    const Pose best_yaw = RotateAboutZ(X_sym, m.centre_O, yaws.front() * yaw_step);
     result.yaw_ms += stage.ElapsedMs();
     stage.Reset();
     // Step 4: the full model.
@@ -592,6 +571,50 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
                             options_.verify_sectors, options_.verify_drop_sectors);
     if (!verified.ok()) return verified.status();
     cand.score = *verified;
+    // The other handle rotations that step 3 scored nearly as well: each
+    // verified at the refined pose turned about its axis (the body's fit is
+    // the same); one that verifies higher is refined with the full model.
+    // Step 3's score counts the handle behind the body as hidden only
+    // approximately (the body's z-buffer, not the handle's own occlusion of
+    // the body), so its best rotation is often the wrong side of the body.
+    Pose best_alt = cand.X_LO;
+    double best_alt_score = cand.score;
+    for (size_t j = 1; j < yaws.size(); ++j) {
+      const Pose X_alt =
+          RotateAboutZ(cand.X_LO, m.centre_O, (yaws[j] - yaws.front()) * yaw_step);
+      auto alt = VerifiedStereoScore(m, rig_, cns_left, cns_right, X_alt, options_.verify_raster,
+                                     options_.verify_sectors, options_.verify_drop_sectors);
+      if (!alt.ok()) return alt.status();
+      if (*alt > best_alt_score) {
+        best_alt_score = *alt;
+        best_alt = X_alt;
+      }
+    }
+    if (best_alt_score > cand.score) {
+      cand.X_LO = best_alt;
+      cand.score = best_alt_score;
+      auto again = RefinePose(m.full, m.full_lut, rig_.left, rig_.right, rig_.X_LR, cns_left,
+                              cns_right, best_alt, options_.full_refine);
+      if (!again.ok()) return again.status();
+      auto reverified =
+          VerifiedStereoScore(m, rig_, cns_left, cns_right, again->X_LO, options_.verify_raster,
+                              options_.verify_sectors, options_.verify_drop_sectors);
+      if (!reverified.ok()) return reverified.status();
+      if (*reverified > cand.score) {
+        cand.X_LO = again->X_LO;
+        cand.score = *reverified;
+        cand.refined_score = again->score;
+      }
+    }
+    cand.unrefined_score = cand.score;
+    if (options_.verify_refine.max_evaluations > 0) {
+      auto polished = RefineVerifiedPose(m, rig_, cns_left, cns_right, cand.X_LO,
+                                         options_.verify_raster, options_.verify_sectors,
+                                         options_.verify_drop_sectors, options_.verify_refine);
+      if (!polished.ok()) return polished.status();
+      cand.X_LO = polished->X_LO;
+      cand.score = polished->score;
+    }
     result.full_ms += stage.ElapsedMs();
     if (!IsPlausiblePose(m, options_, cand.X_LO, up_L_)) {
       continue;  // implausible: not upright or out of the searched range

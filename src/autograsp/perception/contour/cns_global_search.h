@@ -78,6 +78,32 @@ struct CnsObjectModel {
   static Result<CnsObjectModel> Build(TriangleMesh full, const std::string& asymmetric_label);
 };
 
+/// Choices for RefineVerifiedPose (not in the paper): a pattern search on
+/// the verification score itself. The full refinement (step 4) maximizes the
+/// response of all contour points, hidden ones included, so its optimum is
+/// not the verification score's; this moves the pose to a local maximum of
+/// the score that is reported. DOFs: image shift in u and v (left camera, a
+/// rotation about its centre), depth along the object centre's ray,
+/// rotations about the object's x, y (and z) axes through its centre; each
+/// step sized to move the outline by step px in the left image.
+struct VerifyRefineOptions {
+  /// Most verification scores evaluated (fixed z-buffers, a rasterization
+  /// per camera each), in [0, 100000]; 0: no refinement.
+  int max_evaluations = 0;
+  /// First step, px of outline motion in the left image, in (0, 20]; the
+  /// step halves down to min_step_px, in (0, initial_step_px].
+  double initial_step_px = 1;
+  double min_step_px = 0.25;
+  /// Rounds over the DOFs at one step size while a round improves, in [1, 100].
+  int rounds_per_step = 3;
+  /// The self-occlusion z-buffers are made once per step size, over the
+  /// contour's box widened by this much, px, in [0, 64].
+  int buffer_margin_px = 8;
+  bool refine_z_rotation = true;  ///< also the handle angle
+  /// InvalidInput naming the field if one is out of range.
+  Status Check() const;
+};
+
 /// Choices for the global search.
 struct GlobalSearchOptions {
   /// Patch size, px: multiples of 16 in [16, 256] (the paper: 64 x 48).
@@ -109,6 +135,14 @@ struct GlobalSearchOptions {
   double min_coarse_score = 0.05;
   /// Handle rotations scored (evenly over 2 pi), in [1, 360].
   int yaw_hypotheses = 36;
+  /// Handle rotations verified (not in the paper): step 3's best rotation
+  /// and its next best local maxima at least yaw_verify_separation_deg (in
+  /// [0, 180]) from better ones, up to yaw_verify_hypotheses in all (in [1,
+  /// yaw_hypotheses]); each is scored by verification at the refined pose
+  /// turned about its axis, and the best one is kept (refined again if it is
+  /// not step 3's). 1: step 3's best only.
+  int yaw_verify_hypotheses = 4;
+  double yaw_verify_separation_deg = 45;
   /// Refinement with the symmetric model (refine_z_rotation must be false).
   LocalSearchOptions symmetric_refine = DefaultSymmetricRefine();
   /// Refinement of the full model.
@@ -123,6 +157,9 @@ struct GlobalSearchOptions {
   /// verify_drop_sectors = 0: the plain mean over all points.
   int verify_sectors = 8;
   int verify_drop_sectors = 2;
+  /// Refinement of each candidate's pose on the verification score before it
+  /// is reported (step 5; RefineVerifiedPose).
+  VerifyRefineOptions verify_refine = DefaultVerifyRefine();
   /// Refined candidates whose z axis is more than this from "up", deg, in
   /// (0, 180], or whose centre is outside [min_distance_m, max_distance_m]
   /// (by more than 25 %), are dropped: the search assumes an upright object
@@ -135,6 +172,7 @@ struct GlobalSearchOptions {
   static LocalSearchOptions DefaultSymmetricRefine();
   static LocalSearchOptions DefaultFullRefine();
   static RasterOptions DefaultVerifyRaster();
+  static VerifyRefineOptions DefaultVerifyRefine();
   /// InvalidInput naming the field if one is out of range.
   Status Check() const;
 };
@@ -151,6 +189,8 @@ struct GlobalSearchCandidate {
   double coarse_score = 0;       ///< stereo response of the coarse peak
   double symmetric_score = 0;    ///< after the symmetric refinement
   double refined_score = 0;      ///< after the full refinement (all contour points)
+  /// Verification score of the full refinement's pose, before RefineVerifiedPose.
+  double unrefined_score = 0;
   double score = 0;              ///< verification score of X_LO: the detection's confidence
 };
 
@@ -219,6 +259,28 @@ Result<double> VerifiedStereoScore(const CnsObjectModel& model, const StereoRig&
                                    const CnsImage& cns_left, const CnsImage& cns_right,
                                    const Pose& X_LO, const RasterOptions& raster, int sectors,
                                    int drop_sectors);
+
+/// What RefineVerifiedPose found.
+struct VerifyRefineResult {
+  Pose X_LO = Pose::Identity();  ///< refined pose (the start if nothing verified higher)
+  double score = 0;              ///< VerifiedStereoScore of X_LO, >= initial_score
+  double initial_score = 0;      ///< VerifiedStereoScore of the start
+  int evaluations = 0;           ///< scores with fixed z-buffers evaluated
+};
+
+/// Refines X_LO_initial by the pattern search of VerifyRefineOptions on
+/// VerifiedStereoScore(raster, sectors, drop_sectors): coordinate steps of
+/// +-step in every DOF, the first improvement taken, the step halved when a
+/// round gains nothing. The self-occlusion z-buffers (raster.remove_hidden)
+/// are held fixed while the step size is; the final pose is kept only if its
+/// exact score is larger than the start's. Errors: as VerifiedStereoScore, or
+/// InvalidInput if options fail Check().
+Result<VerifyRefineResult> RefineVerifiedPose(const CnsObjectModel& model, const StereoRig& rig,
+                                              const CnsImage& cns_left,
+                                              const CnsImage& cns_right, const Pose& X_LO_initial,
+                                              const RasterOptions& raster, int sectors,
+                                              int drop_sectors,
+                                              const VerifyRefineOptions& options);
 
 /// The whole search on one pair: every patch, then Refine.
 Result<GlobalSearchResult> GlobalSearch(const CnsObjectModel& model, const StereoRig& rig,
