@@ -30,6 +30,10 @@
 ///     inner floor behind the front wall) cannot be seen and would only lower
 ///     the response. This score is the detection's confidence; the candidate
 ///     with the largest one wins.
+///  6. Handle rotations verified (not in the paper): step 3's next best
+///     rotations are scored by verification at the refined pose turned about
+///     the object's axis; a better one is refined again and kept
+///     (yaw_verify_hypotheses).
 /// Step 1 may be spread over several frames (the paper evaluates one or two
 /// patches a frame): see CnsGlobalSearch::SearchPatches.
 ///
