@@ -24,7 +24,9 @@ if(AUTOGRASP_WERROR)
   add_compile_options(-Werror)
 endif()
 if(AUTOGRASP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # GCC 12's -Wmaybe-uninitialized is unreliable under ASan's instrumentation
+  # (false positives inside Eigen's assignment); the other builds keep it.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -75,7 +75,7 @@ namespace internal {
 // ---- SimArm ---------------------------------------------------------------------
 
 SimArm::SimArm(SimWorld::Impl& world, size_t chain, const SensorStreamOptions& stream)
-    : w_(world), chain_(chain), stream_(stream) {}
+    : StreamedDriver(world, stream), chain_(chain) {}
 
 const std::string& SimArm::name() const { return w_.chains[chain_].description->name; }
 
@@ -114,7 +114,7 @@ void SimArm::Sample(Rng& rng) {
 // ---- SimParallelJaw -----------------------------------------------------
 
 SimParallelJaw::SimParallelJaw(SimWorld::Impl& world, const SensorStreamOptions& stream)
-    : w_(world), stream_(stream) {}
+    : StreamedDriver(world, stream) {}
 
 const std::string& SimParallelJaw::name() const { return w_.jaw.description->name; }
 
@@ -169,7 +169,7 @@ void SimParallelJaw::Sample(Rng& rng) {
 
 SimForceTorque::SimForceTorque(SimWorld::Impl& world, size_t index,
                                const SensorStreamOptions& stream)
-    : w_(world), index_(index), stream_(stream) {}
+    : StreamedDriver(world, stream), index_(index) {}
 
 const std::string& SimForceTorque::name() const {
   return w_.ft_sensors[index_].description->name;
@@ -193,7 +193,7 @@ void SimForceTorque::Sample(Rng& rng) {
 // ---- SimTactile -----------------------------------------------------------------
 
 SimTactile::SimTactile(SimWorld::Impl& world, size_t index, const SensorStreamOptions& stream)
-    : w_(world), index_(index), stream_(stream) {}
+    : StreamedDriver(world, stream), index_(index) {}
 
 const std::string& SimTactile::name() const { return w_.tactile_pads[index_].description->name; }
 int SimTactile::rows() const { return w_.tactile_pads[index_].description->rows; }

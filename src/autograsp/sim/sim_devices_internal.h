@@ -65,27 +65,37 @@ class SampleStream {
   std::deque<Sample> pending_;
 };
 
+/// Base of the streamed drivers: the world, the sample stream, Read().
+template <class Interface, class SampleType>
+class StreamedDriver : public Interface {
+ public:
+  SampleType Read() const override { return stream_.Latest(); }
+
+ protected:
+  StreamedDriver(SimWorld::Impl& world, const SensorStreamOptions& stream)
+      : w_(world), stream_(stream) {}
+  SimWorld::Impl& w_;
+  SampleStream<SampleType> stream_;
+};
+
 /// One chain: torque commands (the manipulator) or position servos (every
 /// other chain), encoders with the instance's offsets.
-class SimArm final : public robot::ArmDriver {
+class SimArm final : public StreamedDriver<robot::ArmDriver, robot::ArmState> {
  public:
   SimArm(SimWorld::Impl& world, size_t chain, const SensorStreamOptions& stream);
   const std::string& name() const override;
   int num_joints() const override;
   robot::ControlMode control_mode() const override;
-  robot::ArmState Read() const override { return stream_.Latest(); }
   void Command(robot::ControlMode mode, const Eigen::VectorXd& values) override;
   /// Measures the encoders now and queues the sample.
   void Sample(Rng& rng);
 
  private:
-  SimWorld::Impl& w_;
   size_t chain_;
-  SampleStream<robot::ArmState> stream_;
 };
 
 /// The manipulator's parallel-jaw hand: two finger motors (force).
-class SimParallelJaw final : public robot::HandDriver {
+class SimParallelJaw final : public StreamedDriver<robot::HandDriver, robot::HandState> {
  public:
   SimParallelJaw(SimWorld::Impl& world, const SensorStreamOptions& stream);
   const std::string& name() const override;
@@ -93,18 +103,13 @@ class SimParallelJaw final : public robot::HandDriver {
   robot::ControlMode control_mode() const override { return robot::ControlMode::kForce; }
   const std::vector<std::string>& actuator_names() const override;
   const std::vector<std::string>& joint_names() const override;
-  robot::HandState Read() const override { return stream_.Latest(); }
   void CommandActuators(robot::ControlMode mode, const Eigen::VectorXd& values) override;
   void Sample(Rng& rng);
-
- private:
-  SimWorld::Impl& w_;
-  SampleStream<robot::HandState> stream_;
 };
 
 /// The manipulator's multi-finger hand: one motor per finger (then the
 /// spread motor) in the hand's control mode, positive closes.
-class SimMultiFingerHand final : public robot::HandDriver {
+class SimMultiFingerHand final : public StreamedDriver<robot::HandDriver, robot::HandState> {
  public:
   SimMultiFingerHand(SimWorld::Impl& world, const SensorStreamOptions& stream);
   const std::string& name() const override;
@@ -112,43 +117,32 @@ class SimMultiFingerHand final : public robot::HandDriver {
   robot::ControlMode control_mode() const override;
   const std::vector<std::string>& actuator_names() const override;
   const std::vector<std::string>& joint_names() const override;
-  robot::HandState Read() const override { return stream_.Latest(); }
   void CommandActuators(robot::ControlMode mode, const Eigen::VectorXd& values) override;
   void Sample(Rng& rng);
-
- private:
-  SimWorld::Impl& w_;
-  SampleStream<robot::HandState> stream_;
 };
 
 /// A wrist F/T sensor: the wrench its body receives from its parent.
-class SimForceTorque final : public robot::ForceTorqueDriver {
+class SimForceTorque final : public StreamedDriver<robot::ForceTorqueDriver, robot::Wrench> {
  public:
   SimForceTorque(SimWorld::Impl& world, size_t index, const SensorStreamOptions& stream);
   const std::string& name() const override;
-  robot::Wrench Read() const override { return stream_.Latest(); }
   void Sample(Rng& rng);
 
  private:
-  SimWorld::Impl& w_;
   size_t index_;
-  SampleStream<robot::Wrench> stream_;
 };
 
 /// A tactile pad: contact normal forces on its link, binned into cells.
-class SimTactile final : public robot::TactileDriver {
+class SimTactile final : public StreamedDriver<robot::TactileDriver, robot::TactileFrame> {
  public:
   SimTactile(SimWorld::Impl& world, size_t index, const SensorStreamOptions& stream);
   const std::string& name() const override;
   int rows() const override;
   int cols() const override;
-  robot::TactileFrame Read() const override { return stream_.Latest(); }
   void Sample(Rng& rng);
 
  private:
-  SimWorld::Impl& w_;
   size_t index_;
-  SampleStream<robot::TactileFrame> stream_;
 };
 
 /// A camera (the robot's or the cell's): renders on Capture().

@@ -10,7 +10,7 @@ namespace autograsp::sim {
 namespace internal {
 
 SimMultiFingerHand::SimMultiFingerHand(SimWorld::Impl& world, const SensorStreamOptions& stream)
-    : w_(world), stream_(stream) {}
+    : StreamedDriver(world, stream) {}
 
 const std::string& SimMultiFingerHand::name() const { return w_.multi.description->name; }
 

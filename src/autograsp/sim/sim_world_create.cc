@@ -200,6 +200,21 @@ void ResolveMultiFingerHand(Resolver& r, const mjModel* m, const robot::HandDesc
   h.applied.assign(h.actuators.size(), 0.0);
 }
 
+/// The devices described at sites (`frame`): F/T sensors, tactile pads.
+template <class Description>
+void ResolveSiteDevices(Resolver& r, const mjModel* m, const std::vector<Description>& described,
+                        const std::string& rpath, const std::string& field,
+                        std::vector<SiteDeviceIds<Description>>& out) {
+  for (size_t i = 0; i < described.size(); ++i) {
+    SiteDeviceIds<Description> ids;
+    ids.description = &described[i];
+    ids.site = r.RobotId(mjOBJ_SITE, described[i].frame, rpath,
+                         field + "[" + std::to_string(i) + "].frame");
+    if (ids.site >= 0) ids.body = m->site_bodyid[ids.site];
+    out.push_back(ids);
+  }
+}
+
 /// Puts the hand at its start, at rest: a parallel jaw's fingers at
 /// home_opening_m; a multi-finger hand's joints at 0 (open), within their limits.
 void SetHandHome(const mjModel* m, mjData* d, const SimWorld::Impl& w) {
@@ -427,22 +442,8 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   } else {
     ResolveMultiFingerHand(r, m, hand, rpath, hand_field, w.multi);
   }
-  for (size_t i = 0; i < rd.ft_sensors.size(); ++i) {
-    ForceTorqueIds f;
-    f.description = &rd.ft_sensors[i];
-    f.site = r.RobotId(mjOBJ_SITE, rd.ft_sensors[i].frame, rpath,
-                       "ft_sensors[" + std::to_string(i) + "].frame");
-    if (f.site >= 0) f.body = m->site_bodyid[f.site];
-    w.ft_sensors.push_back(f);
-  }
-  for (size_t i = 0; i < rd.tactile_arrays.size(); ++i) {
-    TactileIds t;
-    t.description = &rd.tactile_arrays[i];
-    t.site = r.RobotId(mjOBJ_SITE, rd.tactile_arrays[i].frame, rpath,
-                       "tactile_arrays[" + std::to_string(i) + "].frame");
-    if (t.site >= 0) t.body = m->site_bodyid[t.site];
-    w.tactile_pads.push_back(t);
-  }
+  ResolveSiteDevices(r, m, rd.ft_sensors, rpath, "ft_sensors", w.ft_sensors);
+  ResolveSiteDevices(r, m, rd.tactile_arrays, rpath, "tactile_arrays", w.tactile_pads);
   for (size_t i = 0; i < rd.cameras.size(); ++i) {
     w.camera_names.push_back(rd.cameras[i].name);
     w.camera_ids.push_back(

@@ -68,17 +68,15 @@ struct MultiHandIds {
   std::vector<double> applied;  ///< actuator_force per actuator, last step
 };
 
-/// A force/torque sensor: the site of its frame and the body it measures.
-struct ForceTorqueIds {
-  const robot::ForceTorqueSensorDescription* description = nullptr;
+/// A device at a site of the robot (an F/T sensor's frame, a tactile pad's):
+/// its description, the site and the body carrying it.
+template <class Description>
+struct SiteDeviceIds {
+  const Description* description = nullptr;
   int site = -1, body = -1;
 };
-
-/// A tactile pad: the site of its pad frame and the link carrying it.
-struct TactileIds {
-  const robot::TactileArrayDescription* description = nullptr;
-  int site = -1, body = -1;
-};
+using ForceTorqueIds = SiteDeviceIds<robot::ForceTorqueSensorDescription>;
+using TactileIds = SiteDeviceIds<robot::TactileArrayDescription>;
 
 struct SimWorld::Impl {
   SimOptions options;
