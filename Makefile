@@ -24,9 +24,11 @@ test: build
 
 # Every test again on an ASan + UBSan build (build-asan, -O1 with line tables:
 # a third of -O2 -g's compile time): any report fails the
-# test (UBSan halts on its first finding; ASan on any error, leaks included).
+# test (UBSan halts on its first finding; ASan on any error, leaks included,
+# apart from the third-party leaks in scripts/sanitizers/lsan.supp).
 SANITIZE_DIR ?= build-asan
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitizers/lsan.supp \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
