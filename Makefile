@@ -30,6 +30,9 @@ SANITIZE_DIR ?= build-asan
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitizers/lsan.supp \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# Line tables put the build directory into the objects, and ccache then keys on
+# it: without this a fresh checkout elsewhere would recompile everything.
+test-sanitize: export CCACHE_NOHASHDIR = 1
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
 	  -DAUTOGRASP_SANITIZE=ON $(CMAKE_FLAGS)

@@ -108,7 +108,9 @@ Status TaskContext::Initialize() {
       robot::ArmKinematics::Create(package_->model, settings_.arm_root, settings_.arm_tip);
   if (!arm.ok()) return arm.status();
   arm_ = std::make_unique<robot::ArmKinematics>(std::move(arm).value());
-  AG_RETURN_IF_ERROR(robot_.Bind(d.manipulator, d.hand));
+  if (Status bound = robot_.Bind(d.manipulator, d.hand); !bound.ok()) {
+    return Status(bound.code(), "robot description " + d.path + ": " + bound.message());
+  }
   if (arm_->num_joints() != robot_.num_arm_joints()) {
     return InvalidInput(d.model_path + ": the chain " + settings_.arm_root + " -> " +
                         settings_.arm_tip + " has " + std::to_string(arm_->num_joints()) +
