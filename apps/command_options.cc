@@ -72,11 +72,16 @@ void AddWorldOptions(CLI::App* cmd, WorldOptions* options) {
       ->check(CLI::Range(0.0, 0.99));
 }
 
-sim::SensorStreamsOptions WorldOptions::Streams() const {
+void WorldOptions::ApplyTo(eval::PickPlaceTrialOptions* trial) const {
+  trial->pixel_noise_sigma = noise;
+  trial->randomize_lighting = lighting;
+  trial->frame_drop_probability = drop;
   sim::SensorStreamOptions one;
   one.lag_s = sensor_lag_ms / 1e3;
   one.drop_probability = sensor_drop;
-  return {one, one, one, one};
+  trial->streams = {one, one, one, one};
+  trial->orientation_estimator = orientation;
+  trial->orientation_weights = orientation_weights;
 }
 
 }  // namespace autograsp::apps

@@ -6,6 +6,10 @@
 #include "autograsp/common/status.h"
 #include "autograsp/sim/sim_options.h"
 
+namespace autograsp::eval {
+struct PickPlaceTrialOptions;
+}  // namespace autograsp::eval
+
 namespace autograsp::apps {
 
 /// Prints "autograsp: <status>" on stderr; returns the exit status 1.
@@ -46,8 +50,9 @@ struct WorldOptions {
   double drop = 0;
   double sensor_lag_ms = 0;  ///< every streamed sensor's delivery lag, ms
   double sensor_drop = 0;    ///< probability a streamed sample is lost
-  /// The streamed sensors' timing faults these options ask for.
-  sim::SensorStreamsOptions Streams() const;
+  /// Sets the trial's world conditions (noise, lighting, lost frames, sensor
+  /// lag and losses) and its orientation estimator from these options.
+  void ApplyTo(eval::PickPlaceTrialOptions* trial) const;
 };
 /// --orientation, --orientation-weights, --noise, --lighting, --drop-frames,
 /// --sensor-lag-ms, --sensor-drop.

@@ -41,12 +41,7 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
     so.trial.instance_errors = instance;
     so.calibration.root_dir = root;
     so.trial.scene = s->robot.scene;
-    so.trial.pixel_noise_sigma = s->world.noise;
-    so.trial.randomize_lighting = s->world.lighting;
-    so.trial.frame_drop_probability = s->world.drop;
-    so.trial.streams = s->world.Streams();
-    so.trial.orientation_estimator = s->world.orientation;
-    so.trial.orientation_weights = s->world.orientation_weights;
+    s->world.ApplyTo(&so.trial);
     const bool tty = StderrIsTerminal();
     const int trials = s->trials;
     int done = 0, ok = 0;

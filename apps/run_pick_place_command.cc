@@ -64,12 +64,7 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
       std::printf("calibrating this robot instance (stereo, then camera mounts) into %s\n",
                   to.calibrate_to.c_str());
     }
-    to.pixel_noise_sigma = s->world.noise;
-    to.randomize_lighting = s->world.lighting;
-    to.frame_drop_probability = s->world.drop;
-    to.streams = s->world.Streams();
-    to.orientation_estimator = s->world.orientation;
-    to.orientation_weights = s->world.orientation_weights;
+    s->world.ApplyTo(&to);
     to.keep_diagnostics = !record_dir.empty();
     auto progress = [](const task::ActionRecord& a) {
       std::printf("  %-16s %-8s compute %8.2f ms  sim %6.2f-%6.2f s  %s\n", a.name.c_str(),

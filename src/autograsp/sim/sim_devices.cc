@@ -134,7 +134,6 @@ void SimParallelJaw::CommandActuators(robot::ControlMode mode, const Eigen::Vect
 
 void SimParallelJaw::Sample(Rng& rng) {
   const JawIds& j = w_.jaw;
-  const mjModel* m = w_.m;
   const mjData* d = w_.d;
   robot::HandState s;
   s.stamp_s = d->time;
@@ -147,17 +146,7 @@ void SimParallelJaw::Sample(Rng& rng) {
     s.qd[i] = d->qvel[j.dadr[i]];
     s.actuator_effort[i] = -j.applied_force[i];
   }
-  for (int k = 0; k < d->ncon; ++k) {
-    const int b1 = m->geom_bodyid[d->contact[k].geom1];
-    const int b2 = m->geom_bodyid[d->contact[k].geom2];
-    for (int i = 0; i < 2; ++i) {
-      const int finger = j.finger_body[i];
-      const int other = b1 == finger ? b2 : (b2 == finger ? b1 : -1);
-      if (other >= 0 && other != j.finger_body[1 - i] && m->body_rootid[other] != w_.base_body) {
-        s.finger_contact[i] = 1;
-      }
-    }
-  }
+  for (int i = 0; i < 2; ++i) s.finger_contact[i] = TouchesOutsideRobot(w_, j.finger_body[i]);
   s.jaw.stamp_s = s.stamp_s;
   s.jaw.width_m = j.gap0_m + s.q[0] + s.q[1];
   s.jaw.width_rate_mps = s.qd[0] + s.qd[1];

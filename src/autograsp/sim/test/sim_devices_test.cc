@@ -6,8 +6,6 @@
 // tactile cell (force, torque about the sensor, the cell that reads it).
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +16,7 @@
 
 #include "autograsp/common/check.h"
 #include "autograsp/sim/sim_world.h"
+#include "sim_test_util.h"
 
 namespace autograsp::sim {
 namespace {
@@ -280,16 +279,14 @@ TEST(SimDevices, MultiFingerHandBreaksAwayAndWrapsItsDistalLinks) {
 }
 
 TEST(SimDevices, WithoutBreakawayTheCoupledFingerStallsWithTheProximal) {
-  char tmpl[] = "/tmp/autograsp_hand_XXXXXX";
-  ASSERT_NE(mkdtemp(tmpl), nullptr);
-  const std::string dir = tmpl;
-  auto w = Make(HandSceneVariant(dir, [](nlohmann::json& j) { j["hands"][0]["breakaway"] = false; }));
+  const testing::TempDir rigid_dir, mismatch_dir;
+  auto w = Make(HandSceneVariant(rigid_dir.path().string(),
+                                 [](nlohmann::json& j) { j["hands"][0]["breakaway"] = false; }));
   SimOptions o;
-  o.scene_path = HandSceneVariant(dir, [](nlohmann::json& j) {
+  o.scene_path = HandSceneVariant(mismatch_dir.path().string(), [](nlohmann::json& j) {
     j["hands"][0]["fingers"][1]["coupling"] = {1.0, 0.5};
   });
   Result<std::unique_ptr<SimWorld>> mismatch = SimWorld::Create(o);
-  std::filesystem::remove_all(dir);
   ASSERT_TRUE(w);
   ASSERT_FALSE(mismatch.ok());
   EXPECT_NE(mismatch.status().message().find(

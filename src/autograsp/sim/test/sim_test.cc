@@ -15,6 +15,7 @@
 
 #include "autograsp/common/check.h"
 #include "autograsp/sim/sim_world.h"
+#include "sim_test_util.h"
 
 namespace autograsp::sim {
 namespace {
@@ -57,21 +58,7 @@ Rgb PixelAt(const robot::CameraImage& img, double u, double v) {
   return {p[0], p[1], p[2]};
 }
 
-/// A scratch directory removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    path_ = fs::temp_directory_path() /
-            ("autograsp_sim_test_" + std::to_string(getpid()) + "_" + std::to_string(counter_++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
+using testing::TempDir;
 
 nlohmann::json ReadJson(const std::string& path) {
   std::ifstream in(path);

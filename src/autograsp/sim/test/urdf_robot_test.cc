@@ -20,6 +20,7 @@
 #include "autograsp/robot/robot_package.h"
 #include "autograsp/sim/sim_world.h"
 #include "autograsp/sim/urdf_model_internal.h"
+#include "sim_test_util.h"
 
 namespace autograsp::sim {
 namespace {
@@ -216,9 +217,8 @@ TEST(UrdfRobot, SimWorldRunsTheUrdfPackage) {
 
 TEST(UrdfRobot, ASceneThatDoesNotIncludeTheUrdfSaysSo) {
   // pick_place.xml includes baxter_like's MJCF, not this package's URDF.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("autograsp_urdf_scene_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const testing::TempDir scratch;
+  const std::filesystem::path& dir = scratch.path();
   nlohmann::json j = nlohmann::json::parse(std::ifstream(kScene));
   j["mjcf"] = kSourceDir + "/models/scenes/pick_place.xml";
   j["robot"] = kPackage;
@@ -228,7 +228,6 @@ TEST(UrdfRobot, ASceneThatDoesNotIncludeTheUrdfSaysSo) {
   SimOptions options;
   options.scene_path = scene;
   Result<std::unique_ptr<SimWorld>> w = SimWorld::Create(options);
-  std::filesystem::remove_all(dir);
   ASSERT_FALSE(w.ok());
   const std::string& msg = w.status().message();
   EXPECT_NE(msg.find("has no body named 'base_link'"), std::string::npos) << msg;
