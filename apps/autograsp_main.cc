@@ -11,6 +11,8 @@
 //   autograsp eval mug-detect --images N --seed S --out DIR [--save-images]
 //   autograsp eval mug-track --sequences N --seed S --out DIR [--frames F] [--speed MM]
 //   autograsp eval orientation --samples N --seed S --out DIR [--weights FILE] [--variant FILE]
+//   (every eval suite also takes --shard I/N)
+//   autograsp report merge --out DIR SHARD_DIR...
 //   autograsp dataset orientation --n N --seed S --out DIR
 //   autograsp train orientation --data DIR --epochs E --seed S --out FILE [--output
 //   modulo180|vector]
@@ -47,6 +49,10 @@ int main(int argc, char** argv) {
   commands.push_back(apps::AddEvalMugDetectCommand(*eval));
   commands.push_back(apps::AddEvalMugTrackCommand(*eval));
   commands.push_back(apps::AddEvalOrientationCommand(*eval));
+
+  CLI::App* report = app.add_subcommand("report", "work with eval reports");
+  report->require_subcommand(1);
+  commands.push_back(apps::AddReportMergeCommand(*report));
 
   CLI::App* dataset = app.add_subcommand("dataset", "render a training data set");
   dataset->require_subcommand(1);

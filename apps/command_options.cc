@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/eval/shard.h"
 #include "autograsp/perception/camera/threads.h"
 #include "autograsp/perception/learned/orientation_cnn.h"
 
@@ -49,6 +50,18 @@ sim::InstanceErrorOptions InstanceErrors(const std::string& value) {
   sim::InstanceErrorOptions instance;
   instance.enabled = value == "on";
   return instance;
+}
+
+void AddShardOption(CLI::App* cmd, eval::Shard* shard) {
+  cmd->add_option_function<std::string>(
+      "--shard",
+      [shard](const std::string& text) {
+        Result<eval::Shard> parsed = eval::ParseShard(text);
+        if (!parsed.ok()) throw CLI::ValidationError(parsed.status().message());
+        *shard = *parsed;
+      },
+      "run shard I of N (I/N, 0 <= I < N): the trials t with t mod N = I, each with its "
+      "unsharded seed; join the shards with `autograsp report merge`");
 }
 
 void AddWorldOptions(CLI::App* cmd, WorldOptions* options) {

@@ -8,6 +8,7 @@
 
 namespace autograsp::eval {
 struct PickPlaceTrialOptions;
+struct Shard;
 }  // namespace autograsp::eval
 
 namespace autograsp::apps {
@@ -40,6 +41,10 @@ Status ApplyRobotDefaults(const std::string& root, RobotOptions* options, std::s
 void AddInstanceErrorsOption(CLI::App* cmd, std::string* value);
 /// The instance errors --instance-errors `value` asks for.
 sim::InstanceErrorOptions InstanceErrors(const std::string& value);
+
+/// --shard I/N: this process runs shard I of N of the suite's trials
+/// (eval/shard.h); a malformed value is a command-line error.
+void AddShardOption(CLI::App* cmd, eval::Shard* shard);
 
 /// World conditions shared by run and eval pick-place (all seeded).
 struct WorldOptions {

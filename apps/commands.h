@@ -54,6 +54,11 @@ Command AddEvalMugTrackCommand(CLI::App& eval);
 /// [--variant FILE]`.
 Command AddEvalOrientationCommand(CLI::App& eval);
 
+/// `autograsp report merge --out DIR SHARD_DIR...`: joins the reports of an
+/// eval's shards (`--shard I/N`) into the unsharded run's report; exit
+/// status 1 if they do not form one whole run, 3 if a trial failed.
+Command AddReportMergeCommand(CLI::App& report);
+
 /// `autograsp dataset orientation --n N --seed S --out DIR`.
 Command AddDatasetOrientationCommand(CLI::App& dataset);
 

@@ -16,6 +16,7 @@ Command AddEvalMugConvergenceCommand(CLI::App& eval) {
     int per_cell = 20;
     std::string out;
     std::string calibration = eval::MugConvergenceOptions{}.calibration;
+    eval::Shard shard;
   };
   auto s = std::make_shared<Settings>();
   Command command;
@@ -26,6 +27,7 @@ Command AddEvalMugConvergenceCommand(CLI::App& eval) {
   cmd->add_option("--out", s->out, "output directory")->required();
   cmd->add_option("--trials-per-cell", s->per_cell, "tries per (angle, offset) cell");
   cmd->add_option("--calibration", s->calibration, kHeadCalibrationHelp);
+  AddShardOption(cmd, &s->shard);
   command.run = [s](const std::string& root) {
     UseOneThreadForTimings();
     eval::MugConvergenceOptions mo;
@@ -33,6 +35,7 @@ Command AddEvalMugConvergenceCommand(CLI::App& eval) {
     mo.root_dir = root;
     mo.trials_per_cell = s->per_cell;
     mo.calibration = s->calibration;
+    mo.shard = s->shard;
     const bool tty = StderrIsTerminal();
     auto r = eval::RunMugConvergence(mo, [&](int done, int total) {
       if (tty && (done % 50 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);

@@ -32,6 +32,7 @@ Command AddEvalMugDetectCommand(CLI::App& eval) {
   cmd->add_option("--blur", md.scene.optics_blur_sigma_px, "lens blur sigma, px");
   cmd->add_option("--occlusion", md.scene.occlusion_probability, "probability of an occluder");
   cmd->add_option("--calibration", md.calibration, kHeadCalibrationHelp);
+  AddShardOption(cmd, &md.shard);
   AddInstanceErrorsOption(cmd, &s->instance_errors);
   cmd->add_option("--threshold", md.threshold, "detection threshold (response)");
   cmd->add_flag("--save-images", s->save_images, "write annotated left images to OUT/images");
@@ -86,7 +87,7 @@ Command AddEvalMugDetectCommand(CLI::App& eval) {
         "threshold %.2f: precision %.3f, recall %.3f; average precision %.3f (%d of %d "
         "images with the mug)\n",
         md.threshold, r->precision_at_threshold, r->recall_at_threshold, r->average_precision,
-        r->images_with_mug, md.images);
+        r->images_with_mug, md.shard.Size(md.images));
     std::printf("wrote %s/pr_curve.csv, pr_curve.png, summary.json, trials.jsonl\n", out.c_str());
     return 0;
   };

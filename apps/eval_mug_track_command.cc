@@ -33,6 +33,7 @@ Command AddEvalMugTrackCommand(CLI::App& eval) {
   cmd->add_option("--patches-per-frame", mt.tracker.patches_per_frame,
                   "global-search patches per detection frame (0: all)");
   cmd->add_option("--calibration", mt.calibration, kHeadCalibrationHelp);
+  AddShardOption(cmd, &mt.shard);
   AddInstanceErrorsOption(cmd, &s->instance_errors);
   cmd->add_option("--occlusion", mt.scene.occlusion_probability, "probability of an occluder");
   command.run = [s](const std::string& root) {

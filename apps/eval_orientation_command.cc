@@ -14,6 +14,7 @@ Command AddEvalOrientationCommand(CLI::App& eval) {
     int samples = 500;
     uint64_t seed = 5000;
     std::string out, weights = "data/orientation_cnn.pt", variant;
+    eval::Shard shard;
   };
   auto s = std::make_shared<Settings>();
   Command command;
@@ -25,11 +26,13 @@ Command AddEvalOrientationCommand(CLI::App& eval) {
   cmd->add_option("--out", s->out, "output directory")->required();
   cmd->add_option("--weights", s->weights, "the CNN's weights (metrics cnn_*)");
   cmd->add_option("--variant", s->variant, "a second CNN's weights (metrics cnn_variant_*)");
+  AddShardOption(cmd, &s->shard);
   command.run = [s](const std::string& root) {
     UseOneThreadForTimings();
     eval::OrientationEvalOptions o;
     o.samples = s->samples;
     o.seed = s->seed;
+    o.shard = s->shard;
     o.root_dir = root;
     o.scene.root_dir = root;
     o.cnns = {{"cnn", s->weights}};

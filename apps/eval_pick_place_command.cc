@@ -17,6 +17,7 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
     WorldOptions world;
     std::string instance_errors = "on";
     RobotOptions robot;
+    eval::Shard shard;
   };
   auto s = std::make_shared<Settings>();
   Command command;
@@ -28,6 +29,7 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
   AddWorldOptions(cmd, &s->world);
   AddInstanceErrorsOption(cmd, &s->instance_errors);
   AddRobotOptions(cmd, &s->robot);
+  AddShardOption(cmd, &s->shard);
   command.run = [s](const std::string& root) {
     UseOneThreadForTimings();
     const sim::InstanceErrorOptions instance = InstanceErrors(s->instance_errors);
@@ -37,13 +39,14 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
     so.trials = s->trials;
     so.seed = s->seed;
     so.out_dir = s->out_dir;
+    so.shard = s->shard;
     so.trial.root_dir = root;
     so.trial.instance_errors = instance;
     so.calibration.root_dir = root;
     so.trial.scene = s->robot.scene;
     s->world.ApplyTo(&so.trial);
     const bool tty = StderrIsTerminal();
-    const int trials = s->trials;
+    const int trials = s->shard.Size(s->trials);
     int done = 0, ok = 0;
     auto r = eval::RunPickPlaceSuite(so, [&](const eval::TrialRecord& t) {
       ++done;

@@ -84,6 +84,7 @@ Status MugConvergenceOptions::Check() const {
   if (!(summary_max_angle_deg >= 0) || !(summary_offset_diameter >= 0)) {
     return InvalidInput("MugConvergenceOptions: summary angle and offset must be >= 0");
   }
+  AG_RETURN_IF_ERROR(shard.Check("MugConvergenceOptions.shard"));
   return search.Check();
 }
 
@@ -136,42 +137,40 @@ Result<MugConvergenceResult> RunMugConvergence(const MugConvergenceOptions& opti
     frames.push_back(std::move(f));
   }
 
-  MugConvergenceResult result;
-  result.num_angles = static_cast<int>(options.angles_deg.size());
-  result.num_offsets = static_cast<int>(options.offsets_diameter.size());
-  // The grid column for the headline metric: the offset nearest summary_offset_diameter.
-  int summary_col = 0;
-  for (int j = 0; j < result.num_offsets; ++j) {
-    if (std::abs(options.offsets_diameter[j] - options.summary_offset_diameter) <
-        std::abs(options.offsets_diameter[summary_col] - options.summary_offset_diameter)) {
-      summary_col = j;
-    }
-  }
-  result.summary_offset_diameter = options.offsets_diameter[summary_col];
-  SuiteReport& report = result.report;
+  SuiteReport report;
   report.suite = "mug-convergence";
   report.seed = options.seed;
   report.metric_units = {{"position_error_mm", "mm"}, {"axis_error_deg", "deg"},
                          {"depth_error_mm", "mm"},    {"rotation_error_deg", "deg"},
                          {"final_score", "response"}, {"initial_score", "response"},
                          {"evaluations", "poses"},    {"rounds", "rounds"}};
-  const int total = result.num_angles * result.num_offsets * options.trials_per_cell;
-  int trial_index = 0, summary_tries = 0, summary_converged = 0;
-  for (int a = 0; a < result.num_angles; ++a) {
-    for (int o = 0; o < result.num_offsets; ++o) {
-      MugConvergenceCell cell;
-      cell.angle_deg = options.angles_deg[a];
-      cell.offset_diameter = options.offsets_diameter[o];
-      for (int k = 0; k < options.trials_per_cell; ++k) {
-        WallTimer wall;
+  report.parameters["angles_deg"] = options.angles_deg;
+  report.parameters["offsets_diameter"] = options.offsets_diameter;
+  report.parameters["trials_per_cell"] = {static_cast<double>(options.trials_per_cell)};
+  report.parameters["summary_offset_diameter"] = {options.summary_offset_diameter};
+  report.parameters["summary_max_angle_deg"] = {options.summary_max_angle_deg};
+  report.parameters["cup_diameter_m"] = {options.cup_diameter_m};
+  const int num_angles = static_cast<int>(options.angles_deg.size());
+  const int num_offsets = static_cast<int>(options.offsets_diameter.size());
+  const int total = num_angles * num_offsets * options.trials_per_cell;
+  report.shard = options.shard;
+  report.suite_trials = total;
+  int trial_index = 0, done = 0;
+  for (int a = 0; a < num_angles; ++a) {
+    for (int o = 0; o < num_offsets; ++o) {
+      const double angle_deg = options.angles_deg[a];
+      const double offset_diameter = options.offsets_diameter[o];
+      for (int k = 0; k < options.trials_per_cell; ++k, ++trial_index) {
         const uint64_t trial_seed = rng.NextSeed();
+        if (!options.shard.Contains(trial_index)) continue;
+        WallTimer wall;
         Rng trial_rng(trial_seed);
         const StereoFrame& f = frames[trial_index % frames.size()];
         const Vec3 axis = RandomUnit(&trial_rng);
         const Vec3 dir = RandomUnit(&trial_rng);
-        const Pose X_LO0 = Translation(dir * cell.offset_diameter * options.cup_diameter_m) *
+        const Pose X_LO0 = Translation(dir * offset_diameter * options.cup_diameter_m) *
                            f.X_LO_true * Translation(c_O) *
-                           Pose(Eigen::AngleAxisd(cell.angle_deg * kDeg, axis).toRotationMatrix()) *
+                           Pose(Eigen::AngleAxisd(angle_deg * kDeg, axis).toRotationMatrix()) *
                            Translation(-c_O);
         auto r = perception::RefinePose(*mesh, *lut, K_l, K_r, X_LR, f.left, f.right, X_LO0,
                                         options.search);
@@ -184,12 +183,6 @@ Result<MugConvergenceResult> RunMugConvergence(const MugConvergenceOptions& opti
         const double rot_err = RotationAngle(r->X_LO.linear(), f.X_LO_true.linear()) / kDeg;
         const bool ok =
             pos_err < options.position_tolerance_m && axis_err < options.axis_tolerance_deg;
-        ++cell.tries;
-        cell.converged += ok ? 1 : 0;
-        if (o == summary_col && cell.angle_deg <= options.summary_max_angle_deg) {
-          ++summary_tries;
-          summary_converged += ok ? 1 : 0;
-        }
         TrialRecord t;
         t.trial = trial_index;
         t.seed = trial_seed;
@@ -197,7 +190,7 @@ Result<MugConvergenceResult> RunMugConvergence(const MugConvergenceOptions& opti
         if (!ok) {
           t.failure_reason = "not converged: centre error " + Num(pos_err * 1000, 1) +
                              " mm, axis error " + Num(axis_err, 1) + " deg (start " +
-                             Num(cell.angle_deg, 1) + " deg, " + Num(cell.offset_diameter, 3) +
+                             Num(angle_deg, 1) + " deg, " + Num(offset_diameter, 3) +
                              " diameters)";
         }
         t.metrics["position_error_mm"] = {pos_err * 1000};
@@ -214,16 +207,76 @@ Result<MugConvergenceResult> RunMugConvergence(const MugConvergenceOptions& opti
         }
         t.wall_time_s = wall.ElapsedMs() / 1000;
         report.trials.push_back(std::move(t));
-        ++trial_index;
-        if (progress) progress(trial_index, total);
+        if (progress) progress(++done, options.shard.Size(total));
       }
+    }
+  }
+  return SummarizeMugConvergence(std::move(report));
+}
+
+Result<MugConvergenceResult> SummarizeMugConvergence(SuiteReport report) {
+  const auto parameter = [&](const char* name) -> Result<std::vector<double>> {
+    auto it = report.parameters.find(name);
+    if (it == report.parameters.end() || it->second.empty()) {
+      return InvalidInput(std::string("mug-convergence report: no parameter \"") + name + "\"");
+    }
+    return it->second;
+  };
+  auto angles = parameter("angles_deg");
+  if (!angles.ok()) return angles.status();
+  auto offsets = parameter("offsets_diameter");
+  if (!offsets.ok()) return offsets.status();
+  auto per_cell = parameter("trials_per_cell");
+  if (!per_cell.ok()) return per_cell.status();
+  auto summary_offset = parameter("summary_offset_diameter");
+  if (!summary_offset.ok()) return summary_offset.status();
+  auto summary_angle = parameter("summary_max_angle_deg");
+  if (!summary_angle.ok()) return summary_angle.status();
+  const int trials_per_cell = static_cast<int>(per_cell->front());
+  if (trials_per_cell < 1) return InvalidInput("mug-convergence report: trials_per_cell < 1");
+  MugConvergenceResult result;
+  result.num_angles = static_cast<int>(angles->size());
+  result.num_offsets = static_cast<int>(offsets->size());
+  // The grid column for the headline metric: the offset nearest summary_offset_diameter.
+  int summary_col = 0;
+  for (int j = 0; j < result.num_offsets; ++j) {
+    if (std::abs((*offsets)[j] - summary_offset->front()) <
+        std::abs((*offsets)[summary_col] - summary_offset->front())) {
+      summary_col = j;
+    }
+  }
+  result.summary_offset_diameter = (*offsets)[summary_col];
+  for (int a = 0; a < result.num_angles; ++a) {
+    for (int o = 0; o < result.num_offsets; ++o) {
+      MugConvergenceCell cell;
+      cell.angle_deg = (*angles)[a];
+      cell.offset_diameter = (*offsets)[o];
       result.cells.push_back(cell);
+    }
+  }
+  // Trials are numbered row-major over the grid, trials_per_cell to a cell.
+  const int total = result.num_angles * result.num_offsets * trials_per_cell;
+  int summary_tries = 0, summary_converged = 0;
+  for (const TrialRecord& t : report.trials) {
+    if (t.trial < 0 || t.trial >= total) {
+      return InvalidInput("mug-convergence report: trial " + std::to_string(t.trial) +
+                          " is outside the grid of " + std::to_string(total));
+    }
+    const int cell_index = t.trial / trials_per_cell;
+    MugConvergenceCell& cell = result.cells[cell_index];
+    ++cell.tries;
+    cell.converged += t.success ? 1 : 0;
+    if (cell_index % result.num_offsets == summary_col &&
+        cell.angle_deg <= summary_angle->front()) {
+      ++summary_tries;
+      summary_converged += t.success ? 1 : 0;
     }
   }
   result.convergence_at_half_diameter =
       summary_tries > 0 ? static_cast<double>(summary_converged) / summary_tries : 0.0;
   report.suite_metrics["convergence_at_half_diameter"] = {"fraction",
                                                           result.convergence_at_half_diameter};
+  result.report = std::move(report);
   return result;
 }
 

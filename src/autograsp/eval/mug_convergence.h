@@ -63,6 +63,8 @@ struct MugConvergenceOptions {
   /// 2 px contour point spacing and a 96 px initial translation window.
   static perception::LocalSearchOptions DefaultSearch();
   /// InvalidInput if a field is out of range (empty grids included).
+  /// The trials of this process (shard.h); every trial keeps its unsharded seed.
+  Shard shard;
   Status Check() const;
 };
 
@@ -93,6 +95,13 @@ using MugConvergenceProgress = std::function<void(int, int)>;
 /// rendering fails.
 Result<MugConvergenceResult> RunMugConvergence(const MugConvergenceOptions& options,
                                                const MugConvergenceProgress& progress = {});
+
+/// The grid and the headline probability from the trials of `report` (the
+/// grid and summary choices from its parameters, as RunMugConvergence sets
+/// them): what RunMugConvergence does after its tries, and what `report
+/// merge` does over all shards. Errors: InvalidInput for a missing parameter
+/// or a trial outside the grid.
+Result<MugConvergenceResult> SummarizeMugConvergence(SuiteReport report);
 
 /// Writes DIR/convergence.csv (angle_deg, offset_diameter, offset_m, tries,
 /// converged, probability), DIR/convergence.png (heat map: rows angles,

@@ -45,6 +45,7 @@ Status MugDetectOptions::Check() const {
     return InvalidInput("MugDetectOptions.true_positive_distance_m must be positive and finite");
   }
   AG_RETURN_IF_ERROR(scene.Check());
+  AG_RETURN_IF_ERROR(shard.Check("MugDetectOptions.shard"));
   return search.Check();
 }
 
@@ -107,8 +108,7 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
   const sim::CameraTruth* cam_l = &world->left_camera();
   const Vec3 c_O(0, 0, 0.5 * options.scene.mug_height_m);
 
-  MugDetectResult result;
-  SuiteReport& report = result.report;
+  SuiteReport report;
   report.suite = "mug-detect";
   report.seed = options.seed;
   report.metric_units = {{"score", "response"},
@@ -125,16 +125,19 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
                          {"rotation_error_deg", "deg"},
                          {"axis_error_deg", "deg"},
                          {"has_mug", "bool"},
+                         {"at_mug", "bool"},
                          {"occluded", "bool"},
                          {"distractors", "count"},
                          {"candidates", "count"}};
   if (!options.image_dir.empty()) AG_RETURN_IF_ERROR(CreateDirectories(options.image_dir));
+  report.shard = options.shard;
+  report.suite_trials = options.images;
   Rng suite_rng(options.seed);
-  std::vector<double> scores;
-  std::vector<bool> has_mugs, corrects;
+  int done = 0;
   for (int i = 0; i < options.images; ++i) {
     WallTimer wall;
     const uint64_t seed = suite_rng.NextSeed();
+    if (!options.shard.Contains(i)) continue;
     auto drawn = world->Render(seed);
     if (!drawn.ok()) return drawn.status();
     const sim::scenarios::ClutterPair& pair = *drawn;
@@ -245,11 +248,9 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
       }
     }
     t.metrics["has_mug"] = {has_mug ? 1.0 : 0.0};
+    t.metrics["at_mug"] = {correct ? 1.0 : 0.0};
     t.metrics["occluded"] = {occluded ? 1.0 : 0.0};
     t.metrics["distractors"] = {static_cast<double>(num_distractors)};
-    scores.push_back(score);
-    has_mugs.push_back(has_mug);
-    corrects.push_back(correct);
     if (!options.image_dir.empty()) {
       cv::Mat rgb(img_l.height, img_l.width, CV_8UC3, const_cast<uint8_t*>(img_l.rgb.data()));
       cv::Mat bgr;
@@ -277,15 +278,46 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
     }
     t.wall_time_s = wall.ElapsedMs() / 1000;
     report.trials.push_back(std::move(t));
-    if (progress) progress(i + 1, options.images);
+    if (progress) progress(++done, options.shard.Size(options.images));
   }
+  auto summarized =
+      SummarizeMugDetect(std::move(report), options.threshold, options.true_positive_distance_m);
+  if (!summarized.ok()) return summarized.status();
+  return summarized;
+}
+
+Result<MugDetectResult> SummarizeMugDetect(SuiteReport report, double threshold,
+                                           double true_positive_distance_m) {
+  std::vector<double> scores;
+  std::vector<bool> has_mugs, corrects;
+  for (const TrialRecord& t : report.trials) {
+    const auto flag = [&](const char* name) -> Result<bool> {
+      auto it = t.metrics.find(name);
+      if (it == t.metrics.end() || it->second.size() != 1) {
+        return InvalidInput("mug-detect trial " + std::to_string(t.trial) + ": no \"" + name +
+                            "\" metric");
+      }
+      return it->second[0] != 0;
+    };
+    const Result<bool> has_mug = flag("has_mug");
+    if (!has_mug.ok()) return has_mug.status();
+    const Result<bool> at_mug = flag("at_mug");
+    if (!at_mug.ok()) return at_mug.status();
+    const auto score = t.metrics.find("score");
+    scores.push_back(score != t.metrics.end() && score->second.size() == 1
+                         ? score->second[0]
+                         : -std::numeric_limits<double>::infinity());
+    has_mugs.push_back(*has_mug);
+    corrects.push_back(*at_mug);
+  }
+  MugDetectResult result;
   auto curve = PrecisionRecallCurve(scores, has_mugs, corrects, &result.average_precision);
   if (!curve.ok()) return curve.status();
   result.curve = std::move(curve).value();
   result.images_with_mug = static_cast<int>(std::count(has_mugs.begin(), has_mugs.end(), true));
   int det = 0, tp = 0;
   for (size_t k = 0; k < scores.size(); ++k) {
-    if (scores[k] >= options.threshold) {
+    if (scores[k] >= threshold) {
       ++det;
       tp += corrects[k] ? 1 : 0;
     }
@@ -294,12 +326,14 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
   result.precision_at_threshold = det > 0 ? static_cast<double>(tp) / det : 1.0;
   result.recall_at_threshold =
       result.images_with_mug > 0 ? static_cast<double>(tp) / result.images_with_mug : 0.0;
-  report.suite_metrics[MetricName("precision", options.threshold)] = {
-      "fraction", result.precision_at_threshold};
-  report.suite_metrics[MetricName("recall", options.threshold)] = {"fraction",
-                                                                   result.recall_at_threshold};
+  report.suite_metrics[MetricName("precision", threshold)] = {"fraction",
+                                                              result.precision_at_threshold};
+  report.suite_metrics[MetricName("recall", threshold)] = {"fraction", result.recall_at_threshold};
   report.suite_metrics["average_precision"] = {"fraction", result.average_precision};
   report.suite_metrics["images_with_mug"] = {"count", static_cast<double>(result.images_with_mug)};
+  report.parameters["threshold"] = {threshold};
+  report.parameters["true_positive_distance_m"] = {true_positive_distance_m};
+  result.report = std::move(report);
   return result;
 }
 

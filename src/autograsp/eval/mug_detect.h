@@ -54,6 +54,8 @@ struct MugDetectOptions {
   /// If set, annotated left images are written here (detected contour:
   /// green = true, red = false detection, grey = below threshold).
   std::string image_dir;
+  /// The images of this process (shard.h); every image keeps its unsharded seed.
+  Shard shard;
   /// InvalidInput naming the field if one is out of range.
   Status Check() const;
 };
@@ -74,6 +76,15 @@ struct MugDetectResult {
 
 /// Per-image progress: (done, total).
 using MugDetectProgress = std::function<void(int, int)>;
+
+/// The curve, its average precision and precision and recall at `threshold`
+/// over the images of `report` (each image's "score", "has_mug" and
+/// "at_mug" metrics), with the suite metrics and parameters set in the
+/// report: what RunMugDetect does after its images, and what `report merge`
+/// does over all shards. Errors: InvalidInput naming the trial whose
+/// has_mug or at_mug metric is missing.
+Result<MugDetectResult> SummarizeMugDetect(SuiteReport report, double threshold,
+                                           double true_positive_distance_m);
 
 /// Runs the experiment. Errors: InvalidInput for bad options; NotFound /
 /// InvalidInput if the scene or mesh cannot be loaded (their messages);

@@ -60,6 +60,7 @@ Status MugTrackOptions::Check() const {
     return InvalidInput("MugTrackOptions.on_target_distance_m must be a positive distance, m");
   }
   AG_RETURN_IF_ERROR(scene.Check());
+  AG_RETURN_IF_ERROR(shard.Check("MugTrackOptions.shard"));
   return tracker.Check();
 }
 
@@ -94,10 +95,14 @@ Result<SuiteReport> RunMugTrack(const MugTrackOptions& options, const MugTrackPr
                          {"turn_deg_per_frame", "deg/frame"},
                          {"absent_track_score", "response"},
                          {"occluded", "bool"}};
+  report.shard = options.shard;
+  report.suite_trials = options.sequences;
   Rng suite_rng(options.seed);
+  int done = 0;
   for (int i = 0; i < options.sequences; ++i) {
     WallTimer wall;
     const uint64_t seed = suite_rng.NextSeed();
+    if (!options.shard.Contains(i)) continue;
     Rng rng(seed);
     auto first = world->Render(seed);
     if (!first.ok()) return first.status();
@@ -193,7 +198,7 @@ Result<SuiteReport> RunMugTrack(const MugTrackOptions& options, const MugTrackPr
     }
     t.wall_time_s = wall.ElapsedMs() / 1000;
     report.trials.push_back(std::move(t));
-    if (progress) progress(i + 1, options.sequences);
+    if (progress) progress(++done, options.shard.Size(options.sequences));
   }
   return report;
 }

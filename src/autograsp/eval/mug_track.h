@@ -60,6 +60,8 @@ struct MugTrackOptions {
   perception::CnsTrackerOptions tracker = DefaultTracker();
   static perception::CnsTrackerOptions DefaultTracker();
   /// InvalidInput naming the field if one is out of range.
+  /// The trials of this process (shard.h); every trial keeps its unsharded seed.
+  Shard shard;
   Status Check() const;
 };
 

@@ -25,6 +25,7 @@ Status OrientationEvalOptions::Check() const {
     if (path.empty())
       return InvalidInput("OrientationEvalOptions.cnns: empty weights path for " + name);
   }
+  AG_RETURN_IF_ERROR(shard.Check("OrientationEvalOptions.shard"));
   return scene.Check();
 }
 
@@ -45,7 +46,11 @@ Result<SuiteReport> RunOrientationEval(const OrientationEvalOptions& options,
   report.suite = "orientation";
   report.seed = options.seed;
   for (const auto& e : estimators) report.metric_units[e.first + "_orientation_error_deg"] = "deg";
+  report.shard = options.shard;
+  report.suite_trials = options.samples;
+  int done = 0;
   for (int i = 0; i < options.samples; ++i) {
+    if (!options.shard.Contains(i)) continue;
     const auto t0 = std::chrono::steady_clock::now();
     TrialRecord t;
     t.trial = i;
@@ -70,7 +75,7 @@ Result<SuiteReport> RunOrientationEval(const OrientationEvalOptions& options,
     }
     t.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     report.trials.push_back(std::move(t));
-    if (progress) progress(i + 1, options.samples);
+    if (progress) progress(++done, options.shard.Size(options.samples));
   }
   return report;
 }

@@ -27,6 +27,8 @@ struct OrientationEvalOptions {
   /// CNNs to run: (metric name prefix, weights file), e.g. ("cnn", "data/orientation_cnn.pt").
   std::vector<std::pair<std::string, std::string>> cnns = {{"cnn", "data/orientation_cnn.pt"}};
   sim::scenarios::OrientationSceneOptions scene;  ///< the image conditions (defaults: the data set's)
+  /// The trials of this process (shard.h); every trial keeps its unsharded seed.
+  Shard shard;
   Status Check() const;
 };
 

@@ -12,6 +12,7 @@ Status PickPlaceSuiteOptions::Check() const {
   if (trials < 1 || trials > 100000) return InvalidInput("--trials must be in [1, 100000]");
   if (out_dir.empty()) return InvalidInput("--out must name a directory");
   AG_RETURN_IF_ERROR(trial.Check());
+  AG_RETURN_IF_ERROR(shard.Check("--shard"));
   return calibration.Check();
 }
 
@@ -63,7 +64,10 @@ Result<SuiteReport> RunPickPlaceSuite(const PickPlaceSuiteOptions& o,
     report.suite_metrics["baseline_error_mm"] = {"mm", cal->baseline_error_mm};
     to.calibration_file = cal_path;
   }
+  report.shard = o.shard;
+  report.suite_trials = o.trials;
   for (int i = 0; i < o.trials; ++i) {
+    if (!o.shard.Contains(i)) continue;
     if (o.trial.instance_errors.enabled) {
       to.calibrate_to = (out / "calibration" / ("trial_" + std::to_string(i) + ".yml")).string();
     }

@@ -22,6 +22,8 @@ struct PickPlaceSuiteOptions {
   std::string out_dir;                   ///< summary.json, trials.jsonl, calibration.yml
   PickPlaceTrialOptions trial;           ///< its calibration_file is set by the suite
   CalibrationSessionOptions calibration;
+  /// The trials of this process (shard.h); every trial keeps its unsharded seed.
+  Shard shard;
   Status Check() const;
 };
 

@@ -81,6 +81,25 @@ std::string SummaryJson(const SuiteReport& r) {
   ordered_json jt = ordered_json::object();
   for (const auto& [k, v] : timings) jt[k] = SummaryOf(v, nullptr);
   j["timings_ms"] = jt;
+  ordered_json js = ordered_json::object();
+  for (const auto& [k, uv] : r.suite_metrics) js[k] = {{"unit", uv.first}, {"value", uv.second}};
+  j["suite_metrics"] = js;
+  if (!r.parameters.empty()) {
+    ordered_json jp = ordered_json::object();
+    for (const auto& [k, v] : r.parameters) {
+      if (v.size() == 1) {
+        jp[k] = v[0];
+      } else {
+        jp[k] = v;
+      }
+    }
+    j["parameters"] = jp;
+  }
+  if (!r.shard.whole()) {
+    j["shard"] = {{"index", r.shard.index},
+                  {"count", r.shard.count},
+                  {"suite_trials", r.suite_trials}};
+  }
   return j.dump(2) + "\n";
 }
 

@@ -2,7 +2,10 @@
 /// The eval output schema of docs/design.md (other tools read it: extend, never rename).
 ///   DIR/summary.json: {"suite", "seed", "trials", "successes", "success_rate",
 ///     "wilson95": [lo, hi], "metrics": {NAME: {"unit", "mean", "median", "p95", "max", "n"}},
-///     "timings_ms": {STAGE: {"mean", "median", "p95", "max", "n"}}}
+///     "timings_ms": {STAGE: {"mean", "median", "p95", "max", "n"}},
+///     "suite_metrics": {NAME: {"unit", "value"}} (also in "metrics", as before),
+///     "parameters": {NAME: number or [numbers]} (if any),
+///     "shard": {"index", "count", "suite_trials"} (a shard's report only)}
 ///   DIR/trials.jsonl: one object a line: {"trial", "seed", "success", "failure_reason",
 ///     "metrics": {}, "timings_ms": {}, "sim_time_s", "wall_time_s"}
 #include <cstdint>
@@ -11,6 +14,7 @@
 #include <vector>
 
 #include "autograsp/common/status.h"
+#include "autograsp/eval/shard.h"
 
 namespace autograsp::eval {
 
@@ -39,6 +43,14 @@ struct SuiteReport {
   /// Extra top-level fields for summary.json (suite-wide figures such as the
   /// calibration's), name -> {unit, value}.
   std::map<std::string, std::pair<std::string, double>> suite_metrics;
+  /// The suite options that its suite-wide figures depend on (e.g. the
+  /// detection threshold), name -> values: what `report merge` needs to
+  /// compute them again over all shards' trials.
+  std::map<std::string, std::vector<double>> parameters;
+  /// The shard this report covers (shard.h); {0, 1}: the whole suite.
+  Shard shard;
+  /// Trials of the whole (unsharded) suite; written for a shard only.
+  int suite_trials = 0;
 };
 
 /// One trial as a JSON line (no trailing newline).
