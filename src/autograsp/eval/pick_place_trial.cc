@@ -30,7 +30,10 @@ std::map<std::string, std::string> PickPlaceMetricUnits() {
   return {{"position_error_mm", "mm"},     {"orientation_error_deg", "deg"},
           {"place_error_mm", "mm"},        {"calibration_rms_px", "px"},
           {"baseline_error_mm", "mm"},     {"object_position_error_mm", "mm"},
-          {"hand_eye_error_mm", "mm"},     {"hand_eye_error_deg", "deg"}};
+          {"hand_eye_error_mm", "mm"},     {"hand_eye_error_deg", "deg"},
+          {"limit_violations", "count"},   {"limit_peak_joint_position", "ratio"},
+          {"limit_peak_joint_velocity", "ratio"}, {"limit_peak_joint_torque", "ratio"},
+          {"limit_peak_contact_force", "ratio"},  {"limit_peak_table_speed", "ratio"}};
 }
 
 Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root,
@@ -231,9 +234,31 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   const double tilt_deg =
       std::acos(std::clamp(item->box.X_WO.linear()(2, 2), -1.0, 1.0)) * 180 / M_PI;
   const bool upright = tilt_deg <= o.max_tilt_deg;
+  // Safety: every limit the monitor saw exceeded, and contacts the task did
+  // not intend (the robot may touch the item, and the target it puts it on).
+  rec.metrics["limit_violations"].push_back(static_cast<double>(truth.limits.violations.size()));
+  for (const auto& [kind, ratio] : truth.limits.peak_ratio) {
+    rec.metrics["limit_peak_" + kind].push_back(ratio);
+  }
+  std::string unintended;
+  for (const std::string& touched : truth.contacts.robot_touched) {
+    if (touched != roles->item && touched != roles->target && touched != roles->obstacle) {
+      unintended = touched;
+      break;
+    }
+  }
   std::string reason;
   if (!result.outcome.status.ok()) {
     reason = result.outcome.failed_action + ": " + result.outcome.status.ToString();
+  } else if (!truth.limits.violations.empty()) {
+    reason = "limits: " + truth.limits.violations.front().ToString();
+    if (truth.limits.violations.size() > 1) {
+      reason += " (and " + std::to_string(truth.limits.violations.size() - 1) + " more)";
+    }
+  } else if (truth.contacts.robot_touched_table) {
+    reason = "scoring: the robot touched the table";
+  } else if (!unintended.empty()) {
+    reason = "scoring: the robot touched " + unintended + ", which the task does not handle";
   } else if (truth.contacts.ObjectsTouched(roles->item, roles->obstacle)) {
     reason = "scoring: the item " + roles->item + " touched the obstacle " + roles->obstacle;
   } else if (truth.contacts.RobotTouched(roles->obstacle)) {

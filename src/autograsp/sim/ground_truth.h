@@ -2,6 +2,7 @@
 /// Simulator ground truth. EVAL ONLY: the autonomy stack never sees these values
 /// (docs/design.md, "the one rule of honesty"); only sim/, scenes/ and eval/ include
 /// this file, to draw scenes, score a trial or check the sim itself. Units: metres, radians, seconds.
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,6 +59,27 @@ struct ContactFlags {
   bool RobotTouched(const std::string& name) const;
 };
 
+/// One kind of safety limit exceeded at one joint, actuator or body (see
+/// LimitMonitorOptions).
+struct LimitViolation {
+  std::string kind;   ///< joint_position, joint_velocity, joint_torque, contact_force, table_speed
+  std::string where;  ///< the joint, actuator, or robot body (and what it touched)
+  double time_s = 0;  ///< sim time of the first violation, s
+  /// The worst value reached and the limit, in the kind's unit (rad or m past
+  /// the range; rad/s; N m or N; N; m/s).
+  double value = 0, limit = 0;
+  /// "kind at where: value > limit (first at t s)".
+  std::string ToString() const;
+};
+
+/// What the limit monitor saw since settling (EVAL ONLY).
+struct LimitReport {
+  std::vector<LimitViolation> violations;  ///< first-violation order
+  /// Per kind, the largest value / limit reached anywhere (also below 1):
+  /// how close the trial came.
+  std::map<std::string, double> peak_ratio;
+};
+
 /// One scene object as it is now.
 struct ObjectTruth {
   std::string name;  ///< SceneConfig::objects[i].name
@@ -74,6 +96,7 @@ struct GroundTruth {
   std::vector<ObjectTruth> objects;  ///< every scene object, SceneConfig::objects order
   BoxTruth table_top;            ///< the table's top slab; its top face is the support plane
   ContactFlags contacts;
+  LimitReport limits;  ///< safety limits exceeded since settling
   bool chessboard_visible = false;    ///< false while hidden
   Pose X_W_board = Pose::Identity();  ///< board frame in W (see ChessboardSpec), if visible
   /// The object named `name`, or nullptr.

@@ -91,7 +91,15 @@ void SimArm::Command(robot::ControlMode mode, const Eigen::VectorXd& values) {
     return;
   }
   for (size_t i = 0; i < c.act.size(); ++i) {
-    w_.d->ctrl[c.act[i]] = ClipToCtrlRange(w_.m, c.act[i], values[static_cast<int>(i)]);
+    const double u = values[static_cast<int>(i)];
+    const int a = c.act[i];
+    w_.d->ctrl[a] = ClipToCtrlRange(w_.m, a, u);
+    if (w_.limits.active && w_.m->actuator_ctrllimited[a]) {
+      // A torque the motor cannot give (the command is clipped to its range).
+      const double lo = w_.m->actuator_ctrlrange[2 * a], hi = w_.m->actuator_ctrlrange[2 * a + 1];
+      w_.RecordLimit("joint_torque", c.description->actuators[i], u < 0 ? -u : u,
+                     u < 0 ? -lo : hi);
+    }
   }
 }
 

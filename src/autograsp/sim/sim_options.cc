@@ -30,7 +30,29 @@ Status SimOptions::Check() const {
   AG_RETURN_IF_ERROR(streams.hands.Check("SimOptions.streams.hands"));
   AG_RETURN_IF_ERROR(streams.force_torque.Check("SimOptions.streams.force_torque"));
   AG_RETURN_IF_ERROR(streams.tactile.Check("SimOptions.streams.tactile"));
+  AG_RETURN_IF_ERROR(limits.Check());
   return instance_errors.Check();
+}
+
+Status LimitMonitorOptions::Check() const {
+  const auto bad = [](const char* field, const char* expected, double v) {
+    return InvalidInput(std::string("SimOptions.limits.") + field + ": expected " + expected +
+                        ", got " + std::to_string(v));
+  };
+  if (!(position_tolerance_rad >= 0) || !std::isfinite(position_tolerance_rad)) {
+    return bad("position_tolerance_rad", ">= 0", position_tolerance_rad);
+  }
+  if (!(velocity_tolerance >= 0) || !std::isfinite(velocity_tolerance)) {
+    return bad("velocity_tolerance", ">= 0", velocity_tolerance);
+  }
+  if (!(max_contact_force_N > 0)) return bad("max_contact_force_N", "> 0", max_contact_force_N);
+  if (!(table_zone_m >= 0) || !std::isfinite(table_zone_m)) {
+    return bad("table_zone_m", ">= 0", table_zone_m);
+  }
+  if (!(table_zone_speed_m_s > 0)) {
+    return bad("table_zone_speed_m_s", "> 0", table_zone_speed_m_s);
+  }
+  return Status::Ok();
 }
 
 Status SensorStreamOptions::Check(const std::string& field) const {

@@ -57,6 +57,34 @@ struct SensorStreamsOptions {
   SensorStreamOptions tactile;       ///< tactile pads
 };
 
+/// The safety-limit monitor of a world (EVAL ONLY: it reads the simulator's
+/// state, as a robot's own safety controller would read its joints and
+/// skin). From the end of settling on, every physics step is checked and the
+/// first violation of each kind at each joint, actuator or body is kept with
+/// the worst value it reached (GroundTruth::limits):
+///  - joint_position: a joint of any chain more than position_tolerance_rad
+///    past its model range (MuJoCo's joint limits are soft constraints);
+///  - joint_velocity: a chain joint faster than the package's
+///    max_velocity_rad_s times (1 + velocity_tolerance);
+///  - joint_torque: a torque command to a torque-controlled chain beyond its
+///    actuator's range (the motor cannot give it; the sim clips it);
+///  - contact_force: a contact between a robot geom and anything else
+///    pressing harder than max_contact_force_N (normal force);
+///  - table_speed: a robot geom within table_zone_m of the table top (its
+///    bounding sphere) moving faster than table_zone_speed_m_s; a finger
+///    moves as the hand that carries it (its opening and closing are not
+///    counted).
+struct LimitMonitorOptions {
+  bool enabled = true;
+  double position_tolerance_rad = 0.01;  ///< rad (m for slide joints), >= 0
+  double velocity_tolerance = 0.05;      ///< fraction, >= 0
+  double max_contact_force_N = 200;      ///< N, > 0
+  double table_zone_m = 0.02;            ///< m above the table top, >= 0
+  double table_zone_speed_m_s = 0.3;     ///< m/s, > 0
+  /// Ok, or kInvalidInput naming the bad field.
+  Status Check() const;
+};
+
 /// How to build a SimWorld.
 struct SimOptions {
   std::string scene_path;           ///< scene JSON, e.g. models/scenes/pick_place.json
@@ -70,6 +98,7 @@ struct SimOptions {
   double frame_drop_probability = 0;
   SensorStreamsOptions streams;
   InstanceErrorOptions instance_errors;
+  LimitMonitorOptions limits;
 
   /// Ok, or kInvalidInput naming the bad field.
   Status Check() const;

@@ -44,6 +44,7 @@ Status SimWorld::Impl::Step() {
     UpdateBreakaway();
   }
   UpdateContactFlags();
+  if (limits.active) UpdateLimits();
   return CheckWarnings();
 }
 

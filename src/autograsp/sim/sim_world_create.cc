@@ -568,6 +568,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   }
   d->time = 0;
   w.ResetContacts();
+  w.StartLimitMonitor();
   w.forward_dirty = true;
   w.CreateDrivers();
   w.EnsureForward();  // the first samples describe the settled state

@@ -136,6 +136,34 @@ struct SimWorld::Impl {
   } contacts;
   /// Clears the contacts (after settling).
   void ResetContacts();
+  /// The limit monitor's findings (SimOptions::limits), updated every physics
+  /// step after settling (sim_limits.cc).
+  struct Limits {
+    bool active = false;  ///< off during settling
+    LimitReport report;
+    std::map<std::pair<std::string, std::string>, size_t> index;  ///< (kind, where) -> violation
+    struct Joint {
+      std::string name;
+      int qadr = -1, dadr = -1;
+      bool limited = false;
+      double lower = 0, upper = 0;  ///< model range, rad or m
+      double max_velocity = 0;      ///< rad/s (or m/s); 0: none given
+    };
+    std::vector<Joint> joints;     ///< every hinge and slide joint of the robot
+    std::vector<int> robot_geoms;  ///< geoms of the robot's bodies
+    /// Per robot geom: the body whose speed counts near the table, the geom's
+    /// own body or, for a finger, the first body up the tree that the hand's
+    /// joints do not move (the finger's motion in the hand is the hand's
+    /// business, not a motion of the robot toward the table).
+    std::vector<int> carrier_body;
+  } limits;
+  /// Resolves the robot's geoms and starts monitoring (after settling).
+  void StartLimitMonitor();
+  /// Checks the state after a physics step against the limits.
+  void UpdateLimits();
+  /// Records `value` of `kind` at `where` against `limit`: a violation if
+  /// value > limit, and the kind's peak ratio either way.
+  void RecordLimit(const std::string& kind, const std::string& where, double value, double limit);
   /// The contacts by name.
   ContactFlags NamedContacts() const;
   std::array<int, mjNWARNING> warning_seen{};  ///< warning counts already accounted for
