@@ -12,6 +12,7 @@
 //   autograsp eval mug-track --sequences N --seed S --out DIR [--frames F] [--speed MM]
 //   autograsp eval orientation --samples N --seed S --out DIR [--weights FILE] [--variant FILE]
 //   (every eval suite also takes --shard I/N)
+//   autograsp sweep pick-place --param NAME --values A,B,C --trials N --seed S --out DIR
 //   autograsp report merge --out DIR SHARD_DIR...
 //   autograsp dataset orientation --n N --seed S --out DIR
 //   autograsp train orientation --data DIR --epochs E --seed S --out FILE [--output
@@ -49,6 +50,10 @@ int main(int argc, char** argv) {
   commands.push_back(apps::AddEvalMugDetectCommand(*eval));
   commands.push_back(apps::AddEvalMugTrackCommand(*eval));
   commands.push_back(apps::AddEvalOrientationCommand(*eval));
+
+  CLI::App* sweep = app.add_subcommand("sweep", "run a suite at each value of one fault");
+  sweep->require_subcommand(1);
+  commands.push_back(apps::AddSweepPickPlaceCommand(*sweep));
 
   CLI::App* report = app.add_subcommand("report", "work with eval reports");
   report->require_subcommand(1);

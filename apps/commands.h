@@ -54,6 +54,10 @@ Command AddEvalMugTrackCommand(CLI::App& eval);
 /// [--variant FILE]`.
 Command AddEvalOrientationCommand(CLI::App& eval);
 
+/// `autograsp sweep pick-place --param NAME --values A,B,C --trials N --seed S
+/// --out DIR`: the suite at each value of one fault; exit status 3 if a trial failed.
+Command AddSweepPickPlaceCommand(CLI::App& sweep);
+
 /// `autograsp report merge --out DIR SHARD_DIR...`: joins the reports of an
 /// eval's shards (`--shard I/N`) into the unsharded run's report; exit
 /// status 1 if they do not form one whole run, 3 if a trial failed.

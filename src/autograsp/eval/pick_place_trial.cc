@@ -23,7 +23,7 @@ Status PickPlaceTrialOptions::Check() const {
     return InvalidInput("pixel_noise_sigma must be in [0, 100)");
   }
   if (!(max_tilt_deg > 0 && max_tilt_deg < 90)) return InvalidInput("max_tilt_deg must be in (0, 90)");
-  return Status::Ok();
+  return faults.Check();
 }
 
 std::map<std::string, std::string> PickPlaceMetricUnits() {
@@ -142,6 +142,7 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   so.frame_drop_probability = o.frame_drop_probability;
   so.streams = o.streams;
   so.instance_errors = o.instance_errors;
+  so.faults = o.faults;
   Result<std::unique_ptr<sim::SimWorld>> world = sim::SimWorld::Create(so);
   if (!world.ok()) return world.status();
   sim::SimWorld& sim = **world;

@@ -39,6 +39,9 @@ struct PickPlaceTrialOptions {
   /// Lag and lost samples of the trial world's streamed sensors (encoders,
   /// hands, F/T, tactile); the calibration world's are ideal.
   sim::SensorStreamsOptions streams;
+  /// Faults of the trial world beyond the robot instance (fault sweeps); the
+  /// calibration world has none.
+  sim::FaultOptions faults;
   bool keep_diagnostics = false;  ///< keep images and paths (for --record)
   /// TaskSettings::orientation_estimator: "cnn" (default, falls back to
   /// moments if the weights do not load) or "moments".

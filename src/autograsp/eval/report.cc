@@ -1,5 +1,6 @@
 #include "autograsp/eval/report.h"
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -39,6 +40,45 @@ ordered_json SummaryOf(const std::vector<double>& v, const std::string* unit) {
 
 }  // namespace
 
+std::string FailureClass(const std::string& reason) {
+  std::vector<std::string> fields;
+  for (size_t start = 0;;) {
+    const size_t colon = reason.find(": ", start);
+    fields.push_back(reason.substr(start, colon == std::string::npos ? colon : colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 2;
+  }
+  std::string cls = fields[0];
+  if (fields.size() > 1) {
+    const std::string& next = fields[1];
+    const std::string word = next.substr(0, next.find(' '));
+    const bool code_like = !word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") ==
+                                                std::string::npos;
+    if (cls == "scoring") {
+      cls += ": " + next;
+    } else if (code_like && (word.find('_') != std::string::npos || word == "timeout" ||
+                             word == "failed" || word == "internal")) {
+      cls += ": " + word;
+    }
+  }
+  // Numbers (with their decimals and signs) become '#'.
+  std::string out;
+  for (size_t i = 0; i < cls.size(); ++i) {
+    const char c = cls[i];
+    if (std::isdigit(static_cast<unsigned char>(c))) {
+      while (i + 1 < cls.size() && (std::isdigit(static_cast<unsigned char>(cls[i + 1])) ||
+                                    cls[i + 1] == '.' || cls[i + 1] == 'e')) {
+        ++i;
+      }
+      if (!out.empty() && out.back() == '-') out.pop_back();
+      out += '#';
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 std::string TrialToJsonLine(const TrialRecord& t) {
   ordered_json j;
   j["trial"] = t.trial;
@@ -70,6 +110,11 @@ std::string SummaryJson(const SuiteReport& r) {
   j["success_rate"] = n > 0 ? static_cast<double>(successes) / n : 0.0;
   const auto [lo, hi] = Wilson95(successes, n);
   j["wilson95"] = {lo, hi};
+  std::map<std::string, int> by_reason;
+  for (const auto& t : r.trials) {
+    if (!t.success) ++by_reason[FailureClass(t.failure_reason)];
+  }
+  j["failures_by_reason"] = by_reason;
   ordered_json jm = ordered_json::object();
   for (const auto& [k, v] : metrics) {
     std::string unit = "";

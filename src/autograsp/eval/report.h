@@ -1,7 +1,8 @@
 #pragma once
 /// The eval output schema of docs/design.md (other tools read it: extend, never rename).
 ///   DIR/summary.json: {"suite", "seed", "trials", "successes", "success_rate",
-///     "wilson95": [lo, hi], "metrics": {NAME: {"unit", "mean", "median", "p95", "max", "n"}},
+///     "wilson95": [lo, hi], "failures_by_reason": {CLASS: count} (FailureClass),
+///     "metrics": {NAME: {"unit", "mean", "median", "p95", "max", "n"}},
 ///     "timings_ms": {STAGE: {"mean", "median", "p95", "max", "n"}},
 ///     "suite_metrics": {NAME: {"unit", "value"}} (also in "metrics", as before),
 ///     "parameters": {NAME: number or [numbers]} (if any),
@@ -52,6 +53,13 @@ struct SuiteReport {
   /// Trials of the whole (unsharded) suite; written for a shard only.
   int suite_trials = 0;
 };
+
+/// The class of a failure reason, for counting failures by reason: its first
+/// ": "-separated field (the failed action, or "missed", ...); with the
+/// status code after it ("InspectObject: timeout"), the limit kind
+/// ("limits: joint_velocity"), or for "scoring" the whole second field;
+/// numbers replaced by '#'. "" for "".
+std::string FailureClass(const std::string& reason);
 
 /// One trial as a JSON line (no trailing newline).
 std::string TrialToJsonLine(const TrialRecord& t);

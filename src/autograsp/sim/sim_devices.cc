@@ -113,6 +113,9 @@ void SimArm::Sample(Rng& rng) {
   s.tau.resize(n);
   for (int i = 0; i < n; ++i) {
     s.q[i] = w_.d->qpos[c.qadr[i]] + c.encoder_offset[i];
+    if (w_.options.faults.encoder_noise_rad > 0) {
+      s.q[i] += w_.sweep_fault_rng.Normal(w_.options.faults.encoder_noise_rad);
+    }
     s.qd[i] = w_.d->qvel[c.dadr[i]];
     s.tau[i] = c.applied.empty() ? 0.0 : c.applied[i];
   }

@@ -31,7 +31,21 @@ Status SimOptions::Check() const {
   AG_RETURN_IF_ERROR(streams.force_torque.Check("SimOptions.streams.force_torque"));
   AG_RETURN_IF_ERROR(streams.tactile.Check("SimOptions.streams.tactile"));
   AG_RETURN_IF_ERROR(limits.Check());
+  AG_RETURN_IF_ERROR(faults.Check());
   return instance_errors.Check();
+}
+
+Status FaultOptions::Check() const {
+  for (auto [field, value, hi] : {std::tuple{"extra_mount_error_m", extra_mount_error_m, 0.1},
+                                  std::tuple{"encoder_noise_rad", encoder_noise_rad, 0.1},
+                                  std::tuple{"joint_friction_Nm", joint_friction_Nm, 100.0},
+                                  std::tuple{"push_impulse_Ns", push_impulse_Ns, 10.0}}) {
+    if (!(value >= 0 && value <= hi)) {
+      return InvalidInput(std::string("SimOptions.faults.") + field + ": expected in [0, " +
+                          std::to_string(hi) + "], got " + std::to_string(value));
+    }
+  }
+  return Status::Ok();
 }
 
 Status LimitMonitorOptions::Check() const {

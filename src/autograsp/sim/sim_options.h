@@ -57,6 +57,27 @@ struct SensorStreamsOptions {
   SensorStreamOptions tactile;       ///< tactile pads
 };
 
+/// Faults injected into a trial world beyond its robot instance (fault
+/// sweeps: `autograsp sweep`). Zero means off. Drawn from a stream of their
+/// own seeded by SimOptions::seed, so the scene and every other stream are
+/// the same with them on or off. The calibration world never has them: they
+/// are what the robot's calibration does not see.
+struct FaultOptions {
+  /// Every robot camera's mount moved by this distance after calibration, in
+  /// a random direction (per camera), m, in [0, 0.1].
+  double extra_mount_error_m = 0;
+  /// Gaussian noise on every chain joint reading (each sample), rad, in [0, 0.1].
+  double encoder_noise_rad = 0;
+  /// Dry friction on every manipulator joint (MuJoCo frictionloss), N m, in [0, 100].
+  double joint_friction_Nm = 0;
+  /// When the robot first touches a movable object, that object gets a
+  /// horizontal impulse of this size in a random direction (one physics
+  /// step's force), N s, in [0, 10].
+  double push_impulse_Ns = 0;
+  /// Ok, or kInvalidInput naming the bad field.
+  Status Check() const;
+};
+
 /// The safety-limit monitor of a world (EVAL ONLY: it reads the simulator's
 /// state, as a robot's own safety controller would read its joints and
 /// skin). From the end of settling on, every physics step is checked and the
@@ -99,6 +120,7 @@ struct SimOptions {
   SensorStreamsOptions streams;
   InstanceErrorOptions instance_errors;
   LimitMonitorOptions limits;
+  FaultOptions faults;
 
   /// Ok, or kInvalidInput naming the bad field.
   Status Check() const;

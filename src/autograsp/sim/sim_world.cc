@@ -45,6 +45,7 @@ Status SimWorld::Impl::Step() {
   }
   UpdateContactFlags();
   if (limits.active) UpdateLimits();
+  if (options.faults.push_impulse_Ns > 0 && limits.active) UpdatePushFault();
   return CheckWarnings();
 }
 

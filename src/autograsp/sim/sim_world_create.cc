@@ -492,8 +492,10 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   w.fault_rng = Rng(master.NextSeed());
   Rng instance_rng(master.NextSeed());
   w.stream_rng = Rng(master.NextSeed());
+  w.sweep_fault_rng = Rng(master.NextSeed());
   w.placements = SampleObjectPlacements(s, placement_seed);
   w.ApplyInstanceErrors(options.instance_errors, instance_rng);
+  w.ApplyModelFaults();
 
   if (options.randomize_lighting) {
     const double j = options.light_intensity_jitter;

@@ -134,6 +134,15 @@ struct SimWorld::Impl {
     std::vector<char> robot_seen;                   ///< per object
     bool robot_touched_table = false;
   } contacts;
+  Rng sweep_fault_rng{0};  ///< FaultOptions' draws (mount directions, encoder noise, pushes)
+  int push_body = -1;       ///< body being pushed this step, or -1
+  bool pushed = false;      ///< the push fault has fired
+  /// Applies the faults that change the model (extra mount errors, joint
+  /// friction; sim_faults.cc), after the instance errors.
+  void ApplyModelFaults();
+  /// The push fault after a physics step: fires once at the robot's first
+  /// touch of a movable object, for one step.
+  void UpdatePushFault();
   /// Clears the contacts (after settling).
   void ResetContacts();
   /// The limit monitor's findings (SimOptions::limits), updated every physics

@@ -83,3 +83,43 @@ TEST(ReportTest, WritesBothFilesAndNoTemporaries) {
 
 }  // namespace
 }  // namespace autograsp::eval
+
+namespace autograsp::eval {
+namespace {
+
+TEST(FailureClass, GroupsReasonsByWhatFailed) {
+  EXPECT_EQ(FailureClass(""), "");
+  EXPECT_EQ(FailureClass("InspectObject: timeout: no view of the item in 4.0 s"),
+            "InspectObject: timeout");
+  EXPECT_EQ(FailureClass("MoveToPregrasp: limit_exceeded: joint r_e1 at 2.1"),
+            "MoveToPregrasp: limit_exceeded");
+  EXPECT_EQ(FailureClass("limits: joint_velocity at r_w2: 4.5 > 4.2 (first at t = 3.1 s)"),
+            "limits: joint_velocity");
+  EXPECT_EQ(FailureClass("scoring: the item box is not resting on the target pad (centre "
+                         "12.5 mm from its centre)"),
+            "scoring: the item box is not resting on the target pad (centre # mm from its centre)");
+  EXPECT_EQ(FailureClass("missed: best score 0.586 < 0.650 (at the mug)"), "missed");
+  EXPECT_EQ(FailureClass("false detection 3.1 cm from the mug: score 0.70"),
+            "false detection # cm from the mug");
+  EXPECT_EQ(FailureClass("calibration: not_found: board seen in 3 of 24 views"),
+            "calibration: not_found");
+}
+
+TEST(SummaryJson, CountsFailuresByReason) {
+  SuiteReport r = Sample();
+  TrialRecord t = r.trials[2];
+  t.trial = 4;
+  t.failure_reason = "Grasp: failed: slipped";
+  r.trials.push_back(t);
+  t.trial = 5;
+  t.failure_reason = "limits: contact_force at r_gripper on table: 300 > 200 (first at t = 1 s)";
+  r.trials.push_back(t);
+  const nlohmann::json j = nlohmann::json::parse(SummaryJson(r));
+  ASSERT_TRUE(j.contains("failures_by_reason"));
+  EXPECT_EQ(j["failures_by_reason"]["Grasp: failed"], 2);
+  EXPECT_EQ(j["failures_by_reason"]["limits: contact_force"], 1);
+  EXPECT_EQ(j["failures_by_reason"].size(), 2u);
+}
+
+}  // namespace
+}  // namespace autograsp::eval
