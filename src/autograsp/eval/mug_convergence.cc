@@ -232,8 +232,15 @@ Result<MugConvergenceResult> SummarizeMugConvergence(SuiteReport report) {
   if (!summary_offset.ok()) return summary_offset.status();
   auto summary_angle = parameter("summary_max_angle_deg");
   if (!summary_angle.ok()) return summary_angle.status();
-  const int trials_per_cell = static_cast<int>(per_cell->front());
-  if (trials_per_cell < 1) return InvalidInput("mug-convergence report: trials_per_cell < 1");
+  const double cell_tries = per_cell->front();
+  if (!(cell_tries >= 1 && cell_tries <= 1e6) || cell_tries != std::floor(cell_tries)) {
+    return InvalidInput("mug-convergence report: trials_per_cell must be an integer in [1, 1e6]");
+  }
+  const int trials_per_cell = static_cast<int>(cell_tries);
+  if (static_cast<double>(angles->size()) * static_cast<double>(offsets->size()) * cell_tries >
+      1e7) {
+    return InvalidInput("mug-convergence report: the grid has more than 1e7 trials");
+  }
   MugConvergenceResult result;
   result.num_angles = static_cast<int>(angles->size());
   result.num_offsets = static_cast<int>(offsets->size());
