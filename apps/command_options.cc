@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/shard.h"
 #include "autograsp/perception/camera/threads.h"
@@ -50,6 +51,29 @@ sim::InstanceErrorOptions InstanceErrors(const std::string& value) {
   sim::InstanceErrorOptions instance;
   instance.enabled = value == "on";
   return instance;
+}
+
+void PickPlaceSuiteArgs::AddTo(CLI::App* cmd, const std::string& seed_help) {
+  cmd->add_option("--trials", trials, "number of trials");
+  cmd->add_option("--seed", seed, seed_help);
+  cmd->add_option("--out", out_dir, "output directory")->required();
+  AddWorldOptions(cmd, &world);
+  AddInstanceErrorsOption(cmd, &instance_errors);
+  AddRobotOptions(cmd, &robot);
+}
+
+Status PickPlaceSuiteArgs::ToSuiteOptions(const std::string& root,
+                                          eval::PickPlaceSuiteOptions* so) {
+  AG_RETURN_IF_ERROR(ApplyRobotDefaults(root, &robot, nullptr));
+  so->trials = trials;
+  so->seed = seed;
+  so->out_dir = out_dir;
+  so->trial.root_dir = root;
+  so->trial.instance_errors = InstanceErrors(instance_errors);
+  so->calibration.root_dir = root;
+  so->trial.scene = robot.scene;
+  world.ApplyTo(&so->trial);
+  return Status::Ok();
 }
 
 void AddShardOption(CLI::App* cmd, eval::Shard* shard) {

@@ -8,6 +8,7 @@
 
 namespace autograsp::eval {
 struct PickPlaceTrialOptions;
+struct PickPlaceSuiteOptions;
 struct Shard;
 }  // namespace autograsp::eval
 
@@ -62,5 +63,23 @@ struct WorldOptions {
 /// --orientation, --orientation-weights, --noise, --lighting, --drop-frames,
 /// --sensor-lag-ms, --sensor-drop.
 void AddWorldOptions(CLI::App* cmd, WorldOptions* options);
+
+/// The options of a pick-place suite shared by `eval pick-place` and `sweep
+/// pick-place`: --trials, --seed, --out, the world options, --instance-errors,
+/// --robot and --scene.
+struct PickPlaceSuiteArgs {
+  int trials = 20;
+  uint64_t seed = 1;
+  std::string out_dir;
+  WorldOptions world;
+  std::string instance_errors = "on";
+  RobotOptions robot;
+  /// Registers the options on `cmd`; `seed_help` describes --seed.
+  void AddTo(CLI::App* cmd, const std::string& seed_help);
+  /// The suite's options (robot defaults filled in: the suite calibrates
+  /// each robot instance itself, so only the scene is a default). Errors:
+  /// those of ApplyRobotDefaults.
+  Status ToSuiteOptions(const std::string& root, eval::PickPlaceSuiteOptions* out);
+};
 
 }  // namespace autograsp::apps

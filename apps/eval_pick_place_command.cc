@@ -11,42 +11,22 @@ namespace autograsp::apps {
 
 Command AddEvalPickPlaceCommand(CLI::App& eval) {
   struct Settings {
-    int trials = 20;
-    uint64_t seed = 1;
-    std::string out_dir;
-    WorldOptions world;
-    std::string instance_errors = "on";
-    RobotOptions robot;
+    PickPlaceSuiteArgs suite;
     eval::Shard shard;
   };
   auto s = std::make_shared<Settings>();
   Command command;
   command.app = eval.add_subcommand("pick-place", "paper 002 pick-and-place suite");
   CLI::App* cmd = command.app;
-  cmd->add_option("--trials", s->trials, "number of trials");
-  cmd->add_option("--seed", s->seed, "suite seed (trial i uses seed + 1 + i)");
-  cmd->add_option("--out", s->out_dir, "output directory")->required();
-  AddWorldOptions(cmd, &s->world);
-  AddInstanceErrorsOption(cmd, &s->instance_errors);
-  AddRobotOptions(cmd, &s->robot);
+  s->suite.AddTo(cmd, "suite seed (trial i uses seed + 1 + i)");
   AddShardOption(cmd, &s->shard);
   command.run = [s](const std::string& root) {
     UseOneThreadForTimings();
-    const sim::InstanceErrorOptions instance = InstanceErrors(s->instance_errors);
-    // The suite calibrates each robot instance itself; only the scene is a default.
-    if (const Status d = ApplyRobotDefaults(root, &s->robot, nullptr); !d.ok()) return Fail(d);
     eval::PickPlaceSuiteOptions so;
-    so.trials = s->trials;
-    so.seed = s->seed;
-    so.out_dir = s->out_dir;
+    if (const Status d = s->suite.ToSuiteOptions(root, &so); !d.ok()) return Fail(d);
     so.shard = s->shard;
-    so.trial.root_dir = root;
-    so.trial.instance_errors = instance;
-    so.calibration.root_dir = root;
-    so.trial.scene = s->robot.scene;
-    s->world.ApplyTo(&so.trial);
     const bool tty = StderrIsTerminal();
-    const int trials = s->shard.Size(s->trials);
+    const int trials = s->shard.Size(so.trials);
     int done = 0, ok = 0;
     auto r = eval::RunPickPlaceSuite(so, [&](const eval::TrialRecord& t) {
       ++done;
@@ -59,8 +39,8 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
     });
     if (!r.ok()) return Fail(r.status());
     std::printf("%s\n", eval::SummaryJson(*r).c_str());
-    std::printf("wrote %s/summary.json and %s/trials.jsonl\n", s->out_dir.c_str(),
-                s->out_dir.c_str());
+    std::printf("wrote %s/summary.json and %s/trials.jsonl\n", so.out_dir.c_str(),
+                so.out_dir.c_str());
     return ok == done ? 0 : 3;
   };
   return command;

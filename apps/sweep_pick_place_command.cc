@@ -13,12 +13,7 @@ Command AddSweepPickPlaceCommand(CLI::App& sweep) {
   struct Settings {
     std::string param;
     std::vector<double> values;
-    int trials = 20;
-    uint64_t seed = 1;
-    std::string out_dir;
-    WorldOptions world;
-    std::string instance_errors = "on";
-    RobotOptions robot;
+    PickPlaceSuiteArgs suite;
   };
   auto s = std::make_shared<Settings>();
   std::string faults;
@@ -33,29 +28,16 @@ Command AddSweepPickPlaceCommand(CLI::App& sweep) {
   cmd->add_option("--values", s->values, "its values, comma-separated (e.g. 0,0.1,0.2)")
       ->required()
       ->delimiter(',');
-  cmd->add_option("--trials", s->trials, "trials per value");
-  cmd->add_option("--seed", s->seed, "suite seed: the same scenes and robots at every value");
-  cmd->add_option("--out", s->out_dir, "output directory")->required();
-  AddWorldOptions(cmd, &s->world);
-  AddInstanceErrorsOption(cmd, &s->instance_errors);
-  AddRobotOptions(cmd, &s->robot);
+  s->suite.AddTo(cmd, "suite seed: the same scenes and robots at every value");
   command.run = [s](const std::string& root) {
     UseOneThreadForTimings();
-    if (const Status d = ApplyRobotDefaults(root, &s->robot, nullptr); !d.ok()) return Fail(d);
     eval::SweepOptions o;
     o.parameter = s->param;
     o.values = s->values;
-    o.suite.trials = s->trials;
-    o.suite.seed = s->seed;
-    o.suite.out_dir = s->out_dir;
-    o.suite.trial.root_dir = root;
-    o.suite.trial.instance_errors = InstanceErrors(s->instance_errors);
-    o.suite.calibration.root_dir = root;
-    o.suite.trial.scene = s->robot.scene;
-    s->world.ApplyTo(&o.suite.trial);
+    if (const Status d = s->suite.ToSuiteOptions(root, &o.suite); !d.ok()) return Fail(d);
     const bool tty = StderrIsTerminal();
     int done = 0;
-    const int total = s->trials * static_cast<int>(s->values.size());
+    const int total = o.suite.trials * static_cast<int>(s->values.size());
     auto r = eval::RunSweep(o, [&](int k, const eval::TrialRecord& t) {
       ++done;
       if (tty) {
@@ -72,7 +54,8 @@ Command AddSweepPickPlaceCommand(CLI::App& sweep) {
                   p.position_error_mm_mean);
       all_ok = all_ok && p.successes == p.trials;
     }
-    std::printf("wrote %s/sweep.json and %s/sweep.png\n", s->out_dir.c_str(), s->out_dir.c_str());
+    std::printf("wrote %s/sweep.json and %s/sweep.png\n", o.suite.out_dir.c_str(),
+                o.suite.out_dir.c_str());
     return all_ok ? 0 : 3;
   };
   return command;

@@ -1,6 +1,7 @@
 #include "autograsp/eval/fault_sweep.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -138,6 +139,12 @@ Status WriteSweepPlot(const std::string& path, const SweepParameter& param,
   return WriteFileAtomic(path, std::string(png.begin(), png.end()));
 }
 
+/// Every kind of streamed sensor of the trial world.
+std::array<sim::SensorStreamOptions*, 4> Streams(PickPlaceSuiteOptions* o) {
+  sim::SensorStreamsOptions& s = o->trial.streams;
+  return {&s.encoders, &s.hands, &s.force_torque, &s.tactile};
+}
+
 }  // namespace
 
 const std::vector<SweepParameter>& PickPlaceSweepParameters() {
@@ -149,20 +156,12 @@ const std::vector<SweepParameter>& PickPlaceSweepParameters() {
       {"sensor-lag-ms", "ms", "delivery lag of every streamed sensor (encoders, hand, F/T)", 0,
        1000,
        [](double v, PickPlaceSuiteOptions* o) {
-         for (sim::SensorStreamOptions* s :
-              {&o->trial.streams.encoders, &o->trial.streams.hands,
-               &o->trial.streams.force_torque, &o->trial.streams.tactile}) {
-           s->lag_s = v / 1000;
-         }
+         for (sim::SensorStreamOptions* s : Streams(o)) s->lag_s = v / 1000;
        }},
       {"sensor-drop", "probability", "each streamed sensor sample lost with this probability", 0,
        0.9,
        [](double v, PickPlaceSuiteOptions* o) {
-         for (sim::SensorStreamOptions* s :
-              {&o->trial.streams.encoders, &o->trial.streams.hands,
-               &o->trial.streams.force_torque, &o->trial.streams.tactile}) {
-           s->drop_probability = v;
-         }
+         for (sim::SensorStreamOptions* s : Streams(o)) s->drop_probability = v;
        }},
       {"mount-error-mm", "mm",
        "every camera mount moved this far (random direction) after the robot calibrated it", 0,
