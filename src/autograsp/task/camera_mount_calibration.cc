@@ -6,22 +6,11 @@
 #include "autograsp/control/gripper_controller.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_package.h"
+#include "autograsp/task/camera_capture.h"
 #include "autograsp/task/task_context.h"
 
 namespace autograsp::task {
 namespace {
-
-constexpr int kCaptureAttempts = 3;
-
-Result<robot::CameraImage> CaptureWithRetries(TaskContext& ctx, const std::string& camera,
-                                              std::vector<std::string>* events) {
-  Result<robot::CameraImage> img = ctx.robot().Capture(camera, false);
-  for (int k = 1; k < kCaptureAttempts && !img.ok(); ++k) {
-    events->push_back("lost frame of " + camera + ": " + img.status().ToString());
-    img = ctx.robot().Capture(camera, false);
-  }
-  return img;
-}
 
 /// The rotation taking unit vector a to unit vector b by the shortest turn.
 Mat3 RotationBetween(const Vec3& a, const Vec3& b) {

@@ -14,6 +14,7 @@
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/inverse_kinematics.h"
 #include "autograsp/robot/robot_package.h"
+#include "autograsp/task/camera_capture.h"
 #include "autograsp/task/motion.h"
 #include "autograsp/task/task_context.h"
 
@@ -21,9 +22,6 @@ namespace autograsp::task {
 namespace {
 
 using ActionPtr = std::unique_ptr<Action>;
-
-/// Captures tried before a lost frame fails an action.
-constexpr int kCaptureAttempts = 3;
 
 /// Reads a number port or returns its error from the enclosing factory.
 // The name of an object of the task's object library that a role port gives.
@@ -103,13 +101,14 @@ class Perceive : public Action {
     }
     Status last = SensorFailure("no attempt made");
     for (int attempt = 0; attempt < attempts_; ++attempt) {
-      Result<robot::CameraImage> img1 = ctx.robot().Capture(ctx.settings().camera1, false);
-      Result<robot::CameraImage> img2 = ctx.robot().Capture(ctx.settings().camera2, false);
-      if (!img1.ok() || !img2.ok()) {
-        last = !img1.ok() ? img1.status() : img2.status();
-        ctx.diagnostics.events.push_back("Perceive: lost frame: " + last.ToString());
-        continue;
-      }
+      // The robot holds still while it looks, so the two frames need not
+      // be grabbed at the same instant: each camera's is grabbed again alone.
+      Result<robot::CameraImage> img1 =
+          CaptureWithRetries(ctx, ctx.settings().camera1, &ctx.diagnostics.events);
+      if (!img1.ok()) return img1.status();
+      Result<robot::CameraImage> img2 =
+          CaptureWithRetries(ctx, ctx.settings().camera2, &ctx.diagnostics.events);
+      if (!img2.ok()) return img2.status();
       if (ctx.settings().keep_diagnostics) {
         ctx.diagnostics.image1 = *img1;
         ctx.diagnostics.image2 = *img2;
@@ -211,11 +210,8 @@ class InspectObject : public Action {
     const Pose X_BC = MakePose(R_BC, item->p_B + Vec3(0, 0, height_m_ + item->spec.height_m() / 2));
     AG_RETURN_IF_ERROR(MoveLine(ctx, "inspect", X_BC * X_CG, limits_));
     AG_RETURN_IF_ERROR(HoldFor(ctx, settle_s_, "inspect settle"));
-    Result<robot::CameraImage> img = ctx.robot().Capture(ctx.settings().hand_camera, false);
-    for (int retry = 1; retry < kCaptureAttempts && !img.ok(); ++retry) {
-      ctx.diagnostics.events.push_back("InspectObject: lost frame: " + img.status().ToString());
-      img = ctx.robot().Capture(ctx.settings().hand_camera, false);
-    }
+    Result<robot::CameraImage> img =
+        CaptureWithRetries(ctx, ctx.settings().hand_camera, &ctx.diagnostics.events);
     if (!img.ok()) return img.status();
     ThreadCpuTimer timer;
     Result<double> angle = ctx.orientation_estimator().EstimateAngle(*img);
