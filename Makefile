@@ -3,6 +3,9 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 SEED ?= 7
+# ccache keys on paths relative to the checkout, so a fresh clone elsewhere
+# reuses the compiles of an earlier one.
+export CCACHE_BASEDIR ?= $(CURDIR)
 
 .PHONY: deps configure build run test test-sanitize bench fuzz clean
 
