@@ -49,7 +49,7 @@ bench: deps
 
 # libFuzzer harnesses (clang), each run for FUZZ_SECONDS on its seed corpus.
 FUZZ_SECONDS ?= 30
-FUZZERS = task_xml_fuzz mjcf_fuzz urdf_fuzz object_library_fuzz calibration_yaml_fuzz scene_config_fuzz obj_mesh_fuzz robot_description_fuzz eval_report_fuzz
+FUZZERS = task_xml_fuzz mjcf_fuzz urdf_fuzz object_library_fuzz calibration_yaml_fuzz scene_config_fuzz obj_mesh_fuzz robot_description_fuzz eval_report_fuzz orientation_dataset_fuzz
 fuzz:
 	./scripts/install-deps --fuzz
 	CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
