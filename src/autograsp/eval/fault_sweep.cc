@@ -172,6 +172,14 @@ const std::vector<SweepParameter>& PickPlaceSweepParameters() {
        [](double v, PickPlaceSuiteOptions* o) { o->trial.faults.joint_friction_Nm = v; }},
       {"push-ns", "N s", "a horizontal push on the item when the robot first touches it", 0, 10,
        [](double v, PickPlaceSuiteOptions* o) { o->trial.faults.push_impulse_Ns = v; }},
+      {"image-latency-ms", "ms", "every camera frame shows the world as it was this long ago", 0,
+       500, [](double v, PickPlaceSuiteOptions* o) { o->trial.faults.image_latency_s = v / 1000; }},
+      {"dead-finger", "actuator index",
+       "the hand motor of this index takes no command (-1: none; a jaw's fingers are 0 and 1)",
+       -1, 31,
+       [](double v, PickPlaceSuiteOptions* o) {
+         o->trial.faults.dead_hand_actuator = static_cast<int>(v);
+       }},
       {"mass-scale", "x nominal", "every item's true mass (instance errors: 0.7-1.4)", 0.1, 10,
        [](double v, PickPlaceSuiteOptions* o) {
          o->trial.instance_errors.mass_scale_min = o->trial.instance_errors.mass_scale_max = v;
@@ -202,6 +210,11 @@ Status SweepOptions::Check() const {
     if (!(v >= p->min && v <= p->max)) {
       return InvalidInput("--values: " + Num(v) + " is outside " + p->name + "'s range [" +
                           Num(p->min) + ", " + Num(p->max) + "] (" + p->unit + ")");
+    }
+  }
+  if (p->name == "dead-finger") {
+    for (double v : values) {
+      if (v != std::floor(v)) return InvalidInput("--values: dead-finger takes actuator indices");
     }
   }
   if (p->name == "mass-scale" || p->name == "friction-scale") {

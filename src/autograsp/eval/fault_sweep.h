@@ -29,7 +29,7 @@ struct SweepParameter {
 
 /// The faults of the pick-place suite: noise, drop-frames, sensor-lag-ms,
 /// sensor-drop, mount-error-mm, encoder-noise-mrad, joint-friction-nm,
-/// push-ns, mass-scale, friction-scale.
+/// push-ns, image-latency-ms, dead-finger, mass-scale, friction-scale.
 const std::vector<SweepParameter>& PickPlaceSweepParameters();
 
 struct SweepOptions {

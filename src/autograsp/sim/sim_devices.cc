@@ -137,9 +137,11 @@ const std::vector<std::string>& SimParallelJaw::joint_names() const { return w_.
 
 void SimParallelJaw::CommandActuators(robot::ControlMode mode, const Eigen::VectorXd& values) {
   CheckCommand("SimWorld hand " + name(), control_mode(), mode, 2, values);
+  const int dead = w_.options.faults.dead_hand_actuator;
   // The finger motors push along the opening axis; a closing force is its negative.
   for (int i = 0; i < 2; ++i) {
-    w_.d->ctrl[w_.jaw.act[i]] = ClipToCtrlRange(w_.m, w_.jaw.act[i], -values[i]);
+    // A dead motor (FaultOptions::dead_hand_actuator) gives no force.
+    w_.d->ctrl[w_.jaw.act[i]] = i == dead ? 0.0 : ClipToCtrlRange(w_.m, w_.jaw.act[i], -values[i]);
   }
 }
 

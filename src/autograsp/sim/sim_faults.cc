@@ -24,6 +24,39 @@ void SimWorld::Impl::ApplyModelFaults() {
   }
 }
 
+void SimWorld::Impl::RecordPastState() {
+  PastState s;
+  s.time_s = d->time;
+  s.qpos.assign(d->qpos, d->qpos + m->nq);
+  s.mocap_pos.assign(d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
+  s.mocap_quat.assign(d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
+  past_states.push_back(std::move(s));
+  // Keep the newest state at least image_latency_s old, and all after it.
+  const double oldest_needed = d->time - options.faults.image_latency_s;
+  while (past_states.size() > 1 && past_states[1].time_s <= oldest_needed) {
+    past_states.pop_front();
+  }
+}
+
+double SimWorld::Impl::PrepareLatentFrame() {
+  // The newest recorded state at least the latency old (the oldest kept if
+  // the world is younger than that: the start).
+  const double wanted = d->time - options.faults.image_latency_s;
+  const PastState* s = past_states.empty() ? nullptr : &past_states.front();
+  for (const PastState& p : past_states) {
+    if (p.time_s <= wanted) s = &p;
+  }
+  mj_copyData(scratch, m, d);
+  if (s) {
+    std::copy(s->qpos.begin(), s->qpos.end(), scratch->qpos);
+    std::copy(s->mocap_pos.begin(), s->mocap_pos.end(), scratch->mocap_pos);
+    std::copy(s->mocap_quat.begin(), s->mocap_quat.end(), scratch->mocap_quat);
+    scratch->time = s->time_s;
+  }
+  mj_fwdPosition(m, scratch);
+  return scratch->time;
+}
+
 void SimWorld::Impl::UpdatePushFault() {
   if (push_body >= 0) {  // the push lasted one step
     for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * push_body + k] = 0;

@@ -29,8 +29,12 @@ const std::vector<std::string>& SimMultiFingerHand::joint_names() const {
 void SimMultiFingerHand::CommandActuators(robot::ControlMode mode, const Eigen::VectorXd& values) {
   const MultiHandIds& h = w_.multi;
   CheckCommand("SimWorld hand " + name(), control_mode(), mode, h.actuators.size(), values);
+  const int dead = w_.options.faults.dead_hand_actuator;  // a dead motor gives no force
   for (size_t i = 0; i < h.actuators.size(); ++i) {
-    w_.d->ctrl[h.actuators[i]] = ClipToCtrlRange(w_.m, h.actuators[i], values[static_cast<int>(i)]);
+    w_.d->ctrl[h.actuators[i]] =
+        static_cast<int>(i) == dead
+            ? 0.0
+            : ClipToCtrlRange(w_.m, h.actuators[i], values[static_cast<int>(i)]);
   }
 }
 

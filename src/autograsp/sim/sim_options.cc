@@ -39,11 +39,16 @@ Status FaultOptions::Check() const {
   for (auto [field, value, hi] : {std::tuple{"extra_mount_error_m", extra_mount_error_m, 0.1},
                                   std::tuple{"encoder_noise_rad", encoder_noise_rad, 0.1},
                                   std::tuple{"joint_friction_Nm", joint_friction_Nm, 100.0},
-                                  std::tuple{"push_impulse_Ns", push_impulse_Ns, 10.0}}) {
+                                  std::tuple{"push_impulse_Ns", push_impulse_Ns, 10.0},
+                                  std::tuple{"image_latency_s", image_latency_s, 0.5}}) {
     if (!(value >= 0 && value <= hi)) {
       return InvalidInput(std::string("SimOptions.faults.") + field + ": expected in [0, " +
                           std::to_string(hi) + "], got " + std::to_string(value));
     }
+  }
+  if (dead_hand_actuator < -1 || dead_hand_actuator > 31) {
+    return InvalidInput("SimOptions.faults.dead_hand_actuator: expected -1 (none) or an actuator "
+                        "index in [0, 31], got " + std::to_string(dead_hand_actuator));
   }
   return Status::Ok();
 }

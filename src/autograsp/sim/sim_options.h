@@ -74,6 +74,14 @@ struct FaultOptions {
   /// horizontal impulse of this size in a random direction (one physics
   /// step's force), N s, in [0, 10].
   double push_impulse_Ns = 0;
+  /// Every camera frame shows the world as it was this long before it is
+  /// grabbed (its stamp says so), s, in [0, 0.5]: a camera's exposure,
+  /// transfer and driver delay.
+  double image_latency_s = 0;
+  /// A failed hand motor: the manipulator hand's actuator of this index (its
+  /// HandDriver order: a jaw's two fingers, a multi-finger hand's finger
+  /// motors then spread) takes no command and gives no force; -1: none.
+  int dead_hand_actuator = -1;
   /// Ok, or kInvalidInput naming the bad field.
   Status Check() const;
 };

@@ -166,6 +166,7 @@ Status SimWorld::Advance() {
   AG_RETURN_IF_ERROR(w.diverged);
   for (int k = 0; k < w.steps_per_period; ++k) AG_RETURN_IF_ERROR(w.Step());
   w.SampleStreams();
+  if (w.options.faults.image_latency_s > 0) w.RecordPastState();
   return Status::Ok();
 }
 

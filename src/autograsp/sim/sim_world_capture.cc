@@ -32,12 +32,16 @@ Result<robot::CameraImage> SimWorld::Impl::Capture(int index, bool with_depth) {
     w.stats.setup_ms = setup.ElapsedMs();
   }
   WallTimer timer;
-  AG_RETURN_IF_ERROR(w.renderer->Render(w.m, w.d, w.camera_ids[index], w.rgb_buffer.data(),
+  // The image-latency fault: the world as it was image_latency_s ago.
+  const bool latent = w.options.faults.image_latency_s > 0;
+  const double exposed_s = latent ? w.PrepareLatentFrame() : w.d->time;
+  AG_RETURN_IF_ERROR(w.renderer->Render(w.m, latent ? w.scratch : w.d, w.camera_ids[index],
+                                        w.rgb_buffer.data(),
                                         with_depth ? w.depth_buffer.data() : nullptr));
 
   robot::CameraImage img;
   img.camera = camera;
-  img.stamp_s = w.d->time;
+  img.stamp_s = exposed_s;
   img.width = width;
   img.height = height;
   img.rgb.resize(npix * 3);

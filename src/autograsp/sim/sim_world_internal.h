@@ -4,6 +4,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -137,6 +138,18 @@ struct SimWorld::Impl {
   Rng sweep_fault_rng{0};  ///< FaultOptions' draws (mount directions, encoder noise, pushes)
   int push_body = -1;       ///< body being pushed this step, or -1
   bool pushed = false;      ///< the push fault has fired
+  /// The image-latency fault's past states, one per control period, oldest
+  /// first (time, qpos, mocap poses), reaching back image_latency_s.
+  struct PastState {
+    double time_s = 0;
+    std::vector<mjtNum> qpos, mocap_pos, mocap_quat;
+  };
+  std::deque<PastState> past_states;
+  /// Keeps the state for the image-latency fault (after each Advance()).
+  void RecordPastState();
+  /// `scratch` set to the world as it was image_latency_s ago (positions
+  /// only); returns that time.
+  double PrepareLatentFrame();
   /// Applies the faults that change the model (extra mount errors, joint
   /// friction; sim_faults.cc), after the instance errors.
   void ApplyModelFaults();

@@ -53,12 +53,14 @@ TEST(FaultSweep, OptionsAreCheckedByName) {
                   a.trial.streams.encoders.lag_s + a.trial.streams.hands.drop_probability +
                   a.trial.faults.extra_mount_error_m + a.trial.faults.encoder_noise_rad +
                   a.trial.faults.joint_friction_Nm + a.trial.faults.push_impulse_Ns +
+                  a.trial.faults.image_latency_s + a.trial.faults.dead_hand_actuator +
                   a.trial.instance_errors.mass_scale_max +
                   a.trial.instance_errors.friction_scale_max,
               b.trial.pixel_noise_sigma + b.trial.frame_drop_probability +
                   b.trial.streams.encoders.lag_s + b.trial.streams.hands.drop_probability +
                   b.trial.faults.extra_mount_error_m + b.trial.faults.encoder_noise_rad +
                   b.trial.faults.joint_friction_Nm + b.trial.faults.push_impulse_Ns +
+                  b.trial.faults.image_latency_s + b.trial.faults.dead_hand_actuator +
                   b.trial.instance_errors.mass_scale_max +
                   b.trial.instance_errors.friction_scale_max)
         << p.name;

@@ -80,11 +80,50 @@ TEST(Faults, JointFrictionHoldsALimpArm) {
   EXPECT_LT(held, 0.2 * sag) << "sag " << sag << " rad, with friction " << held << " rad";
 }
 
+TEST(Faults, ImageLatencyShowsThePast) {
+  // A limp arm falls: with latency the hand camera's frame is the one a plain
+  // world rendered 0.1 s earlier, and its stamp says so.
+  FaultOptions f;
+  f.image_latency_s = 0.1;
+  auto plain = MakeWorld({}), late = MakeWorld(f);
+  ASSERT_TRUE(plain && late);
+  const std::string cam = plain->devices().cameras.back();
+  Result<robot::CameraImage> earlier = robot::CameraImage{};
+  for (int k = 0; k < 100; ++k) {  // 0.2 s
+    if (k == 50) earlier = plain->camera(cam).Capture(false);
+    ASSERT_TRUE(plain->Advance().ok());
+    ASSERT_TRUE(late->Advance().ok());
+  }
+  ASSERT_TRUE(earlier.ok());
+  auto now = plain->camera(cam).Capture(false);
+  auto lagged = late->camera(cam).Capture(false);
+  ASSERT_TRUE(now.ok() && lagged.ok());
+  EXPECT_NEAR(lagged->stamp_s, now->stamp_s - 0.1, 1e-9);
+  EXPECT_NEAR(lagged->stamp_s, earlier->stamp_s, 1e-9);
+  EXPECT_EQ(lagged->rgb, earlier->rgb) << "the frame of 0.1 s ago";
+  EXPECT_NE(lagged->rgb, now->rgb) << "the arm moved in between";
+}
+
+TEST(Faults, DeadHandMotorGivesNoForce) {
+  FaultOptions f;
+  f.dead_hand_actuator = 1;
+  auto w = MakeWorld(f);
+  ASSERT_TRUE(w);
+  w->manipulator_hand().CommandActuators(robot::ControlMode::kForce, Eigen::Vector2d(10, 10));
+  ASSERT_TRUE(w->Advance().ok());
+  const robot::HandState s = w->manipulator_hand().Read();
+  ASSERT_EQ(s.actuator_effort.size(), 2);
+  EXPECT_NEAR(std::abs(s.actuator_effort[0]), 10, 1e-9);
+  EXPECT_EQ(s.actuator_effort[1], 0);
+}
+
 TEST(Faults, BadValuesAreRefusedByName) {
   for (auto set : {+[](FaultOptions& f) { f.extra_mount_error_m = -0.001; },
                    +[](FaultOptions& f) { f.encoder_noise_rad = NAN; },
                    +[](FaultOptions& f) { f.joint_friction_Nm = 1000; },
-                   +[](FaultOptions& f) { f.push_impulse_Ns = -1; }}) {
+                   +[](FaultOptions& f) { f.push_impulse_Ns = -1; },
+                   +[](FaultOptions& f) { f.image_latency_s = 1; },
+                   +[](FaultOptions& f) { f.dead_hand_actuator = -2; }}) {
     SimOptions o;
     o.scene_path = kScene;
     set(o.faults);
