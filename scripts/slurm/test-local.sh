@@ -34,8 +34,14 @@ fail() {
 [[ -x "$AUTOGRASP" ]] || fail "$AUTOGRASP is not built"
 "$here/scripts/install-deps" --slurm >/dev/null || skip "cannot install slurm-wlm, munge, jq"
 
-D="$(mktemp -d /tmp/autograsp-slurm.XXXXXX)"
+# Under $TMPDIR (or /tmp). munged's socket lives in here, and a Unix socket
+# path may not exceed 107 bytes: refuse a temp directory too deep for it.
+D="$(mktemp -d -t autograsp-slurm.XXXXXX)" || skip "cannot create a temporary directory"
 chmod 700 "$D"
+if (( ${#D} + 20 > 107 )); then
+  rm -rf "$D"
+  skip "temporary directory $D is too long a path for munged's socket (set TMPDIR shorter)"
+fi
 pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done

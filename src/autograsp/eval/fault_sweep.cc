@@ -35,11 +35,11 @@ SweepPoint Point(double value, const SuiteReport& r) {
   std::vector<double> pos;
   for (const TrialRecord& t : r.trials) {
     p.successes += t.success ? 1 : 0;
-    if (!t.success) ++p.failures_by_reason[FailureClass(t.failure_reason)];
     if (auto it = t.metrics.find("position_error_mm"); it != t.metrics.end()) {
       pos.insert(pos.end(), it->second.begin(), it->second.end());
     }
   }
+  p.failures_by_reason = FailuresByReason(r.trials);
   std::tie(p.wilson_lo, p.wilson_hi) = Wilson95(p.successes, p.trials);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const SampleSummary s = Summarize(pos);

@@ -52,12 +52,14 @@ std::string FailureClass(const std::string& reason) {
   if (fields.size() > 1) {
     const std::string& next = fields[1];
     const std::string word = next.substr(0, next.find(' '));
-    const bool code_like = !word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") ==
-                                                std::string::npos;
+    bool status_code = false;  // Status::ToString's "code_name: message"
+    for (int c = static_cast<int>(StatusCode::kInvalidInput);
+         c <= static_cast<int>(StatusCode::kInternal); ++c) {
+      status_code = status_code || word == StatusCodeName(static_cast<StatusCode>(c));
+    }
     if (cls == "scoring") {
       cls += ": " + next;
-    } else if (code_like && (word.find('_') != std::string::npos || word == "timeout" ||
-                             word == "failed" || word == "internal")) {
+    } else if (status_code || cls == "limits") {  // the limit kind
       cls += ": " + word;
     }
   }
@@ -77,6 +79,14 @@ std::string FailureClass(const std::string& reason) {
     }
   }
   return out;
+}
+
+std::map<std::string, int> FailuresByReason(const std::vector<TrialRecord>& trials) {
+  std::map<std::string, int> by_reason;
+  for (const TrialRecord& t : trials) {
+    if (!t.success) ++by_reason[FailureClass(t.failure_reason)];
+  }
+  return by_reason;
 }
 
 std::string TrialToJsonLine(const TrialRecord& t) {
@@ -110,11 +120,7 @@ std::string SummaryJson(const SuiteReport& r) {
   j["success_rate"] = n > 0 ? static_cast<double>(successes) / n : 0.0;
   const auto [lo, hi] = Wilson95(successes, n);
   j["wilson95"] = {lo, hi};
-  std::map<std::string, int> by_reason;
-  for (const auto& t : r.trials) {
-    if (!t.success) ++by_reason[FailureClass(t.failure_reason)];
-  }
-  j["failures_by_reason"] = by_reason;
+  j["failures_by_reason"] = FailuresByReason(r.trials);
   ordered_json jm = ordered_json::object();
   for (const auto& [k, v] : metrics) {
     std::string unit = "";

@@ -61,6 +61,9 @@ struct SuiteReport {
 /// numbers replaced by '#'. "" for "".
 std::string FailureClass(const std::string& reason);
 
+/// The failed trials counted by FailureClass.
+std::map<std::string, int> FailuresByReason(const std::vector<TrialRecord>& trials);
+
 /// One trial as a JSON line (no trailing newline).
 std::string TrialToJsonLine(const TrialRecord& t);
 /// summary.json text.

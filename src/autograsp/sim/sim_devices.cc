@@ -97,8 +97,8 @@ void SimArm::Command(robot::ControlMode mode, const Eigen::VectorXd& values) {
     if (w_.limits.active && w_.m->actuator_ctrllimited[a]) {
       // A torque the motor cannot give (the command is clipped to its range).
       const double lo = w_.m->actuator_ctrlrange[2 * a], hi = w_.m->actuator_ctrlrange[2 * a + 1];
-      w_.RecordLimit("joint_torque", c.description->actuators[i], u < 0 ? -u : u,
-                     u < 0 ? -lo : hi);
+      w_.RecordLimit(SimWorld::Impl::Limits::kJointTorque, u < 0 ? -u : u, u < 0 ? -lo : hi,
+                     [&] { return c.description->actuators[i]; });
     }
   }
 }

@@ -70,20 +70,33 @@ void SimWorld::Impl::StartLimitMonitor() {
   limits.active = true;
 }
 
-void SimWorld::Impl::RecordLimit(const std::string& kind, const std::string& where, double value,
-                                 double limit) {
-  double& peak = limits.report.peak_ratio[kind];
-  peak = std::max(peak, value / limit);
-  if (!(value > limit)) return;
-  const auto key = std::make_pair(kind, where);
+const char* SimWorld::Impl::Limits::KindName(Kind kind) {
+  static const char* const kNames[kKinds] = {"joint_position", "joint_velocity", "joint_torque",
+                                             "contact_force", "table_speed"};
+  return kNames[kind];
+}
+
+void SimWorld::Impl::AddViolation(Limits::Kind kind, const std::string& where, double value,
+                                  double limit) {
+  const std::string name = Limits::KindName(kind);
+  const auto key = std::make_pair(name, where);
   auto it = limits.index.find(key);
   if (it == limits.index.end()) {
     limits.index.emplace(key, limits.report.violations.size());
-    limits.report.violations.push_back({kind, where, d->time, value, limit});
+    limits.report.violations.push_back({name, where, d->time, value, limit});
     return;
   }
   LimitViolation& v = limits.report.violations[it->second];
   v.value = std::max(v.value, value);
+}
+
+LimitReport SimWorld::Impl::ReadLimits() const {
+  LimitReport r = limits.report;
+  for (int k = 0; k < Limits::kKinds; ++k) {
+    const auto kind = static_cast<Limits::Kind>(k);
+    if (limits.checked[k]) r.peak_ratio[Limits::KindName(kind)] = limits.peak_ratio[k];
+  }
+  return r;
 }
 
 void SimWorld::Impl::UpdateLimits() {
@@ -92,12 +105,12 @@ void SimWorld::Impl::UpdateLimits() {
     if (j.limited) {
       const double q = d->qpos[j.qadr];
       const double excess = std::max(j.lower - q, q - j.upper);
-      RecordLimit("joint_position", j.name, std::max(excess, 0.0),
-                  std::max(o.position_tolerance_rad, 1e-12));
+      RecordLimit(Limits::kJointPosition, std::max(excess, 0.0),
+                  std::max(o.position_tolerance_rad, 1e-12), [&] { return j.name; });
     }
     if (j.max_velocity > 0) {
-      RecordLimit("joint_velocity", j.name, std::abs(d->qvel[j.dadr]),
-                  j.max_velocity * (1 + o.velocity_tolerance));
+      RecordLimit(Limits::kJointVelocity, std::abs(d->qvel[j.dadr]),
+                  j.max_velocity * (1 + o.velocity_tolerance), [&] { return j.name; });
     }
   }
   for (int i = 0; i < d->ncon; ++i) {
@@ -108,10 +121,10 @@ void SimWorld::Impl::UpdateLimits() {
     mjtNum f[6];
     mj_contactForce(m, d, i, f);
     const int robot_body = r1 ? b1 : b2, other = r1 ? b2 : b1;
-    RecordLimit("contact_force",
-                std::string(NameOr(m, mjOBJ_BODY, robot_body, "robot")) + " on " +
-                    NameOr(m, mjOBJ_BODY, other, "(unnamed body)"),
-                std::abs(f[0]), o.max_contact_force_N);
+    RecordLimit(Limits::kContactForce, std::abs(f[0]), o.max_contact_force_N, [&] {
+      return std::string(NameOr(m, mjOBJ_BODY, robot_body, "robot")) + " on " +
+             NameOr(m, mjOBJ_BODY, other, "(unnamed body)");
+    });
   }
   const double zone_top = table_top_z_m + o.table_zone_m;
   for (size_t k = 0; k < limits.robot_geoms.size(); ++k) {
@@ -121,8 +134,9 @@ void SimWorld::Impl::UpdateLimits() {
     mjtNum v[6];
     mj_objectVelocity(m, d, mjOBJ_BODY, limits.carrier_body[k], v, 0);
     const double speed = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]);
-    RecordLimit("table_speed", NameOr(m, mjOBJ_BODY, m->geom_bodyid[g], "robot"), speed,
-                o.table_zone_speed_m_s);
+    RecordLimit(Limits::kTableSpeed, speed, o.table_zone_speed_m_s, [&] {
+      return std::string(NameOr(m, mjOBJ_BODY, m->geom_bodyid[g], "robot"));
+    });
   }
 }
 

@@ -3,6 +3,7 @@
 /// ids, contact flags, renderer). Only sim_world*.cc include this.
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <array>
 #include <deque>
 #include <memory>
@@ -162,7 +163,13 @@ struct SimWorld::Impl {
   /// step after settling (sim_limits.cc).
   struct Limits {
     bool active = false;  ///< off during settling
-    LimitReport report;
+    /// The kinds of LimitMonitorOptions, in LimitReport's names.
+    enum Kind { kJointPosition, kJointVelocity, kJointTorque, kContactForce, kTableSpeed, kKinds };
+    static const char* KindName(Kind kind);
+    /// Per kind, the largest value / limit so far, and whether any was checked.
+    std::array<double, kKinds> peak_ratio{};
+    std::array<bool, kKinds> checked{};
+    LimitReport report;  ///< the violations (peak_ratio filled in when read)
     std::map<std::pair<std::string, std::string>, size_t> index;  ///< (kind, where) -> violation
     struct Joint {
       std::string name;
@@ -183,9 +190,19 @@ struct SimWorld::Impl {
   void StartLimitMonitor();
   /// Checks the state after a physics step against the limits.
   void UpdateLimits();
-  /// Records `value` of `kind` at `where` against `limit`: a violation if
-  /// value > limit, and the kind's peak ratio either way.
-  void RecordLimit(const std::string& kind, const std::string& where, double value, double limit);
+  /// Records `value` of `kind` against `limit`: the kind's peak ratio, and a
+  /// violation at where() if value > limit. Called every physics step per
+  /// joint, contact and geom: where() (a name to build) only runs on a violation.
+  template <class Where>
+  void RecordLimit(Limits::Kind kind, double value, double limit, Where&& where) {
+    limits.checked[kind] = true;
+    limits.peak_ratio[kind] = std::max(limits.peak_ratio[kind], value / limit);
+    if (value > limit) AddViolation(kind, where(), value, limit);
+  }
+  /// The violation of `kind` at `where`: a new one, or its worst value raised.
+  void AddViolation(Limits::Kind kind, const std::string& where, double value, double limit);
+  /// The report with every checked kind's peak ratio.
+  LimitReport ReadLimits() const;
   /// The contacts by name.
   ContactFlags NamedContacts() const;
   std::array<int, mjNWARNING> warning_seen{};  ///< warning counts already accounted for

@@ -54,7 +54,7 @@ GroundTruth SimWorld::ReadGroundTruth() const {
   }
   t.table_top = Box(m, d, w.scene.table_body, w.table_top_geom);
   t.contacts = w.NamedContacts();
-  t.limits = w.limits.report;
+  t.limits = w.ReadLimits();
   t.chessboard_visible = w.board_visible;
   t.X_W_board = MakePose(RowMajor(d->xmat + 9 * w.board_body), Vec3(d->xpos + 3 * w.board_body));
   return t;
