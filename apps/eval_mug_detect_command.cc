@@ -38,11 +38,18 @@ Command AddEvalMugDetectCommand(CLI::App& eval) {
   cmd->add_flag("--save-images", s->save_images, "write annotated left images to OUT/images");
   cmd->add_option("--coarse-scale", md.search.coarse_scale, "global search resolution: 1, 2 or 4");
   cmd->add_option("--distance-steps", md.search.distance_steps, "hypotheses along each ray");
+  cmd->add_option("--distance-bisections", md.search.distance_bisections,
+                  "coarse: bisections of each ray's best distances");
   cmd->add_option("--coarse-spacing", md.search.coarse_raster.point_spacing_px,
                   "coarse contour point spacing, coarse px");
   cmd->add_option("--right-checks", md.search.right_checks, "coarse: right-image checks (0: all)");
-  cmd->add_option("--drop-sectors", md.search.verify_drop_sectors,
+  cmd->add_option("--drop-sectors", md.search.verify_score.drop_sectors,
                   "verification: worst sectors (of 8) left out");
+  cmd->add_option("--hidden-below", md.search.verify_score.max_hidden_below,
+                  "verification: largest share of contour points an object in front may hide "
+                  "from below (0: off)");
+  cmd->add_option("--hidden-below-penalty", md.search.verify_score.hidden_below_penalty,
+                  "verification: score lost per share hidden from below");
   cmd->add_option("--sym-spacing", md.search.symmetric_refine.raster.point_spacing_px,
                   "symmetric refinement: contour point spacing, px");
   cmd->add_option("--sym-restarts", md.search.symmetric_refine.max_restarts,

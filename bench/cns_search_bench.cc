@@ -61,11 +61,15 @@ const SearchFixture& Fixture() {
   return f;
 }
 
+// Argument: GlobalSearchOptions::distance_bisections (2, the default; 0, the
+// search before them, as the baseline of the same run).
 void BM_GlobalSearch(benchmark::State& state) {
   const SearchFixture& f = Fixture();
+  pc::GlobalSearchOptions o;
+  o.distance_bisections = static_cast<int>(state.range(0));
   double coarse = 0, sym = 0, yaw = 0, full = 0;
   for (auto _ : state) {
-    auto r = pc::GlobalSearch(f.model, f.rig, f.left, f.right, f.up_L);
+    auto r = pc::GlobalSearch(f.model, f.rig, f.left, f.right, f.up_L, o);
     if (!r.ok()) {
       state.SkipWithError(r.status().ToString().c_str());
       break;
@@ -81,11 +85,12 @@ void BM_GlobalSearch(benchmark::State& state) {
   state.counters["yaw_ms"] = yaw / n;
   state.counters["full_ms"] = full / n;
 }
-BENCHMARK(BM_GlobalSearch)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GlobalSearch)->Arg(2)->Arg(0)->Unit(benchmark::kMillisecond);
 
 void BM_CoarseSearch(benchmark::State& state) {
   const SearchFixture& f = Fixture();
   pc::GlobalSearchOptions o;
+  o.distance_bisections = 0;  // the grid alone
   o.coarse_scale = static_cast<int>(state.range(0));
   o.coarse_raster.point_spacing_px = 8.0 / o.coarse_scale;
   auto search = pc::CnsGlobalSearch::Create(&f.model, f.rig, o);

@@ -10,6 +10,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "autograsp/common/files.h"
 #include "autograsp/common/format.h"
@@ -218,9 +220,9 @@ Result<MugDetectResult> RunMugDetect(const MugDetectOptions& options,
       t.metrics["true_pose_score"] = {*at_truth};
       // The detector's confidence at the true pose (sectors dropped as in
       // verification): what a perfect pose would score.
-      auto verified_truth = perception::VerifiedStereoScore(
-          *model, rig, *cns_l, *cns_r, X_LO_true, options.search.verify_raster,
-          options.search.verify_sectors, options.search.verify_drop_sectors);
+      auto verified_truth = perception::VerifiedStereoScore(*model, rig, *cns_l, *cns_r, X_LO_true,
+                                                            options.search.verify_raster,
+                                                            options.search.verify_score);
       if (!verified_truth.ok()) return verified_truth.status();
       t.metrics["true_pose_verified_score"] = {*verified_truth};
       const Vec3 c_true = X_LO_true * c_O;
@@ -315,20 +317,27 @@ Result<MugDetectResult> SummarizeMugDetect(SuiteReport report, double threshold,
   if (!curve.ok()) return curve.status();
   result.curve = std::move(curve).value();
   result.images_with_mug = static_cast<int>(std::count(has_mugs.begin(), has_mugs.end(), true));
-  int det = 0, tp = 0;
-  for (size_t k = 0; k < scores.size(); ++k) {
-    if (scores[k] >= threshold) {
-      ++det;
-      tp += corrects[k] ? 1 : 0;
+  // Precision and recall at t; no detection at all: precision 1 by
+  // convention (nothing claimed wrongly).
+  const auto at = [&](double t) {
+    int det = 0, tp = 0;
+    for (size_t k = 0; k < scores.size(); ++k) {
+      if (scores[k] >= t) {
+        ++det;
+        tp += corrects[k] ? 1 : 0;
+      }
     }
+    return std::pair<double, double>(
+        det > 0 ? static_cast<double>(tp) / det : 1.0,
+        result.images_with_mug > 0 ? static_cast<double>(tp) / result.images_with_mug : 0.0);
+  };
+  std::tie(result.precision_at_threshold, result.recall_at_threshold) = at(threshold);
+  // The operating threshold's, and the paper's 0.65 for comparison.
+  for (double t : {threshold, MugDetectOptions::kPaperThreshold}) {
+    const auto [precision, recall] = at(t);
+    report.suite_metrics[MetricName("precision", t)] = {"fraction", precision};
+    report.suite_metrics[MetricName("recall", t)] = {"fraction", recall};
   }
-  // No detection at all: precision 1 by convention (nothing claimed wrongly).
-  result.precision_at_threshold = det > 0 ? static_cast<double>(tp) / det : 1.0;
-  result.recall_at_threshold =
-      result.images_with_mug > 0 ? static_cast<double>(tp) / result.images_with_mug : 0.0;
-  report.suite_metrics[MetricName("precision", threshold)] = {"fraction",
-                                                              result.precision_at_threshold};
-  report.suite_metrics[MetricName("recall", threshold)] = {"fraction", result.recall_at_threshold};
   report.suite_metrics["average_precision"] = {"fraction", result.average_precision};
   report.suite_metrics["images_with_mug"] = {"count", static_cast<double>(result.images_with_mug)};
   report.parameters["threshold"] = {threshold};

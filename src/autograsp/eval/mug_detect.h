@@ -48,7 +48,11 @@ struct MugDetectOptions {
   std::string calibration = "data/calibration/stereo_mug_head.yml";
   /// The scenes (its root_dir is replaced by root_dir above).
   sim::scenarios::ClutterSceneOptions scene;
-  double threshold = 0.65;                 ///< the operating point reported, response units
+  /// The paper's threshold (on its own response scale), always reported too.
+  static constexpr double kPaperThreshold = 0.65;
+  /// The operating point reported, response units: 0.62, the tracker's
+  /// detect_threshold (chosen on the tuning seeds; the paper's is 0.65).
+  double threshold = 0.62;
   double true_positive_distance_m = 0.02;  ///< m, > 0
   perception::GlobalSearchOptions search;  ///< the detector under test
   /// If set, annotated left images are written here (detected contour:

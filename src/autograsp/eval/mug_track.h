@@ -1,8 +1,8 @@
 #pragma once
 /// Tracking of the mug through rendered stereo sequences (paper 000, end of
 /// Sec. III-C: detect with the global search, spread over frames; track with
-/// the local search above 0.65; give up after 15 frames below 0.5). The
-/// paper shows tracking in its video only; this suite measures it.
+/// the local search from a detection scoring 0.62 (the paper: 0.65); give up after 15 frames below
+/// 0.5). The paper shows tracking in its video only; this suite measures it.
 ///
 /// One trial is one sequence in one MugClutterScene (mug_clutter_scene.h,
 /// always with the mug): for `frames` frames the mug slides back and forth
@@ -52,7 +52,7 @@ struct MugTrackOptions {
   /// The head's stereo calibration (intrinsics, X_LR), made from rendered
   /// chessboards by `autograsp calibrate stereo-head` (head_calibration.h).
   std::string calibration = "data/calibration/stereo_mug_head.yml";
-  std::string asymmetric_label = "handle";      ///< removed for the symmetric model
+  std::string asymmetric_label = "handle";  ///< removed for the symmetric model
   /// The scenes (mug_probability is forced to 1, root_dir replaced).
   sim::scenarios::ClutterSceneOptions scene;
   /// The tracker under test; the detection spread over 4 frames by default

@@ -191,9 +191,9 @@ TEST(MugDetect, WritesTheCurveAndTheSchemaAndRepeatsWithTheSeed) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
   }
   const std::string summary = ev::SummaryJson(a->report);
-  for (const char* key :
-       {"\"precision_at_0_65\"", "\"recall_at_0_65\"", "\"average_precision\"", "\"cns_image\"",
-        "\"global_search\"", "\"rasterize_per_pose\"", "\"refine\""}) {
+  for (const char* key : {"\"precision_at_0_62\"", "\"recall_at_0_62\"", "\"precision_at_0_65\"",
+                          "\"recall_at_0_65\"", "\"average_precision\"", "\"cns_image\"",
+                          "\"global_search\"", "\"rasterize_per_pose\"", "\"refine\""}) {
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   }
   o.images = 0;

@@ -61,13 +61,12 @@ std::vector<int> BestYaws(const std::vector<double>& scores, int count, double s
   const int n = static_cast<int>(scores.size());
   std::vector<int> order(n);
   for (int k = 0; k < n; ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return scores[a] > scores[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return scores[a] > scores[b]; });
   std::vector<int> out;
   for (int k : order) {
     if (static_cast<int>(out.size()) >= count) break;
-    const bool is_max = n < 3 || (scores[k] >= scores[(k + 1) % n] &&
-                                  scores[k] >= scores[(k + n - 1) % n]);
+    const bool is_max =
+        n < 3 || (scores[k] >= scores[(k + 1) % n] && scores[k] >= scores[(k + n - 1) % n]);
     if (!out.empty() && !is_max) continue;
     const bool near = std::any_of(out.begin(), out.end(), [&](int j) {
       const int d = std::abs(j - k);
@@ -173,6 +172,10 @@ Status GlobalSearchOptions::Check() const {
         "GlobalSearchOptions: need 0 < min_distance_m <= max_distance_m (finite), got " +
         std::to_string(min_distance_m) + ", " + std::to_string(max_distance_m));
   }
+  if (distance_bisections < 0 || distance_bisections > 8) {
+    return InvalidInput("GlobalSearchOptions.distance_bisections must be in [0, 8], got " +
+                        std::to_string(distance_bisections));
+  }
   if (distance_steps < 1 || distance_steps > 64) {
     return InvalidInput("GlobalSearchOptions.distance_steps must be in [1, 64], got " +
                         std::to_string(distance_steps));
@@ -192,12 +195,7 @@ Status GlobalSearchOptions::Check() const {
   if (!(min_coarse_score >= 0) || !std::isfinite(min_coarse_score)) {
     return InvalidInput("GlobalSearchOptions.min_coarse_score must be finite and >= 0");
   }
-  if (verify_sectors < 1 || verify_sectors > 64 || verify_drop_sectors < 0 ||
-      verify_drop_sectors >= verify_sectors) {
-    return InvalidInput(
-        "GlobalSearchOptions: need 1 <= verify_sectors <= 64 and 0 <= verify_drop_sectors < "
-        "verify_sectors");
-  }
+  AG_RETURN_IF_ERROR(verify_score.Check());
   if (!(max_tilt_deg > 0 && max_tilt_deg <= 180)) {
     return InvalidInput("GlobalSearchOptions.max_tilt_deg must be in (0, 180]");
   }
@@ -290,7 +288,11 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
     }
   }
   const int ww = pw / scale, wh = ph / scale;  // shift window, coarse px
-  const int tile = (ww % 16 == 0 && wh % 16 == 0) ? 16 : 8;
+  // 16x16 blocks where they cost less than 8x8 blocks covering the window:
+  // one 16x16 block costs about 2.4 8x8 ones (BM_ContourResponse16x16 against
+  // BM_ContourResponse8x8), so a 16x12 window takes one 16x16 block, not four.
+  const auto blocks = [](int n, int t) { return (n + t - 1) / t; };
+  const int tile = 2.4 * blocks(ww, 16) * blocks(wh, 16) <= blocks(ww, 8) * blocks(wh, 8) ? 16 : 8;
   // Tiles cover the window rounded up to whole tiles; only [0, ww) x [0, wh) counts.
   const int tw = (ww + tile - 1) / tile * tile, th = (wh + tile - 1) / tile * tile;
   const int end = std::min(num_patches(), first + std::max(0, count));
@@ -327,9 +329,9 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
             static_cast<int8_t>(internal::RoundToInt(Contour::kNormalScale * nrm.y()));
       }
     }
-    for (int k = 0; k < options_.distance_steps; ++k) {
-      const double f = options_.distance_steps == 1 ? 0.5 : k / (options_.distance_steps - 1.0);
-      const double inv = (1 - f) / options_.min_distance_m + f / options_.max_distance_m;
+    // The best stereo response over the shift window at inverse distance
+    // `inv` (1/m) along the ray; pushes the peak.
+    const auto score_at = [&](double inv) -> double {
       const Vec3 c_L = ray / inv;
       const Pose X_LO = MakePose(R_LO, c_L - R_LO * m.centre_O);
       ++coarse_contours_;
@@ -433,6 +435,31 @@ Status CnsGlobalSearch::SearchPatches(const CnsImage& cns_left, const CnsImage& 
       }
       const double du = scale * (best_x - ww / 2), dv = scale * (best_y - wh / 2);
       peaks_.push_back({internal::ShiftInImage(X_LO, m.centre_O, rig_.left, du, dv), best_score});
+      return best_score;
+    };
+    // The distance grid, even in inverse distance, then each local maximum
+    // over the grid bisected distance_bisections times: the neighbours half
+    // a step away on either side, the best of the three kept.
+    const int steps = options_.distance_steps;
+    const double inv_near = 1 / options_.min_distance_m, inv_far = 1 / options_.max_distance_m;
+    const double grid_step = steps == 1 ? 0 : (inv_far - inv_near) / (steps - 1);
+    std::vector<double> grid(steps);
+    for (int k = 0; k < steps; ++k) {
+      grid[k] = score_at(steps == 1 ? 0.5 * (inv_near + inv_far) : inv_near + k * grid_step);
+    }
+    for (int k = 0; k < steps && steps > 1; ++k) {
+      if ((k > 0 && grid[k - 1] > grid[k]) || (k + 1 < steps && grid[k + 1] > grid[k])) continue;
+      double inv = inv_near + k * grid_step, best = grid[k], half = 0.5 * grid_step;
+      for (int b = 0; b < options_.distance_bisections; ++b, half *= 0.5) {
+        double next = inv;
+        for (double cand : {inv - half, inv + half}) {
+          // Stay inside the searched range (grid_step may be negative).
+          if ((cand - inv_near) * (cand - inv_far) > 0) continue;
+          const double sc = score_at(cand);
+          if (sc > best) best = sc, next = cand;
+        }
+        inv = next;
+      }
     }
     ++patches_searched_;
   }
@@ -553,8 +580,8 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
       }
       yaw_scores[k] = score;
     }
-    const std::vector<int> yaws = BestYaws(yaw_scores, options_.yaw_verify_hypotheses,
-                                           options_.yaw_verify_separation_deg);
+    const std::vector<int> yaws =
+        BestYaws(yaw_scores, options_.yaw_verify_hypotheses, options_.yaw_verify_separation_deg);
     const double yaw_step = 2 * M_PI / options_.yaw_hypotheses;
     const Pose best_yaw = RotateAboutZ(X_sym, m.centre_O, yaws.front() * yaw_step);
     result.yaw_ms += stage.ElapsedMs();
@@ -566,9 +593,8 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
     cand.X_LO = full->X_LO;
     cand.refined_score = full->score;
     // Step 5: verification with hidden-line removal.
-    auto verified =
-        VerifiedStereoScore(m, rig_, cns_left, cns_right, cand.X_LO, options_.verify_raster,
-                            options_.verify_sectors, options_.verify_drop_sectors);
+    auto verified = VerifiedStereoScore(m, rig_, cns_left, cns_right, cand.X_LO,
+                                        options_.verify_raster, options_.verify_score);
     if (!verified.ok()) return verified.status();
     cand.score = *verified;
     // The other handle rotations that step 3 scored nearly as well: each
@@ -580,10 +606,9 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
     Pose best_alt = cand.X_LO;
     double best_alt_score = cand.score;
     for (size_t j = 1; j < yaws.size(); ++j) {
-      const Pose X_alt =
-          RotateAboutZ(cand.X_LO, m.centre_O, (yaws[j] - yaws.front()) * yaw_step);
+      const Pose X_alt = RotateAboutZ(cand.X_LO, m.centre_O, (yaws[j] - yaws.front()) * yaw_step);
       auto alt = VerifiedStereoScore(m, rig_, cns_left, cns_right, X_alt, options_.verify_raster,
-                                     options_.verify_sectors, options_.verify_drop_sectors);
+                                     options_.verify_score);
       if (!alt.ok()) return alt.status();
       if (*alt > best_alt_score) {
         best_alt_score = *alt;
@@ -596,9 +621,8 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
       auto again = RefinePose(m.full, m.full_lut, rig_.left, rig_.right, rig_.X_LR, cns_left,
                               cns_right, best_alt, options_.full_refine);
       if (!again.ok()) return again.status();
-      auto reverified =
-          VerifiedStereoScore(m, rig_, cns_left, cns_right, again->X_LO, options_.verify_raster,
-                              options_.verify_sectors, options_.verify_drop_sectors);
+      auto reverified = VerifiedStereoScore(m, rig_, cns_left, cns_right, again->X_LO,
+                                            options_.verify_raster, options_.verify_score);
       if (!reverified.ok()) return reverified.status();
       if (*reverified > cand.score) {
         cand.X_LO = again->X_LO;
@@ -608,9 +632,9 @@ Result<GlobalSearchResult> CnsGlobalSearch::Refine(const CnsImage& cns_left,
     }
     cand.unrefined_score = cand.score;
     if (options_.verify_refine.max_evaluations > 0) {
-      auto polished = RefineVerifiedPose(m, rig_, cns_left, cns_right, cand.X_LO,
-                                         options_.verify_raster, options_.verify_sectors,
-                                         options_.verify_drop_sectors, options_.verify_refine);
+      auto polished =
+          RefineVerifiedPose(m, rig_, cns_left, cns_right, cand.X_LO, options_.verify_raster,
+                             options_.verify_score, options_.verify_refine);
       if (!polished.ok()) return polished.status();
       cand.X_LO = polished->X_LO;
       cand.score = polished->score;
@@ -658,7 +682,8 @@ Result<StereoRig> StereoRigFromCalibration(const StereoCalibration& c) {
     }
   }
   if (c.cam1.width != c.cam2.width || c.cam1.height != c.cam2.height || c.cam1.width <= 0) {
-    return InvalidInput("StereoRigFromCalibration: the two cameras' image sizes differ or are empty");
+    return InvalidInput(
+        "StereoRigFromCalibration: the two cameras' image sizes differ or are empty");
   }
   StereoRig rig;
   rig.left = c.cam1;

@@ -109,6 +109,28 @@ struct VerifyRefineOptions {
 };
 
 /// Choices for the global search.
+/// Occlusion tolerance of the verification score (not in the paper). Per
+/// camera the score is the larger of two:
+///  - sectors: the contour points are grouped into `sectors` sectors of
+///    direction around the object centre's image, and the point-weighted mean
+///    response of the best (sectors - drop_sectors) is taken, so that an
+///    occluder hiding one side costs less (drop_sectors = 0: the plain mean
+///    over all points);
+///  - hidden from below: an object standing on the table in front hides the
+///    lower part of the contour in the image (below a line across the object's
+///    image, "below" along the image of the object's z axis). The lowest k of
+///    the N points are left out, for every k up to max_hidden_below N, and the
+///    best (mean response of the N - k points) - hidden_below_penalty k / N is
+///    taken. max_hidden_below = 0 turns it off.
+struct VerifyScoreOptions {
+  int sectors = 8;                  ///< in [1, 64]
+  int drop_sectors = 2;             ///< in [0, sectors)
+  double max_hidden_below = 0;      ///< share of the points, in [0, 0.9]
+  double hidden_below_penalty = 0;  ///< score per share hidden, in [0, 10]
+  /// InvalidInput naming the field if one is out of range.
+  Status Check() const;
+};
+
 struct GlobalSearchOptions {
   /// Patch size, px: multiples of 16 in [16, 256] (the paper: 64 x 48).
   int patch_width_px = 64, patch_height_px = 48;
@@ -117,6 +139,12 @@ struct GlobalSearchOptions {
   /// distance over [min_distance_m, max_distance_m] (evenly in image scale).
   double min_distance_m = 0.25, max_distance_m = 0.65;
   int distance_steps = 6;  ///< in [1, 64]
+  /// Each ray's local maxima over the distance grid are bisected this many
+  /// times (in [0, 8]; not in the paper): the hypotheses half a grid step
+  /// nearer and farther, the best kept, then a quarter step, and so on, so
+  /// that the contour's scale is matched to 1 / 2^b of a step at 2 b more
+  /// hypotheses per maximum instead of 2^b times the grid.
+  int distance_bisections = 2;
   /// Resolution of step 1: 1 = full (the paper); 2 or 4 = contours and CNS
   /// images at 1/2 or 1/4 resolution (HalveCnsImage once or twice): 4x or
   /// 16x fewer shifts and fewer points per contour; peaks are then found to
@@ -153,14 +181,8 @@ struct GlobalSearchOptions {
   LocalSearchOptions full_refine = DefaultFullRefine();
   /// Rasterization of the verification score (remove_hidden set by default).
   RasterOptions verify_raster = DefaultVerifyRaster();
-  /// Occlusion tolerance of the verification score (not in the paper): the
-  /// contour points of each camera are grouped into verify_sectors sectors of
-  /// direction around the object centre's image, and the point-weighted mean
-  /// response of the best (verify_sectors - verify_drop_sectors) sectors is
-  /// that camera's score, so that an occluder hiding one side costs less.
-  /// verify_drop_sectors = 0: the plain mean over all points.
-  int verify_sectors = 8;
-  int verify_drop_sectors = 2;
+  /// Occlusion tolerance of the verification score (VerifyScoreOptions).
+  VerifyScoreOptions verify_score;
   /// Refinement of each candidate's pose on the verification score before it
   /// is reported (step 5; RefineVerifiedPose).
   VerifyRefineOptions verify_refine = DefaultVerifyRefine();
@@ -195,7 +217,7 @@ struct GlobalSearchCandidate {
   double refined_score = 0;      ///< after the full refinement (all contour points)
   /// Verification score of the full refinement's pose, before RefineVerifiedPose.
   double unrefined_score = 0;
-  double score = 0;              ///< verification score of X_LO: the detection's confidence
+  double score = 0;  ///< verification score of X_LO: the detection's confidence
 };
 
 /// What the global search found.
@@ -253,16 +275,14 @@ class CnsGlobalSearch {
 };
 
 /// The verification score of step 5 for pose X_LO: per camera, the full
-/// model's contour with `raster` (hidden-line removal by default), grouped
-/// into `sectors` sectors around the object centre's image, the point-weighted
-/// mean response of the best (sectors - drop_sectors); the mean of the two
-/// cameras. Errors: InvalidInput for sectors outside [1, 64], drop_sectors
-/// outside [0, sectors), CNS sizes that differ from the rig, or as
-/// RasterizeContour.
+/// model's contour with `raster` (hidden-line removal by default), scored with
+/// the occlusion tolerance of `score` (VerifyScoreOptions); the mean of the
+/// two cameras. Errors: InvalidInput for `score` failing Check(), CNS sizes
+/// that differ from the rig, or as RasterizeContour.
 Result<double> VerifiedStereoScore(const CnsObjectModel& model, const StereoRig& rig,
                                    const CnsImage& cns_left, const CnsImage& cns_right,
-                                   const Pose& X_LO, const RasterOptions& raster, int sectors,
-                                   int drop_sectors);
+                                   const Pose& X_LO, const RasterOptions& raster,
+                                   const VerifyScoreOptions& score);
 
 /// What RefineVerifiedPose found.
 struct VerifyRefineResult {
@@ -273,17 +293,16 @@ struct VerifyRefineResult {
 };
 
 /// Refines X_LO_initial by the pattern search of VerifyRefineOptions on
-/// VerifiedStereoScore(raster, sectors, drop_sectors): coordinate steps of
+/// VerifiedStereoScore(raster, score): coordinate steps of
 /// +-step in every DOF, the first improvement taken, the step halved when a
 /// round gains nothing. The self-occlusion z-buffers (raster.remove_hidden)
 /// are held fixed while the step size is; the final pose is kept only if its
 /// exact score is larger than the start's. Errors: as VerifiedStereoScore, or
 /// InvalidInput if options fail Check().
 Result<VerifyRefineResult> RefineVerifiedPose(const CnsObjectModel& model, const StereoRig& rig,
-                                              const CnsImage& cns_left,
-                                              const CnsImage& cns_right, const Pose& X_LO_initial,
-                                              const RasterOptions& raster, int sectors,
-                                              int drop_sectors,
+                                              const CnsImage& cns_left, const CnsImage& cns_right,
+                                              const Pose& X_LO_initial, const RasterOptions& raster,
+                                              const VerifyScoreOptions& score,
                                               const VerifyRefineOptions& options);
 
 /// The whole search on one pair: every patch, then Refine.

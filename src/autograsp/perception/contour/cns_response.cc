@@ -208,6 +208,17 @@ double ContourResponse(const CnsImage& cns, const Contour& contour, int x0, int 
          (1.0 / (static_cast<double>(contour.size()) * kContourFullScale));
 }
 
+std::vector<double> ContourPointResponses(const CnsImage& cns, const Contour& contour, int x0,
+                                          int y0) {
+  std::vector<double> r(contour.size());
+  for (size_t i = 0; i < contour.size(); ++i) {
+    r[i] = PointSq(cns, int64_t{contour.u[i]} + x0, int64_t{contour.v[i]} + y0,
+                   contour.normal[2 * i], contour.normal[2 * i + 1]) *
+           (1.0 / kContourFullScale);
+  }
+  return r;
+}
+
 std::array<double, 64> ContourResponse8x8(const CnsImage& cns, const Contour& contour, int x0,
                                           int y0, bool use_simd) {
   int32_t acc[64] = {};

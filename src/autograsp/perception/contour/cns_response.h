@@ -61,6 +61,11 @@ Result<Contour> MakeContour(const std::vector<ContourPoint>& points);
 /// Shifts must keep |u + x0|, |v + y0| below 2^30.
 double ContourResponse(const CnsImage& cns, const Contour& contour, int x0, int y0);
 
+/// Each point's term of ContourResponse (same shift, same fixed point): the
+/// values whose mean ContourResponse is, in [0, ~1] (0 outside the image).
+std::vector<double> ContourPointResponses(const CnsImage& cns, const Contour& contour, int x0,
+                                          int y0);
+
 /// The 64 responses of `contour` shifted by (x0 + dx, y0 + dy), dx, dy in
 /// [0, 7], at index dy * 8 + dx; equal exactly to 64 ContourResponse calls.
 /// use_simd: AVX2 (pmaddubsw) when the CPU has it, else a scalar loop.

@@ -1,5 +1,5 @@
-// Detect/track switching (paper 000, Sec. III-C): global search until 0.65, local search
-// each frame until 15 frames below 0.5.
+// Detect/track switching (paper 000, Sec. III-C): global search until 0.62 (the paper: 0.65), local
+// search each frame until 15 frames below 0.5.
 #include "autograsp/perception/contour/cns_tracker.h"
 
 #include <cmath>
@@ -83,7 +83,7 @@ Result<TrackerUpdate> CnsTracker::Update(const CnsImage& cns_left, const CnsImag
     X_LO_ = refined->X_LO;
     const GlobalSearchOptions& s = options_.search;
     auto score = VerifiedStereoScore(*model_, rig_, cns_left, cns_right, X_LO_, s.verify_raster,
-                                     s.verify_sectors, s.verify_drop_sectors);
+                                     s.verify_score);
     if (!score.ok()) return score.status();
     u.score = *score;
     u.plausible = !options_.implausible_is_bad || IsPlausiblePose(*model_, s, X_LO_, up_L);

@@ -2,7 +2,9 @@
 /// Detection and tracking of one object in a stream of stereo pairs (paper
 /// 000 "Grab a Mug", end of Sec. III-C): in detection mode the global search
 /// (cns_global_search.h) runs, optionally spread over several frames; when
-/// its best candidate's score reaches detect_threshold (0.65) the tracker
+/// its best candidate's score reaches detect_threshold (0.62; the paper's
+/// 0.65 is on its own response scale, ours was chosen on the detection
+/// experiment's tuning seeds, docs/mug_detection.md) the tracker
 /// switches to tracking mode, where each frame refines the previous pose by
 /// the local search (cns_local_search.h) on the new pair. When the score
 /// stays below lost_threshold (0.5) for lost_frames (15) frames in a row, it
@@ -25,7 +27,7 @@ namespace autograsp::perception {
 
 /// Choices for CnsTracker.
 struct CnsTrackerOptions {
-  double detect_threshold = 0.65;  ///< detection -> tracking at this score or above
+  double detect_threshold = 0.62;  ///< detection -> tracking at this score or above
   double lost_threshold = 0.5;     ///< a tracking frame below this score is a bad frame
   int lost_frames = 15;            ///< bad frames in a row before tracking -> detection, >= 1
   /// A tracking frame with an implausible pose (IsPlausiblePose with

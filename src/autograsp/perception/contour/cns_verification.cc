@@ -13,14 +13,6 @@
 namespace autograsp::perception {
 namespace {
 
-Status CheckSectors(int sectors, int drop_sectors, const char* who) {
-  if (sectors < 1 || sectors > 64 || drop_sectors < 0 || drop_sectors >= sectors) {
-    return InvalidInput(std::string(who) +
-                        ": need 1 <= sectors <= 64 and 0 <= drop_sectors < sectors");
-  }
-  return Status::Ok();
-}
-
 Status CheckPairSize(const StereoRig& rig, const CnsImage& l, const CnsImage& r, const char* who) {
   if (l.width != rig.left.width || l.height != rig.left.height || r.width != rig.right.width ||
       r.height != rig.right.height) {
@@ -32,41 +24,90 @@ Status CheckPairSize(const StereoRig& rig, const CnsImage& l, const CnsImage& r,
   return Status::Ok();
 }
 
-// One camera's sectored score of contour points `pts` (hidden points already
-// removed) of an object whose centre is at q_C (camera frame): the
-// point-weighted mean response of the best (sectors - drop_sectors) sectors
-// of direction around the centre's image; 0 without points or centre behind.
-Result<double> SectorScore(const CameraIntrinsics& K, const CnsImage& cns, const Vec3& q_C,
-                           const std::vector<MeshContourPoint>& pts, int sectors,
-                           int drop_sectors) {
-  if (pts.empty() || !(q_C.z() > 0)) return 0.0;
-  const double cu = K.K(0, 0) * q_C.x() / q_C.z() + K.K(0, 2);
-  const double cv = K.K(1, 1) * q_C.y() / q_C.z() + K.K(1, 2);
-  std::vector<std::vector<MeshContourPoint>> by_sector(sectors);
-  for (const auto& p : pts) {
-    const double a = std::atan2(p.px.y() - cv, p.px.x() - cu) + M_PI;  // [0, 2 pi]
+// Point-weighted mean response of the best (sectors - drop_sectors) sectors
+// of direction around c_px (the object centre's image); 0 without points.
+double SectorScore(const std::vector<MeshContourPoint>& pts, const std::vector<double>& resp,
+                   const Eigen::Vector2d& c_px, int sectors, int drop_sectors) {
+  std::vector<std::pair<double, size_t>> per_sector(sectors, {0.0, 0});  // (sum, points)
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const double a = std::atan2(pts[i].px.y() - c_px.y(), pts[i].px.x() - c_px.x()) + M_PI;
     const int k = std::min(sectors - 1, static_cast<int>(a / (2 * M_PI) * sectors));
-    by_sector[k].push_back(p);
+    per_sector[k].first += resp[i];
+    ++per_sector[k].second;
   }
-  // (mean response, points) per sector; the best `kept` sectors count,
-  // weighted by their points.
-  std::vector<std::pair<double, size_t>> per_sector;
-  for (const auto& sec : by_sector) {
-    if (sec.empty()) continue;
-    auto contour = internal::ToResponseContour(sec);
-    if (!contour.ok()) return contour.status();
-    per_sector.push_back({ContourResponse(cns, *contour, 0, 0), sec.size()});
+  // The best `kept` non-empty sectors by mean response count, weighted by
+  // their points.
+  std::vector<std::pair<double, size_t>> filled;
+  for (const auto& [sum, n] : per_sector) {
+    if (n > 0) filled.push_back({sum / n, n});
   }
-  std::sort(per_sector.begin(), per_sector.end(),
+  std::sort(filled.begin(), filled.end(),
             [](const auto& a, const auto& b) { return a.first > b.first; });
   const size_t use = static_cast<size_t>(sectors - drop_sectors);
   double sum = 0;
   size_t n = 0;
-  for (size_t k = 0; k < per_sector.size() && k < use; ++k) {
-    sum += per_sector[k].first * per_sector[k].second;
-    n += per_sector[k].second;
+  for (size_t k = 0; k < filled.size() && k < use; ++k) {
+    sum += filled[k].first * filled[k].second;
+    n += filled[k].second;
   }
   return n > 0 ? sum / n : 0.0;
+}
+
+// The best score with the lowest k of the N points left out (k <= max_hidden
+// N): mean of the rest minus penalty k / N. "Low" is along up_px, the image
+// direction of the object's z axis at its centre.
+double HiddenBelowScore(const std::vector<MeshContourPoint>& pts, const std::vector<double>& resp,
+                        const Eigen::Vector2d& c_px, const Eigen::Vector2d& up_px,
+                        double max_hidden, double penalty) {
+  const size_t n = pts.size();
+  std::vector<std::pair<double, double>> by_height(n);  // (height along up_px, response)
+  for (size_t i = 0; i < n; ++i) by_height[i] = {(pts[i].px - c_px).dot(up_px), resp[i]};
+  std::sort(by_height.begin(), by_height.end());
+  double rest = 0;
+  for (const auto& hr : by_height) rest += hr.second;
+  const size_t max_k = static_cast<size_t>(std::floor(max_hidden * static_cast<double>(n)));
+  double best = rest / static_cast<double>(n);
+  for (size_t k = 1; k <= max_k && k < n; ++k) {
+    rest -= by_height[k - 1].second;
+    const double s = rest / static_cast<double>(n - k) -
+                     penalty * static_cast<double>(k) / static_cast<double>(n);
+    best = std::max(best, s);
+  }
+  return best;
+}
+
+// One camera's verification score of contour points `pts` (hidden points
+// already removed) of an object at X_CO (camera frame) with centre c_O and
+// symmetry axis z_O: the larger of the sector score and the hidden-from-below
+// score (VerifyScoreOptions); 0 without points or with the centre behind.
+Result<double> CameraScore(const CameraIntrinsics& K, const CnsImage& cns, const Pose& X_CO,
+                           const Vec3& c_O, const std::vector<MeshContourPoint>& pts,
+                           const VerifyScoreOptions& o) {
+  const Vec3 q_C = X_CO * c_O;
+  if (pts.empty() || !(q_C.z() > 0)) return 0.0;
+  const auto project = [&](const Vec3& p) {
+    return Eigen::Vector2d(K.K(0, 0) * p.x() / p.z() + K.K(0, 2),
+                           K.K(1, 1) * p.y() / p.z() + K.K(1, 2));
+  };
+  const Eigen::Vector2d c_px = project(q_C);
+  auto contour = internal::ToResponseContour(pts);
+  if (!contour.ok()) return contour.status();
+  const std::vector<double> resp = ContourPointResponses(cns, *contour, 0, 0);
+  double score = SectorScore(pts, resp, c_px, o.sectors, o.drop_sectors);
+  if (o.max_hidden_below > 0) {
+    // Image "up": from the centre's image towards the image of a point 1 cm
+    // up the axis (v grows downwards, so this points to smaller v when the
+    // object stands upright in front of a level camera).
+    const Vec3 top_C = X_CO * (c_O + Vec3(0, 0, 0.01));
+    if (top_C.z() > 0) {
+      const Eigen::Vector2d d = project(top_C) - c_px;
+      if (d.norm() > 1e-9) {
+        score = std::max(score, HiddenBelowScore(pts, resp, c_px, d.normalized(),
+                                                 o.max_hidden_below, o.hidden_below_penalty));
+      }
+    }
+  }
+  return score;
 }
 
 // The verification score with the self-occlusion z-buffers held fixed (made
@@ -80,7 +121,7 @@ struct FixedVisibilityScorer {
   RasterOptions raster;  // remove_hidden off: the buffers below do it
   double hidden_tolerance_m = 0;
   bool remove_hidden = false;
-  int sectors = 8, drop_sectors = 0;
+  VerifyScoreOptions score_options;
   std::array<DepthBuffer, 2> buffers;
   std::array<bool, 2> has_buffer{false, false};
   int evaluations = 0;
@@ -127,7 +168,7 @@ struct FixedVisibilityScorer {
       if (!raster_pts.ok()) return raster_pts.status();
       std::vector<MeshContourPoint> pts = std::move(raster_pts).value();
       if (has_buffer[c]) RemoveHiddenPoints(buffers[c], hidden_tolerance_m, &pts);
-      auto s = SectorScore(K(c), *cns[c], X_CO * model->centre_O, pts, sectors, drop_sectors);
+      auto s = CameraScore(K(c), *cns[c], X_CO, model->centre_O, pts, score_options);
       if (!s.ok()) return s.status();
       score += 0.5 * *s;
     }
@@ -157,6 +198,26 @@ Pose Move(const Pose& X_LO, const Vec3& c_O, const CameraIntrinsics& left, int d
 
 }  // namespace
 
+Status VerifyScoreOptions::Check() const {
+  if (sectors < 1 || sectors > 64) {
+    return InvalidInput("VerifyScoreOptions.sectors must be in [1, 64], got " +
+                        std::to_string(sectors));
+  }
+  if (drop_sectors < 0 || drop_sectors >= sectors) {
+    return InvalidInput("VerifyScoreOptions.drop_sectors must be in [0, sectors), got " +
+                        std::to_string(drop_sectors));
+  }
+  if (!(max_hidden_below >= 0 && max_hidden_below <= 0.9)) {
+    return InvalidInput("VerifyScoreOptions.max_hidden_below must be in [0, 0.9], got " +
+                        std::to_string(max_hidden_below));
+  }
+  if (!(hidden_below_penalty >= 0 && hidden_below_penalty <= 10)) {
+    return InvalidInput("VerifyScoreOptions.hidden_below_penalty must be in [0, 10], got " +
+                        std::to_string(hidden_below_penalty));
+  }
+  return Status::Ok();
+}
+
 Status VerifyRefineOptions::Check() const {
   if (max_evaluations < 0 || max_evaluations > 100000) {
     return InvalidInput("VerifyRefineOptions.max_evaluations must be in [0, 100000], got " +
@@ -183,9 +244,9 @@ Status VerifyRefineOptions::Check() const {
 
 Result<double> VerifiedStereoScore(const CnsObjectModel& m, const StereoRig& rig,
                                    const CnsImage& cns_left, const CnsImage& cns_right,
-                                   const Pose& X_LO, const RasterOptions& raster, int sectors,
-                                   int drop_sectors) {
-  AG_RETURN_IF_ERROR(CheckSectors(sectors, drop_sectors, "VerifiedStereoScore"));
+                                   const Pose& X_LO, const RasterOptions& raster,
+                                   const VerifyScoreOptions& score_options) {
+  AG_RETURN_IF_ERROR(score_options.Check());
   AG_RETURN_IF_ERROR(CheckPairSize(rig, cns_left, cns_right, "VerifiedStereoScore"));
   if (!IsFinite(X_LO)) return InvalidInput("VerifiedStereoScore: X_LO is not finite");
   const std::array<Pose, 2> X_CL = {Pose::Identity(), rig.X_LR.inverse()};
@@ -195,8 +256,7 @@ Result<double> VerifiedStereoScore(const CnsObjectModel& m, const StereoRig& rig
     const Pose X_CO = X_CL[c] * X_LO;
     auto pts = RasterizeContour(m.full, m.full_lut, K, X_CO, raster);
     if (!pts.ok()) return pts.status();
-    auto s = SectorScore(K, c == 0 ? cns_left : cns_right, X_CO * m.centre_O, *pts, sectors,
-                         drop_sectors);
+    auto s = CameraScore(K, c == 0 ? cns_left : cns_right, X_CO, m.centre_O, *pts, score_options);
     if (!s.ok()) return s.status();
     score += 0.5 * *s;
   }
@@ -204,15 +264,13 @@ Result<double> VerifiedStereoScore(const CnsObjectModel& m, const StereoRig& rig
 }
 
 Result<VerifyRefineResult> RefineVerifiedPose(const CnsObjectModel& m, const StereoRig& rig,
-                                              const CnsImage& cns_left,
-                                              const CnsImage& cns_right, const Pose& X_LO_initial,
-                                              const RasterOptions& raster, int sectors,
-                                              int drop_sectors,
+                                              const CnsImage& cns_left, const CnsImage& cns_right,
+                                              const Pose& X_LO_initial, const RasterOptions& raster,
+                                              const VerifyScoreOptions& score_options,
                                               const VerifyRefineOptions& options) {
   AG_RETURN_IF_ERROR(options.Check());
   AG_RETURN_IF_ERROR(raster.Check());
-  auto s0 = VerifiedStereoScore(m, rig, cns_left, cns_right, X_LO_initial, raster, sectors,
-                                drop_sectors);
+  auto s0 = VerifiedStereoScore(m, rig, cns_left, cns_right, X_LO_initial, raster, score_options);
   if (!s0.ok()) return s0.status();
   VerifyRefineResult result;
   result.X_LO = X_LO_initial;
@@ -229,8 +287,7 @@ Result<VerifyRefineResult> RefineVerifiedPose(const CnsObjectModel& m, const Ste
   s.raster.remove_hidden = false;
   s.remove_hidden = raster.remove_hidden;
   s.hidden_tolerance_m = raster.hidden_tolerance_m;
-  s.sectors = sectors;
-  s.drop_sectors = drop_sectors;
+  s.score_options = score_options;
 
   // Steps moving the outline (radius r at depth z) by `px` in the left
   // image: f r dz / z^2 for depth, f r da / z for a rotation.
@@ -273,7 +330,7 @@ Result<VerifyRefineResult> RefineVerifiedPose(const CnsObjectModel& m, const Ste
   result.evaluations = s.evaluations;
   // The exact score (its own z-buffers) decides: the refined pose is kept
   // only if it verifies higher than the start.
-  auto exact = VerifiedStereoScore(m, rig, cns_left, cns_right, X, raster, sectors, drop_sectors);
+  auto exact = VerifiedStereoScore(m, rig, cns_left, cns_right, X, raster, score_options);
   if (!exact.ok()) return exact.status();
   if (*exact > result.score) {
     result.X_LO = X;

@@ -178,7 +178,7 @@ TEST(GlobalSearchOptions, ChecksItsFields) {
   o.symmetric_refine.refine_z_rotation = true;
   EXPECT_FALSE(o.Check().ok());
   o = {};
-  o.verify_drop_sectors = o.verify_sectors;
+  o.verify_score.drop_sectors = o.verify_score.sectors;
   EXPECT_FALSE(o.Check().ok());
   pc::CnsTrackerOptions t;
   EXPECT_TRUE(t.Check().ok());

@@ -121,6 +121,27 @@ TEST(CnsResponseTest, BlocksEqualSingleEvaluationsExactly) {
   EXPECT_GT(ContourResponse(cns, c, 0, 0), 0.05);
 }
 
+TEST(CnsResponseTest, PointResponsesAreTheTermsOfTheMean) {
+  const CnsImage cns = RandomCns(200, 150, 5);
+  const Contour c = RandomContour(150, 200, 150, -20, 3);  // some points outside
+  for (auto [x0, y0] : {std::pair{0, 0}, std::pair{-13, 5}, std::pair{300, 0}}) {
+    const std::vector<double> r = ContourPointResponses(cns, c, x0, y0);
+    ASSERT_EQ(r.size(), c.size());
+    double sum = 0;
+    for (size_t i = 0; i < r.size(); ++i) {
+      // Each term is the one-point contour's response.
+      Contour one;
+      one.u = {c.u[i]};
+      one.v = {c.v[i]};
+      one.normal = {c.normal[2 * i], c.normal[2 * i + 1]};
+      ASSERT_EQ(r[i], ContourResponse(cns, one, x0, y0)) << i;
+      sum += r[i];
+    }
+    EXPECT_NEAR(sum / r.size(), ContourResponse(cns, c, x0, y0), 1e-12);
+  }
+  EXPECT_TRUE(ContourPointResponses(cns, Contour{}, 0, 0).empty());
+}
+
 TEST(CnsResponseTest, OutOfImagePointsContributeZero) {
   const CnsImage cns = RampEdge();
   // Half of the points lie on the zero bottom border row or beyond it: the mean halves.

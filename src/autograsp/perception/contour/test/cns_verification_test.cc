@@ -44,7 +44,8 @@ ag::Pose TruePose(const pc::CnsObjectModel& m, const ag::Vec3& c_L, double yaw) 
 }
 
 const pc::CnsObjectModel& Model() {
-  static const pc::CnsObjectModel m = pc::CnsObjectModel::Build(pc::testing::Mug(), "handle").value();
+  static const pc::CnsObjectModel m =
+      pc::CnsObjectModel::Build(pc::testing::Mug(), "handle").value();
   return m;
 }
 
@@ -56,9 +57,9 @@ Pair Images(const ag::Pose& X_LO) {
   const pc::StereoRig rig = Rig();
   Pair p;
   p.left = pc::ComputeCnsImage(pc::testing::Render(Model().full, rig.left, X_LO)).value();
-  p.right = pc::ComputeCnsImage(
-                pc::testing::Render(Model().full, rig.right, rig.X_LR.inverse() * X_LO))
-                .value();
+  p.right =
+      pc::ComputeCnsImage(pc::testing::Render(Model().full, rig.right, rig.X_LR.inverse() * X_LO))
+          .value();
   return p;
 }
 
@@ -69,7 +70,7 @@ double CentreErrorM(const ag::Pose& a, const ag::Pose& b) {
 double Verified(const Pair& p, const ag::Pose& X_LO) {
   const pc::GlobalSearchOptions o;
   return pc::VerifiedStereoScore(Model(), Rig(), p.left, p.right, X_LO, o.verify_raster,
-                                 o.verify_sectors, o.verify_drop_sectors)
+                                 o.verify_score)
       .value();
 }
 
@@ -98,6 +99,81 @@ TEST(VerifiedStereoScore, TruePoseScoresHighAndAPoseOffScoresLower) {
   EXPECT_LT(Verified(p, Perturb(X, 0, 0, 0, ag::Vec3::UnitX(), 4 * M_PI / 180)), truth);
 }
 
+// The CNS of image rows [v0, v1) zeroed: a flat occluder over them.
+void Blank(pc::CnsImage* cns, int v0, int v1) {
+  for (int v = std::max(0, v0); v < std::min(cns->height, v1); ++v) {
+    for (int u = 0; u < cns->width; ++u) {
+      cns->at(u, v)[0] = 0;
+      cns->at(u, v)[1] = 0;
+    }
+  }
+}
+
+// The mug's centre row in the left image (the right one is the same: the
+// rig is parallel with a horizontal baseline).
+int CentreRow(const ag::Pose& X_LO) {
+  const ag::Vec3 c = X_LO * Model().centre_O;
+  return static_cast<int>(std::lround(540 * c.y() / c.z() + 239.5));
+}
+
+TEST(VerifiedStereoScore, HiddenFromBelowForgivesAnOccluderInFrontOnly) {
+  const ag::Pose X = TruePose(Model(), ag::Vec3(0.0, 0.0, 0.42), 0.8);
+  const Pair clear = Images(X);
+  pc::VerifyScoreOptions plain;
+  plain.drop_sectors = 0;
+  pc::VerifyScoreOptions below = plain;
+  below.max_hidden_below = 0.6;
+  below.hidden_below_penalty = 0;
+  const auto score = [&](const Pair& p, const pc::VerifyScoreOptions& o) {
+    return pc::VerifiedStereoScore(Model(), Rig(), p.left, p.right, X,
+                                   pc::GlobalSearchOptions{}.verify_raster, o)
+        .value();
+  };
+  const double truth = score(clear, plain);
+  ASSERT_GT(truth, 0.55);
+  // Without occlusion the two agree to within what the best cut of a few
+  // weak lowest points gains.
+  EXPECT_GE(score(clear, below), truth);
+  EXPECT_LT(score(clear, below), truth + 0.05);
+  // The image below the mug's centre row blanked, as a box in front of it
+  // would: the plain mean falls, the hidden-from-below score keeps most of it.
+  const int row = CentreRow(X);
+  Pair low = clear;
+  Blank(&low.left, row + 5, 480);
+  Blank(&low.right, row + 5, 480);
+  const double low_plain = score(low, plain), low_below = score(low, below);
+  EXPECT_LT(low_plain, truth - 0.12);  // measured 0.445 against 0.627
+  EXPECT_GT(low_below, truth - 0.04);  // 0.616
+  // The same share hidden from above is not what the rule forgives.
+  Pair high = clear;
+  Blank(&high.left, 0, row - 5);
+  Blank(&high.right, 0, row - 5);
+  EXPECT_LT(score(high, below), score(high, plain) + 0.05);
+  EXPECT_LT(score(high, below), truth - 0.12);
+  // The penalty takes the share hidden off again.
+  below.hidden_below_penalty = 1;
+  EXPECT_LT(score(low, below), low_below);
+}
+
+TEST(VerifyScoreOptions, ChecksItsFields) {
+  EXPECT_TRUE(pc::VerifyScoreOptions{}.Check().ok());
+  pc::VerifyScoreOptions o;
+  o.sectors = 0;
+  EXPECT_FALSE(o.Check().ok());
+  o = {};
+  o.max_hidden_below = 0.95;
+  EXPECT_FALSE(o.Check().ok());
+  o = {};
+  o.max_hidden_below = std::nan("");
+  EXPECT_FALSE(o.Check().ok());
+  o = {};
+  o.hidden_below_penalty = -1;
+  EXPECT_NE(o.Check().message().find("hidden_below_penalty"), std::string::npos);
+  pc::GlobalSearchOptions g;
+  g.verify_score.max_hidden_below = 1;
+  EXPECT_FALSE(g.Check().ok());
+}
+
 TEST(RefineVerifiedPose, ConvergesBackFromASmallPerturbation) {
   const ag::Pose X = TruePose(Model(), ag::Vec3(-0.03, 0.02, 0.40), 0.6);
   const Pair p = Images(X);
@@ -108,12 +184,12 @@ TEST(RefineVerifiedPose, ConvergesBackFromASmallPerturbation) {
   o.min_step_px = 0.25;
   const pc::GlobalSearchOptions g;
   int converged = 0;
-  const double offsets[4][4] = {{1.5, -1, 0.003, 1.5}, {-1.5, 1, -0.003, -1.5},
-                                {1, 1.5, 0.002, 2}, {-1, -1.5, -0.002, -2}};
+  const double offsets[4][4] = {
+      {1.5, -1, 0.003, 1.5}, {-1.5, 1, -0.003, -1.5}, {1, 1.5, 0.002, 2}, {-1, -1.5, -0.002, -2}};
   for (const auto& d : offsets) {
     const ag::Pose X0 = Perturb(X, d[0], d[1], d[2], ag::Vec3(1, 1, 0), d[3] * M_PI / 180);
     auto r = pc::RefineVerifiedPose(Model(), Rig(), p.left, p.right, X0, g.verify_raster,
-                                    g.verify_sectors, g.verify_drop_sectors, o);
+                                    g.verify_score, o);
     ASSERT_TRUE(r.ok()) << r.status().ToString();
     EXPECT_GE(r->score, r->initial_score);
     EXPECT_NEAR(r->score, Verified(p, r->X_LO), 1e-12) << "the score of the returned pose";
@@ -131,7 +207,7 @@ TEST(RefineVerifiedPose, OffLeavesThePoseAndChecksItsOptions) {
   const pc::GlobalSearchOptions g;
   const ag::Pose X0 = Perturb(X, 2, 0, 0, ag::Vec3::UnitX(), 0);
   auto r = pc::RefineVerifiedPose(Model(), Rig(), p.left, p.right, X0, g.verify_raster,
-                                  g.verify_sectors, g.verify_drop_sectors, {});
+                                  g.verify_score, {});
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->evaluations, 0);
   EXPECT_TRUE(r->X_LO.isApprox(X0));
@@ -151,9 +227,11 @@ TEST(RefineVerifiedPose, OffLeavesThePoseAndChecksItsOptions) {
   go = {};
   go.yaw_verify_separation_deg = -1;
   EXPECT_FALSE(go.Check().ok());
-  EXPECT_FALSE(pc::RefineVerifiedPose(Model(), Rig(), p.left, p.right, X0, g.verify_raster, 8, 8,
-                                      {})
-                   .ok());
+  pc::VerifyScoreOptions all_dropped;
+  all_dropped.drop_sectors = all_dropped.sectors;
+  EXPECT_FALSE(
+      pc::RefineVerifiedPose(Model(), Rig(), p.left, p.right, X0, g.verify_raster, all_dropped, {})
+          .ok());
 }
 
 // The handle beside the body (seen in profile, turned up to 30 deg towards
@@ -173,4 +251,33 @@ TEST(GlobalSearch, FindsTheMugAndTheHandleSide) {
     const double c = r->best.X_LO.linear().col(0).dot(X.linear().col(0));
     EXPECT_GT(c, std::cos(20 * M_PI / 180)) << "yaw " << yaw_deg;
   }
+}
+
+// Two grid distances only (0.25 and 0.65 m) and the mug between them: the
+// bisections add hypotheses at the distances between, whose coarse response
+// (of the contour at the mug's own scale) is higher.
+TEST(GlobalSearch, DistanceBisectionsMatchTheScaleBetweenGridDistances) {
+  const ag::Pose X = TruePose(Model(), ag::Vec3(0.01, 0.0, 0.38), 0.5);
+  const Pair p = Images(X);
+  pc::GlobalSearchOptions o;
+  o.distance_steps = 2;
+  o.distance_bisections = 0;
+  auto r0 = pc::GlobalSearch(Model(), Rig(), p.left, p.right, UpL(), o);
+  o.distance_bisections = 4;
+  auto r4 = pc::GlobalSearch(Model(), Rig(), p.left, p.right, UpL(), o);
+  ASSERT_TRUE(r0.ok()) << r0.status().ToString();
+  ASSERT_TRUE(r4.ok()) << r4.status().ToString();
+  EXPECT_EQ(r0->coarse_contours, 2 * r0->patches);
+  // Per patch at most two local maxima (a tie), each 2 hypotheses a bisection.
+  EXPECT_GT(r4->coarse_contours, r0->coarse_contours);
+  EXPECT_LE(r4->coarse_contours, r0->coarse_contours + r0->patches * 2 * 2 * 4);
+  const auto best_coarse = [](const pc::GlobalSearchResult& r) {
+    double best = 0;
+    for (const auto& c : r.candidates) best = std::max(best, c.coarse_score);
+    return best;
+  };
+  EXPECT_GT(best_coarse(*r4), best_coarse(*r0) + 0.02);
+  EXPECT_LT(CentreErrorM(r4->best.X_LO, X), 0.01);
+  o.distance_bisections = 9;
+  EXPECT_FALSE(o.Check().ok());
 }
