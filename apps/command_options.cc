@@ -6,6 +6,7 @@
 
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/eval/report.h"
 #include "autograsp/eval/shard.h"
 #include "autograsp/perception/camera/threads.h"
 #include "autograsp/perception/learned/orientation_cnn.h"
@@ -15,6 +16,19 @@ namespace autograsp::apps {
 int Fail(const Status& s) {
   std::fprintf(stderr, "autograsp: %s\n", s.ToString().c_str());
   return 1;
+}
+
+int FailedTrials(const std::vector<eval::TrialRecord>& trials) {
+  int failed = 0;
+  for (const eval::TrialRecord& t : trials) failed += t.success ? 0 : 1;
+  return failed;
+}
+
+int TrialsExitStatus(const std::vector<eval::TrialRecord>& trials, const char* what) {
+  const int failed = FailedTrials(trials);
+  if (failed == 0) return 0;
+  std::fprintf(stderr, "%d of %zu %s failed: exit status 3\n", failed, trials.size(), what);
+  return 3;
 }
 
 bool StderrIsTerminal() { return isatty(fileno(stderr)); }

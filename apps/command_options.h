@@ -2,6 +2,7 @@
 // Options and helpers that several `autograsp` subcommands share.
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "autograsp/common/status.h"
 #include "autograsp/sim/sim_options.h"
@@ -10,12 +11,20 @@ namespace autograsp::eval {
 struct PickPlaceTrialOptions;
 struct PickPlaceSuiteOptions;
 struct Shard;
+struct TrialRecord;
 }  // namespace autograsp::eval
 
 namespace autograsp::apps {
 
 /// Prints "autograsp: <status>" on stderr; returns the exit status 1.
 int Fail(const Status& s);
+
+/// Number of failed trials (success false).
+int FailedTrials(const std::vector<eval::TrialRecord>& trials);
+
+/// An eval's exit status: 0 if every trial succeeded, else 3 (a result, not
+/// an error: errors exit 1 or 2), with "N of M <what> failed" on stderr.
+int TrialsExitStatus(const std::vector<eval::TrialRecord>& trials, const char* what);
 
 /// True if stderr is a terminal: long runs show progress there only then.
 bool StderrIsTerminal();

@@ -1,5 +1,5 @@
 // autograsp eval mug-convergence: paper 000 Fig. 9, the local search's
-// convergence against its start offset.
+// convergence against its start offset; exit status 3 if a try did not converge.
 #include <cstdio>
 #include <memory>
 
@@ -49,7 +49,7 @@ Command AddEvalMugConvergenceCommand(CLI::App& eval) {
                 r->convergence_at_half_diameter);
     std::printf("wrote %s/convergence.csv, convergence.png, summary.json, trials.jsonl\n",
                 s->out.c_str());
-    return 0;
+    return TrialsExitStatus(r->report.trials, "tries (not converged)");
   };
   return command;
 }

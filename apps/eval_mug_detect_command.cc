@@ -1,5 +1,6 @@
 // autograsp eval mug-detect: paper 000 Sec. V-A, the stereo contour mug
-// detector on rendered cluttered tables (precision, recall, PR curve).
+// detector on rendered cluttered tables (precision, recall, PR curve); exit
+// status 3 if an image failed.
 #include <cstdio>
 #include <memory>
 
@@ -96,7 +97,7 @@ Command AddEvalMugDetectCommand(CLI::App& eval) {
         md.threshold, r->precision_at_threshold, r->recall_at_threshold, r->average_precision,
         r->images_with_mug, md.shard.Size(md.images));
     std::printf("wrote %s/pr_curve.csv, pr_curve.png, summary.json, trials.jsonl\n", out.c_str());
-    return 0;
+    return TrialsExitStatus(r->report.trials, "images (misses or false detections)");
   };
   return command;
 }

@@ -1,5 +1,6 @@
 // autograsp eval mug-track: paper 000 Sec. III-C, detection -> tracking ->
-// giving up, through rendered stereo sequences of a moving mug.
+// giving up, through rendered stereo sequences of a moving mug; exit status 3
+// if a sequence failed.
 #include <cstdio>
 #include <memory>
 
@@ -52,11 +53,10 @@ Command AddEvalMugTrackCommand(CLI::App& eval) {
     const Status w = eval::WriteSuiteReport(out, *r);
     if (!w.ok()) return Fail(w);
     std::printf("%s\n", eval::SummaryJson(*r).c_str());
-    int ok = 0;
-    for (const auto& t : r->trials) ok += t.success ? 1 : 0;
+    const int ok = static_cast<int>(r->trials.size()) - FailedTrials(r->trials);
     std::printf("%d of %zu sequences tracked\nwrote %s/summary.json, trials.jsonl\n", ok,
                 r->trials.size(), out.c_str());
-    return 0;
+    return TrialsExitStatus(r->trials, "sequences");
   };
   return command;
 }

@@ -1,5 +1,6 @@
 // autograsp eval orientation: paper 002 Sec. 3.3, the orientation estimators
-// (image moments, the CNN and optionally a second CNN) on fresh renders.
+// (image moments, the CNN and optionally a second CNN) on fresh renders; exit
+// status 3 if an estimator gave no angle for a sample.
 #include <cstdio>
 #include <memory>
 
@@ -46,7 +47,7 @@ Command AddEvalOrientationCommand(CLI::App& eval) {
     if (!w.ok()) return Fail(w);
     std::printf("%s\n", eval::SummaryJson(*r).c_str());
     std::printf("wrote %s/summary.json and %s/trials.jsonl\n", s->out.c_str(), s->out.c_str());
-    return 0;
+    return TrialsExitStatus(r->trials, "samples (an estimator gave no angle)");
   };
   return command;
 }

@@ -24,8 +24,7 @@ Command AddReportMergeCommand(CLI::App& report) {
       "trials.jsonl, equal to the unsharded run's apart from wall-clock times");
   CLI::App* cmd = command.app;
   cmd->add_option("--out", s->out, "output directory of the merged report")->required();
-  cmd->add_option("shards", s->shards, "the shards' output directories, one per shard")
-      ->required();
+  cmd->add_option("shards", s->shards, "the shards' output directories, one per shard")->required();
   command.run = [s](const std::string&) {
     std::vector<eval::SuiteReport> reports;
     for (const std::string& dir : s->shards) {
@@ -35,16 +34,16 @@ Command AddReportMergeCommand(CLI::App& report) {
     }
     Result<eval::SuiteReport> merged = eval::MergeShardReports(reports, s->shards);
     if (!merged.ok()) return Fail(merged.status());
-    int failed = 0;
-    for (const eval::TrialRecord& t : merged->trials) failed += t.success ? 0 : 1;
+    const int failed = FailedTrials(merged->trials);
     const std::string suite = merged->suite;
     const size_t trials = merged->trials.size();
     if (const Status w = eval::FinishMergedReport(std::move(merged).value(), s->out); !w.ok()) {
       return Fail(w);
     }
-    std::printf("merged %zu shards of %s: %zu trials, %d failed; wrote %s/summary.json and "
-                "%s/trials.jsonl\n",
-                s->shards.size(), suite.c_str(), trials, failed, s->out.c_str(), s->out.c_str());
+    std::printf(
+        "merged %zu shards of %s: %zu trials, %d failed; wrote %s/summary.json and "
+        "%s/trials.jsonl\n",
+        s->shards.size(), suite.c_str(), trials, failed, s->out.c_str(), s->out.c_str());
     return failed == 0 ? 0 : 3;
   };
   return command;
