@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "autograsp/common/progress.h"
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/report.h"
@@ -16,6 +17,12 @@ namespace autograsp::apps {
 int Fail(const Status& s) {
   std::fprintf(stderr, "autograsp: %s\n", s.ToString().c_str());
   return 1;
+}
+
+std::unique_ptr<ProgressReporter> MakeProgress(const char* unit, int total) {
+  ProgressReporter::Options o;
+  o.terminal = StderrIsTerminal();
+  return std::make_unique<ProgressReporter>(unit, total, o);
 }
 
 int FailedTrials(const std::vector<eval::TrialRecord>& trials) {

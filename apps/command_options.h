@@ -1,11 +1,16 @@
 #pragma once
 // Options and helpers that several `autograsp` subcommands share.
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "autograsp/common/status.h"
 #include "autograsp/sim/sim_options.h"
+
+namespace autograsp {
+class ProgressReporter;
+}  // namespace autograsp
 
 namespace autograsp::eval {
 struct PickPlaceTrialOptions;
@@ -26,8 +31,12 @@ int FailedTrials(const std::vector<eval::TrialRecord>& trials);
 /// an error: errors exit 1 or 2), with "N of M <what> failed" on stderr.
 int TrialsExitStatus(const std::vector<eval::TrialRecord>& trials, const char* what);
 
-/// True if stderr is a terminal: long runs show progress there only then.
+/// True if stderr is a terminal: long runs rewrite one progress line there,
+/// and log plain progress lines otherwise (ProgressReporter).
 bool StderrIsTerminal();
+
+/// A ProgressReporter on stderr counting `unit`, drawn in place on a terminal.
+std::unique_ptr<ProgressReporter> MakeProgress(const char* unit, int total);
 
 /// Stage timings are one core's CPU time: OpenCV and libtorch run on the
 /// calling thread only.

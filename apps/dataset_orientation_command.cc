@@ -5,6 +5,7 @@
 
 #include "apps/command_options.h"
 #include "apps/commands.h"
+#include "autograsp/common/progress.h"
 #include "autograsp/sim/scenarios/orientation_dataset.h"
 
 namespace autograsp::apps {
@@ -30,10 +31,10 @@ Command AddDatasetOrientationCommand(CLI::App& dataset) {
     o.seed = s->seed;
     o.out_dir = s->out;
     o.scene.root_dir = root;
-    const bool tty = StderrIsTerminal();
-    const Status g = sim::scenarios::GenerateOrientationDataset(o, [&](int done, int total) {
-      if (tty && (done % 100 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
-    });
+    auto progress = MakeProgress("images", o.num_samples);
+    const Status g = sim::scenarios::GenerateOrientationDataset(
+        o, [&](int done, int /*total*/) { progress->Update(done); });
+    progress->Finish();
     if (!g.ok()) return Fail(g);
     std::printf("wrote %d images and %s/labels.csv\n", s->n, s->out.c_str());
     return 0;

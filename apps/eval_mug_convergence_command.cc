@@ -6,6 +6,7 @@
 #include "apps/command_options.h"
 #include "apps/commands.h"
 #include "apps/mug_eval_options.h"
+#include "autograsp/common/progress.h"
 #include "autograsp/eval/mug_convergence.h"
 
 namespace autograsp::apps {
@@ -36,10 +37,13 @@ Command AddEvalMugConvergenceCommand(CLI::App& eval) {
     mo.trials_per_cell = s->per_cell;
     mo.calibration = s->calibration;
     mo.shard = s->shard;
-    const bool tty = StderrIsTerminal();
+    // The clock starts now; the run reports its total with its first report.
+    auto progress = MakeProgress("tries", 1);
     auto r = eval::RunMugConvergence(mo, [&](int done, int total) {
-      if (tty && (done % 50 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
+      progress->SetTotal(total);
+      progress->Update(done);
     });
+    progress->Finish();
     if (!r.ok()) return Fail(r.status());
     const Status w = eval::WriteMugConvergence(s->out, *r, mo.cup_diameter_m);
     if (!w.ok()) return Fail(w);

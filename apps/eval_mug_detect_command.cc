@@ -8,6 +8,7 @@
 #include "apps/commands.h"
 #include "apps/mug_eval_options.h"
 #include "autograsp/common/files.h"
+#include "autograsp/common/progress.h"
 #include "autograsp/eval/mug_detect.h"
 
 namespace autograsp::apps {
@@ -83,10 +84,13 @@ Command AddEvalMugDetectCommand(CLI::App& eval) {
     // Fail before the run, not after it, if the output cannot be written.
     if (const Status c = CreateDirectories(out); !c.ok()) return Fail(c);
     if (s->save_images) md.image_dir = out + "/images";
-    const bool tty = StderrIsTerminal();
+    // The clock starts now; the run reports its total with its first image.
+    auto progress = MakeProgress("images", 1);
     auto r = eval::RunMugDetect(md, [&](int done, int total) {
-      if (tty && (done % 10 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
+      progress->SetTotal(total);
+      progress->Update(done);
     });
+    progress->Finish();
     if (!r.ok()) return Fail(r.status());
     const Status w = eval::WriteMugDetect(out, *r);
     if (!w.ok()) return Fail(w);

@@ -8,6 +8,7 @@
 #include "apps/commands.h"
 #include "apps/mug_eval_options.h"
 #include "autograsp/common/files.h"
+#include "autograsp/common/progress.h"
 #include "autograsp/eval/mug_track.h"
 
 namespace autograsp::apps {
@@ -45,10 +46,13 @@ Command AddEvalMugTrackCommand(CLI::App& eval) {
     if (!InstanceErrors(s->instance_errors).enabled) UseIdealHead(&mt.scene);
     // Fail before the run, not after it, if the output cannot be written.
     if (const Status c = CreateDirectories(out); !c.ok()) return Fail(c);
-    const bool tty = StderrIsTerminal();
+    // The clock starts now; the run reports its total with its first report.
+    auto progress = MakeProgress("sequences", 1);
     auto r = eval::RunMugTrack(mt, [&](int done, int total) {
-      if (tty) std::fprintf(stderr, "[%d/%d]\n", done, total);
+      progress->SetTotal(total);
+      progress->Update(done);
     });
+    progress->Finish();
     if (!r.ok()) return Fail(r.status());
     const Status w = eval::WriteSuiteReport(out, *r);
     if (!w.ok()) return Fail(w);

@@ -6,6 +6,7 @@
 
 #include "apps/command_options.h"
 #include "apps/commands.h"
+#include "autograsp/common/progress.h"
 #include "autograsp/eval/orientation_suite.h"
 
 namespace autograsp::apps {
@@ -38,10 +39,13 @@ Command AddEvalOrientationCommand(CLI::App& eval) {
     o.scene.root_dir = root;
     o.cnns = {{"cnn", s->weights}};
     if (!s->variant.empty()) o.cnns.emplace_back("cnn_variant", s->variant);
-    const bool tty = StderrIsTerminal();
+    // The clock starts now; the run reports its total with its first report.
+    auto progress = MakeProgress("samples", 1);
     auto r = eval::RunOrientationEval(o, [&](int done, int total) {
-      if (tty && (done % 50 == 0 || done == total)) std::fprintf(stderr, "[%d/%d]\n", done, total);
+      progress->SetTotal(total);
+      progress->Update(done);
     });
+    progress->Finish();
     if (!r.ok()) return Fail(r.status());
     const Status w = eval::WriteSuiteReport(s->out, *r);
     if (!w.ok()) return Fail(w);

@@ -5,6 +5,7 @@
 
 #include "apps/command_options.h"
 #include "apps/commands.h"
+#include "autograsp/common/progress.h"
 #include "autograsp/eval/pick_place_suite.h"
 
 namespace autograsp::apps {
@@ -25,18 +26,19 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
     eval::PickPlaceSuiteOptions so;
     if (const Status d = s->suite.ToSuiteOptions(root, &so); !d.ok()) return Fail(d);
     so.shard = s->shard;
-    const bool tty = StderrIsTerminal();
     const int trials = s->shard.Size(so.trials);
     int done = 0, ok = 0;
+    auto progress = MakeProgress("trials", trials);
     auto r = eval::RunPickPlaceSuite(so, [&](const eval::TrialRecord& t) {
       ++done;
       ok += t.success ? 1 : 0;
-      if (tty) {
-        std::fprintf(stderr, "[%d/%d] seed %llu %s %s (%d ok)\n", done, trials,
-                     static_cast<unsigned long long>(t.seed), t.success ? "ok" : "FAIL",
-                     t.failure_reason.c_str(), ok);
+      if (!t.success) {
+        progress->Note("trial " + std::to_string(t.trial) + " seed " + std::to_string(t.seed) +
+                       " FAIL " + t.failure_reason);
       }
+      progress->Update(done, std::to_string(ok) + " ok");
     });
+    progress->Finish();
     if (!r.ok()) return Fail(r.status());
     std::printf("%s\n", eval::SummaryJson(*r).c_str());
     std::printf("wrote %s/summary.json and %s/trials.jsonl\n", so.out_dir.c_str(),

@@ -5,6 +5,7 @@
 
 #include "apps/command_options.h"
 #include "apps/commands.h"
+#include "autograsp/common/progress.h"
 #include "autograsp/eval/fault_sweep.h"
 
 namespace autograsp::apps {
@@ -35,17 +36,21 @@ Command AddSweepPickPlaceCommand(CLI::App& sweep) {
     o.parameter = s->param;
     o.values = s->values;
     if (const Status d = s->suite.ToSuiteOptions(root, &o.suite); !d.ok()) return Fail(d);
-    const bool tty = StderrIsTerminal();
     int done = 0;
     const int total = o.suite.trials * static_cast<int>(s->values.size());
+    auto progress = MakeProgress("trials", total);
     auto r = eval::RunSweep(o, [&](int k, const eval::TrialRecord& t) {
       ++done;
-      if (tty) {
-        std::fprintf(stderr, "[%d/%d] %s=%g seed %llu %s %s\n", done, total, s->param.c_str(),
-                     s->values[static_cast<size_t>(k)], static_cast<unsigned long long>(t.seed),
-                     t.success ? "ok" : "FAIL", t.failure_reason.c_str());
+      char value[64];
+      std::snprintf(value, sizeof value, "%s=%g", s->param.c_str(),
+                    s->values[static_cast<size_t>(k)]);
+      if (!t.success) {
+        progress->Note(std::string(value) + " trial " + std::to_string(t.trial) + " seed " +
+                       std::to_string(t.seed) + " FAIL " + t.failure_reason);
       }
+      progress->Update(done, value);
     });
+    progress->Finish();
     if (!r.ok()) return Fail(r.status());
     bool all_ok = true;
     for (const eval::SweepPoint& p : *r) {
