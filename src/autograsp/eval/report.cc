@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "autograsp/common/files.h"
+#include "autograsp/eval/summary_plot.h"
 #include "autograsp/math/statistics.h"
 
 namespace autograsp::eval {
@@ -159,6 +160,9 @@ Status WriteSuiteReport(const std::string& dir, const SuiteReport& r) {
   std::string lines;
   for (const auto& t : r.trials) lines += TrialToJsonLine(t) + "\n";
   AG_RETURN_IF_ERROR(WriteFileAtomic(dir + "/trials.jsonl", lines));
+  Result<std::string> png = SummaryPng(r);
+  if (!png.ok()) return png.status();
+  AG_RETURN_IF_ERROR(WriteFileAtomic(dir + "/summary.png", *png));
   return WriteFileAtomic(dir + "/summary.json", SummaryJson(r));
 }
 

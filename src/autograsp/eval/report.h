@@ -9,6 +9,7 @@
 ///     "shard": {"index", "count", "suite_trials"} (a shard's report only)}
 ///   DIR/trials.jsonl: one object a line: {"trial", "seed", "success", "failure_reason",
 ///     "metrics": {}, "timings_ms": {}, "sim_time_s", "wall_time_s"}
+///   DIR/summary.png: the report as a picture (summary_plot.h), for people.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -68,7 +69,8 @@ std::map<std::string, int> FailuresByReason(const std::vector<TrialRecord>& tria
 std::string TrialToJsonLine(const TrialRecord& t);
 /// summary.json text.
 std::string SummaryJson(const SuiteReport& r);
-/// Writes DIR/summary.json and DIR/trials.jsonl (each through a temporary file
-/// and a rename, so a crash leaves no half-written report). Creates DIR.
+/// Writes DIR/trials.jsonl, DIR/summary.png (summary_plot.h) and, last,
+/// DIR/summary.json (each through a temporary file and a rename, so a crash
+/// leaves no half-written report). Creates DIR.
 Status WriteSuiteReport(const std::string& dir, const SuiteReport& r);
 }  // namespace autograsp::eval
