@@ -25,14 +25,8 @@ std::unique_ptr<ProgressReporter> MakeProgress(const char* unit, int total) {
   return std::make_unique<ProgressReporter>(unit, total, o);
 }
 
-int FailedTrials(const std::vector<eval::TrialRecord>& trials) {
-  int failed = 0;
-  for (const eval::TrialRecord& t : trials) failed += t.success ? 0 : 1;
-  return failed;
-}
-
 int TrialsExitStatus(const std::vector<eval::TrialRecord>& trials, const char* what) {
-  const int failed = FailedTrials(trials);
+  const int failed = static_cast<int>(trials.size()) - eval::CountSuccesses(trials);
   if (failed == 0) return 0;
   std::fprintf(stderr, "%d of %zu %s failed: exit status 3\n", failed, trials.size(), what);
   return 3;

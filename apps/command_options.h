@@ -24,9 +24,6 @@ namespace autograsp::apps {
 /// Prints "autograsp: <status>" on stderr; returns the exit status 1.
 int Fail(const Status& s);
 
-/// Number of failed trials (success false).
-int FailedTrials(const std::vector<eval::TrialRecord>& trials);
-
 /// An eval's exit status: 0 if every trial succeeded, else 3 (a result, not
 /// an error: errors exit 1 or 2), with "N of M <what> failed" on stderr.
 int TrialsExitStatus(const std::vector<eval::TrialRecord>& trials, const char* what);

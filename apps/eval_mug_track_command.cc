@@ -57,7 +57,7 @@ Command AddEvalMugTrackCommand(CLI::App& eval) {
     const Status w = eval::WriteSuiteReport(out, *r);
     if (!w.ok()) return Fail(w);
     std::printf("%s\n", eval::SummaryJson(*r).c_str());
-    const int ok = static_cast<int>(r->trials.size()) - FailedTrials(r->trials);
+    const int ok = eval::CountSuccesses(r->trials);
     std::printf("%d of %zu sequences tracked\nwrote %s/summary.json, trials.jsonl\n", ok,
                 r->trials.size(), out.c_str());
     return TrialsExitStatus(r->trials, "sequences");

@@ -34,7 +34,8 @@ Command AddReportMergeCommand(CLI::App& report) {
     }
     Result<eval::SuiteReport> merged = eval::MergeShardReports(reports, s->shards);
     if (!merged.ok()) return Fail(merged.status());
-    const int failed = FailedTrials(merged->trials);
+    const int failed =
+        static_cast<int>(merged->trials.size()) - eval::CountSuccesses(merged->trials);
     const std::string suite = merged->suite;
     const size_t trials = merged->trials.size();
     if (const Status w = eval::FinishMergedReport(std::move(merged).value(), s->out); !w.ok()) {

@@ -35,13 +35,14 @@ fail() {
 "$here/scripts/install-deps" --slurm >/dev/null || skip "cannot install slurm-wlm, munge, jq"
 
 # Under $TMPDIR (or /tmp). munged's socket lives in here, and a Unix socket
-# path may not exceed 107 bytes: refuse a temp directory too deep for it.
-D="$(mktemp -d -t autograsp-slurm.XXXXXX)" || skip "cannot create a temporary directory"
-chmod 700 "$D"
+# path may not exceed 107 bytes: a $TMPDIR too deep for it gives way to /tmp.
+# A machine that cannot make a temporary directory is broken: that fails.
+D="$(mktemp -d -t autograsp-slurm.XXXXXX)" || fail "cannot create a temporary directory"
 if (( ${#D} + 20 > 107 )); then
   rm -rf "$D"
-  skip "temporary directory $D is too long a path for munged's socket (set TMPDIR shorter)"
+  D="$(mktemp -d -p /tmp autograsp-slurm.XXXXXX)" || fail "cannot create a directory in /tmp"
 fi
+chmod 700 "$D"
 pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "autograsp/common/files.h"
+#include "autograsp/eval/plot_internal.h"
 #include "autograsp/math/statistics.h"
 
 namespace autograsp::eval {
@@ -32,9 +33,9 @@ SweepPoint Point(double value, const SuiteReport& r) {
   SweepPoint p;
   p.value = value;
   p.trials = static_cast<int>(r.trials.size());
+  p.successes = CountSuccesses(r.trials);
   std::vector<double> pos;
   for (const TrialRecord& t : r.trials) {
-    p.successes += t.success ? 1 : 0;
     if (auto it = t.metrics.find("position_error_mm"); it != t.metrics.end()) {
       pos.insert(pos.end(), it->second.begin(), it->second.end());
     }
@@ -65,8 +66,7 @@ std::string SweepJson(const SweepOptions& o, const SweepParameter& param,
     e["successes"] = p.successes;
     e["success_rate"] = p.trials > 0 ? static_cast<double>(p.successes) / p.trials : 0.0;
     e["wilson95"] = {p.wilson_lo, p.wilson_hi};
-    e["position_error_mm"] = {{"mean", p.position_error_mm_mean},
-                              {"p95", p.position_error_mm_p95}};
+    e["position_error_mm"] = {{"mean", p.position_error_mm_mean}, {"p95", p.position_error_mm_p95}};
     e["failures_by_reason"] = p.failures_by_reason;
     pts.push_back(e);
   }
@@ -93,7 +93,7 @@ Status WriteSweepPlot(const std::string& path, const SweepParameter& param,
   };
   const cv::Scalar black(0, 0, 0), grey(225, 225, 225), blue(200, 80, 0), red(40, 40, 210);
   const auto text = [&](const std::string& s, cv::Point at, double scale = 0.45) {
-    cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, black, 1, cv::LINE_AA);
+    internal::PutLabel(&img, s, at, scale);
   };
   for (int panel = 0; panel < 2; ++panel) {
     const int top = top0 + panel * (panel_h + gap), bottom = top + panel_h;
@@ -122,8 +122,8 @@ Status WriteSweepPlot(const std::string& path, const SweepParameter& param,
         cv::line(img, cv::Point(q.x - 5, Y(p.wilson_lo)), cv::Point(q.x + 5, Y(p.wilson_lo)), blue);
         cv::line(img, cv::Point(q.x - 5, Y(p.wilson_hi)), cv::Point(q.x + 5, Y(p.wilson_hi)), blue);
       } else if (std::isfinite(p.position_error_mm_p95)) {
-        cv::drawMarker(img, cv::Point(q.x, Y(p.position_error_mm_p95)), red, cv::MARKER_TILTED_CROSS,
-                       8, 1, cv::LINE_AA);
+        cv::drawMarker(img, cv::Point(q.x, Y(p.position_error_mm_p95)), red,
+                       cv::MARKER_TILTED_CROSS, 8, 1, cv::LINE_AA);
       }
       if (prev.x >= 0) cv::line(img, prev, q, panel == 0 ? blue : red, 2, cv::LINE_AA);
       cv::circle(img, q, 4, panel == 0 ? blue : red, -1, cv::LINE_AA);
@@ -134,9 +134,7 @@ Status WriteSweepPlot(const std::string& path, const SweepParameter& param,
          cv::Point(x0, top - 8));
   }
   text("pick-place sweep: " + param.name + " (" + param.unit + ")", cv::Point(10, 22), 0.55);
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", img, png)) return Internal(path + ": PNG encoding failed");
-  return WriteFileAtomic(path, std::string(png.begin(), png.end()));
+  return internal::WritePng(path, img);
 }
 
 /// Every kind of streamed sensor of the trial world.
@@ -164,8 +162,8 @@ const std::vector<SweepParameter>& PickPlaceSweepParameters() {
          for (sim::SensorStreamOptions* s : Streams(o)) s->drop_probability = v;
        }},
       {"mount-error-mm", "mm",
-       "every camera mount moved this far (random direction) after the robot calibrated it", 0,
-       100, [](double v, PickPlaceSuiteOptions* o) { o->trial.faults.extra_mount_error_m = v / 1000; }},
+       "every camera mount moved this far (random direction) after the robot calibrated it", 0, 100,
+       [](double v, PickPlaceSuiteOptions* o) { o->trial.faults.extra_mount_error_m = v / 1000; }},
       {"encoder-noise-mrad", "mrad", "Gaussian noise on every joint reading", 0, 100,
        [](double v, PickPlaceSuiteOptions* o) { o->trial.faults.encoder_noise_rad = v / 1000; }},
       {"joint-friction-nm", "N m", "dry friction on every arm joint", 0, 100,
@@ -175,8 +173,8 @@ const std::vector<SweepParameter>& PickPlaceSweepParameters() {
       {"image-latency-ms", "ms", "every camera frame shows the world as it was this long ago", 0,
        500, [](double v, PickPlaceSuiteOptions* o) { o->trial.faults.image_latency_s = v / 1000; }},
       {"dead-finger", "actuator index",
-       "the hand motor of this index takes no command (-1: none; a jaw's fingers are 0 and 1)",
-       -1, 31,
+       "the hand motor of this index takes no command (-1: none; a jaw's fingers are 0 and 1)", -1,
+       31,
        [](double v, PickPlaceSuiteOptions* o) {
          o->trial.faults.dead_hand_actuator = static_cast<int>(v);
        }},
@@ -187,8 +185,8 @@ const std::vector<SweepParameter>& PickPlaceSweepParameters() {
       {"friction-scale", "x nominal",
        "every item's true sliding friction (instance errors: 0.5-1.2)", 0.05, 5,
        [](double v, PickPlaceSuiteOptions* o) {
-         o->trial.instance_errors.friction_scale_min =
-             o->trial.instance_errors.friction_scale_max = v;
+         o->trial.instance_errors.friction_scale_min = o->trial.instance_errors.friction_scale_max =
+             v;
        }},
   };
   return params;
@@ -219,7 +217,8 @@ Status SweepOptions::Check() const {
   }
   if (p->name == "mass-scale" || p->name == "friction-scale") {
     if (!suite.trial.instance_errors.enabled) {
-      return InvalidInput("--param " + p->name + " sets the instance errors' range: it needs "
+      return InvalidInput("--param " + p->name +
+                          " sets the instance errors' range: it needs "
                           "--instance-errors on");
     }
   }

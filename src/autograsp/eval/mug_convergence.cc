@@ -15,6 +15,7 @@
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/eval/plot_internal.h"
 #include "autograsp/perception/contour/cns_image.h"
 #include "autograsp/perception/contour/mesh_edge_lut.h"
 #include "autograsp/perception/contour/mesh_model.h"
@@ -190,8 +191,7 @@ Result<MugConvergenceResult> RunMugConvergence(const MugConvergenceOptions& opti
         if (!ok) {
           t.failure_reason = "not converged: centre error " + Num(pos_err * 1000, 1) +
                              " mm, axis error " + Num(axis_err, 1) + " deg (start " +
-                             Num(angle_deg, 1) + " deg, " + Num(offset_diameter, 3) +
-                             " diameters)";
+                             Num(angle_deg, 1) + " deg, " + Num(offset_diameter, 3) + " diameters)";
         }
         t.metrics["position_error_mm"] = {pos_err * 1000};
         t.metrics["axis_error_deg"] = {axis_err};
@@ -334,10 +334,7 @@ Status WriteMugConvergence(const std::string& dir, const MugConvergenceResult& r
               cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   cv::putText(img, "translational offset / diameter", cv::Point(left, h - 8),
               cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", img, png)) return Internal("convergence.png: PNG encoding failed");
-  AG_RETURN_IF_ERROR(
-      WriteFileAtomic(dir + "/convergence.png", std::string(png.begin(), png.end())));
+  AG_RETURN_IF_ERROR(internal::WritePng(dir + "/convergence.png", img));
   return WriteSuiteReport(dir, result.report);
 }
 

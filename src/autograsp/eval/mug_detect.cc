@@ -19,6 +19,7 @@
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/head_calibration.h"
 #include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/eval/plot_internal.h"
 #include "autograsp/perception/contour/cns_image.h"
 #include "autograsp/perception/contour/mesh_contour.h"
 
@@ -391,9 +392,7 @@ Status WriteMugDetect(const std::string& dir, const MugDetectResult& result) {
               cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   cv::putText(img, "precision", cv::Point(2, y0 - side - 12), cv::FONT_HERSHEY_SIMPLEX, 0.5,
               cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", img, png)) return Internal("pr_curve.png: PNG encoding failed");
-  AG_RETURN_IF_ERROR(WriteFileAtomic(dir + "/pr_curve.png", std::string(png.begin(), png.end())));
+  AG_RETURN_IF_ERROR(internal::WritePng(dir + "/pr_curve.png", img));
   return WriteSuiteReport(dir, result.report);
 }
 

@@ -1,5 +1,6 @@
 #include "autograsp/eval/report.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
@@ -103,14 +104,32 @@ std::string TrialToJsonLine(const TrialRecord& t) {
   return j.dump();
 }
 
-std::string SummaryJson(const SuiteReport& r) {
-  int successes = 0;
-  std::map<std::string, std::vector<double>> metrics, timings;
-  for (const auto& t : r.trials) {
-    successes += t.success ? 1 : 0;
-    for (const auto& [k, v] : t.metrics) metrics[k].insert(metrics[k].end(), v.begin(), v.end());
-    for (const auto& [k, v] : t.timings_ms) timings[k].insert(timings[k].end(), v.begin(), v.end());
+int CountSuccesses(const std::vector<TrialRecord>& trials) {
+  return static_cast<int>(
+      std::count_if(trials.begin(), trials.end(), [](const TrialRecord& t) { return t.success; }));
+}
+
+namespace {
+MetricSamples Pool(const std::vector<TrialRecord>& trials, MetricSamples TrialRecord::*field) {
+  MetricSamples out;
+  for (const TrialRecord& t : trials) {
+    for (const auto& [k, v] : t.*field) out[k].insert(out[k].end(), v.begin(), v.end());
   }
+  return out;
+}
+}  // namespace
+
+MetricSamples PoolMetrics(const std::vector<TrialRecord>& trials) {
+  return Pool(trials, &TrialRecord::metrics);
+}
+MetricSamples PoolTimings(const std::vector<TrialRecord>& trials) {
+  return Pool(trials, &TrialRecord::timings_ms);
+}
+
+std::string SummaryJson(const SuiteReport& r) {
+  const int successes = CountSuccesses(r.trials);
+  MetricSamples metrics = PoolMetrics(r.trials);
+  const MetricSamples timings = PoolTimings(r.trials);
   for (const auto& [k, uv] : r.suite_metrics) metrics[k].push_back(uv.second);
   const int n = static_cast<int>(r.trials.size());
   ordered_json j;
@@ -148,9 +167,8 @@ std::string SummaryJson(const SuiteReport& r) {
     j["parameters"] = jp;
   }
   if (!r.shard.whole()) {
-    j["shard"] = {{"index", r.shard.index},
-                  {"count", r.shard.count},
-                  {"suite_trials", r.suite_trials}};
+    j["shard"] = {
+        {"index", r.shard.index}, {"count", r.shard.count}, {"suite_trials", r.suite_trials}};
   }
   return j.dump(2) + "\n";
 }

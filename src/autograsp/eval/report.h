@@ -62,6 +62,14 @@ struct SuiteReport {
 /// numbers replaced by '#'. "" for "".
 std::string FailureClass(const std::string& reason);
 
+/// Trials with success true.
+int CountSuccesses(const std::vector<TrialRecord>& trials);
+
+/// Every trial's samples of each metric (timings: of each stage, ms), pooled
+/// in trial order.
+MetricSamples PoolMetrics(const std::vector<TrialRecord>& trials);
+MetricSamples PoolTimings(const std::vector<TrialRecord>& trials);
+
 /// The failed trials counted by FailureClass.
 std::map<std::string, int> FailuresByReason(const std::vector<TrialRecord>& trials);
 

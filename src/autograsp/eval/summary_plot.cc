@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
 
+#include "autograsp/eval/plot_internal.h"
 #include "autograsp/math/statistics.h"
 
 namespace autograsp::eval {
@@ -24,27 +22,17 @@ std::string Fmt(const char* f, double v) {
   return b;
 }
 
-void Text(cv::Mat* img, const std::string& s, cv::Point at, double scale = 0.45) {
-  cv::putText(*img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, kBlack, 1, cv::LINE_AA);
-}
-
-// Every trial's finite samples of each metric (or timing).
-std::map<std::string, std::vector<double>> Pooled(const std::vector<TrialRecord>& trials,
-                                                  bool timings) {
-  std::map<std::string, std::vector<double>> out;
-  for (const TrialRecord& t : trials) {
-    for (const auto& [name, v] : timings ? t.timings_ms : t.metrics) {
-      for (double x : v) {
-        if (std::isfinite(x)) out[name].push_back(x);
-      }
-    }
+// The pooled samples without the non-finite ones.
+MetricSamples Finite(MetricSamples pooled) {
+  for (auto& [name, v] : pooled) {
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }),
+            v.end());
   }
-  return out;
+  return pooled;
 }
 
 // The metrics to draw: at least two samples, not all equal; physical units first.
-std::vector<std::string> ChooseMetrics(const SuiteReport& r,
-                                       const std::map<std::string, std::vector<double>>& pooled) {
+std::vector<std::string> ChooseMetrics(const SuiteReport& r, const MetricSamples& pooled) {
   std::vector<std::pair<int, std::string>> ranked;
   for (const auto& [name, v] : pooled) {
     if (v.size() < 2 ||
@@ -92,30 +80,36 @@ void Histogram(cv::Mat* img, const cv::Rect& box, const std::string& title,
                   cv::Point(box.x + static_cast<int>((b + 1) * bw) - 1, box.y + box.height - 1),
                   kBlue, cv::FILLED);
   }
-  Text(img, title, cv::Point(box.x, box.y - 6), 0.42);
-  Text(img, stats,
-       cv::Point(box.x + box.width / 2 - 4 * static_cast<int>(stats.size()),
-                 box.y + box.height + 14),
-       0.38);
-  Text(img, Fmt("%.4g", lo), cv::Point(box.x, box.y + box.height + 14), 0.38);
+  internal::PutLabel(img, title, cv::Point(box.x, box.y - 6), 0.42);
+  internal::PutLabel(img, stats,
+                     cv::Point(box.x + box.width / 2 - 4 * static_cast<int>(stats.size()),
+                               box.y + box.height + 14),
+                     0.38);
+  internal::PutLabel(img, Fmt("%.4g", lo), cv::Point(box.x, box.y + box.height + 14), 0.38);
   const std::string right = Fmt("%.4g", hi);
-  Text(img, right,
-       cv::Point(box.x + box.width - 8 * static_cast<int>(right.size()), box.y + box.height + 14),
-       0.38);
+  internal::PutLabel(
+      img, right,
+      cv::Point(box.x + box.width - 8 * static_cast<int>(right.size()), box.y + box.height + 14),
+      0.38);
 }
 
 }  // namespace
 
 Result<std::string> SummaryPng(const SuiteReport& r) {
-  const auto metrics = Pooled(r.trials, false);
-  const auto timings = Pooled(r.trials, true);
+  const MetricSamples metrics = Finite(PoolMetrics(r.trials));
+  const MetricSamples timings = Finite(PoolTimings(r.trials));
   const std::vector<std::string> chosen = ChooseMetrics(r, metrics);
   // Stages by median time, longest first, at most 10.
-  std::vector<std::pair<double, std::string>> stages;
+  struct Stage {
+    std::string name;
+    SampleSummary time;
+  };
+  std::vector<Stage> stages;
   for (const auto& [name, v] : timings) {
-    if (!v.empty()) stages.push_back({Summarize(v).median, name});
+    if (!v.empty()) stages.push_back({name, Summarize(v)});
   }
-  std::sort(stages.rbegin(), stages.rend());
+  std::stable_sort(stages.begin(), stages.end(),
+                   [](const Stage& a, const Stage& b) { return a.time.median > b.time.median; });
   if (stages.size() > 10) stages.resize(10);
 
   const int hist_rows = (static_cast<int>(chosen.size()) + 1) / 2;
@@ -125,16 +119,16 @@ Result<std::string> SummaryPng(const SuiteReport& r) {
   cv::Mat img(height, L::kWidth, CV_8UC3, cv::Scalar(255, 255, 255));
 
   // Success rate and its interval.
-  int successes = 0;
-  for (const TrialRecord& t : r.trials) successes += t.success ? 1 : 0;
+  const int successes = CountSuccesses(r.trials);
   const int n = static_cast<int>(r.trials.size());
   const double rate = n > 0 ? static_cast<double>(successes) / n : 0;
   const auto [lo, hi] = Wilson95(successes, n);
-  Text(&img,
-       r.suite + ", seed " + std::to_string(r.seed) + ": " + std::to_string(successes) + " / " +
-           std::to_string(n) + " trials succeeded" + Fmt(" (%.3f;", rate) +
-           Fmt(" Wilson 95 %%: %.3f", lo) + Fmt("-%.3f)", hi),
-       cv::Point(L::kBarX0, 30), 0.55);
+  internal::PutLabel(&img,
+                     r.suite + ", seed " + std::to_string(r.seed) + ": " +
+                         std::to_string(successes) + " / " + std::to_string(n) +
+                         " trials succeeded" + Fmt(" (%.3f;", rate) +
+                         Fmt(" Wilson 95 %%: %.3f", lo) + Fmt("-%.3f)", hi),
+                     cv::Point(L::kBarX0, 30), 0.55);
   const int bar_top = L::kBarMidRow - 12, bar_bottom = L::kBarMidRow + 12;
   const auto X = [](double f) {
     return L::kBarX0 + static_cast<int>(std::lround(f * L::kBarLength));
@@ -149,8 +143,8 @@ Result<std::string> SummaryPng(const SuiteReport& r) {
   for (double f : {lo, hi}) {
     cv::line(img, cv::Point(X(f), bar_bottom + 3), cv::Point(X(f), bar_bottom + 13), kBlack, 2);
   }
-  Text(&img, "0", cv::Point(L::kBarX0 - 4, bar_bottom + 30), 0.4);
-  Text(&img, "1", cv::Point(X(1.0) - 4, bar_bottom + 30), 0.4);
+  internal::PutLabel(&img, "0", cv::Point(L::kBarX0 - 4, bar_bottom + 30), 0.4);
+  internal::PutLabel(&img, "1", cv::Point(X(1.0) - 4, bar_bottom + 30), 0.4);
 
   // Metric histograms, two a row.
   for (size_t k = 0; k < chosen.size(); ++k) {
@@ -169,22 +163,22 @@ Result<std::string> SummaryPng(const SuiteReport& r) {
   }
 
   // Stage timings.
-  Text(&img, stages.empty() ? "no stage timings" : "stage timings, ms: median (bar), p95",
-       cv::Point(L::kBarX0, timing_top + 10), 0.45);
-  const double longest = stages.empty() ? 1 : std::max(1e-9, stages.front().first);
+  internal::PutLabel(&img,
+                     stages.empty() ? "no stage timings" : "stage timings, ms: median (bar), p95",
+                     cv::Point(L::kBarX0, timing_top + 10), 0.45);
+  const double longest = stages.empty() ? 1 : std::max(1e-9, stages.front().time.median);
   for (size_t k = 0; k < stages.size(); ++k) {
-    const auto& [median, name] = stages[k];
+    const auto& [name, time] = stages[k];
+    const double median = time.median;
     const int y = timing_top + 24 + 24 * static_cast<int>(k);
     const int len = static_cast<int>(std::lround(median / longest * 360));
     cv::rectangle(img, cv::Point(L::kBarX0 + 200, y),
                   cv::Point(L::kBarX0 + 200 + std::max(1, len), y + 16), kRed, cv::FILLED);
-    Text(&img, name, cv::Point(L::kBarX0, y + 13), 0.4);
-    Text(&img, Fmt("%.3g", median) + Fmt(" (p95 %.3g)", Summarize(timings.at(name)).p95),
-         cv::Point(L::kBarX0 + 210 + std::max(1, len), y + 13), 0.4);
+    internal::PutLabel(&img, name, cv::Point(L::kBarX0, y + 13), 0.4);
+    internal::PutLabel(&img, Fmt("%.3g", median) + Fmt(" (p95 %.3g)", time.p95),
+                       cv::Point(L::kBarX0 + 210 + std::max(1, len), y + 13), 0.4);
   }
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", img, png)) return Internal("summary.png: PNG encoding failed");
-  return std::string(png.begin(), png.end());
+  return internal::EncodePng(img, "summary.png");
 }
 
 }  // namespace autograsp::eval
