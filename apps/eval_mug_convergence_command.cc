@@ -51,8 +51,9 @@ Command AddEvalMugConvergenceCommand(CLI::App& eval) {
     std::printf("convergence at %.3f diameters (angles <= %.0f deg): %.3f\n",
                 r->summary_offset_diameter, mo.summary_max_angle_deg,
                 r->convergence_at_half_diameter);
-    std::printf("wrote %s/convergence.csv, convergence.png, summary.json, trials.jsonl\n",
-                s->out.c_str());
+    std::printf(
+        "wrote %s/convergence.csv, convergence.png, summary.json, summary.png, trials.jsonl\n",
+        s->out.c_str());
     return TrialsExitStatus(r->report.trials, "tries (not converged)");
   };
   return command;

@@ -100,7 +100,8 @@ Command AddEvalMugDetectCommand(CLI::App& eval) {
         "images with the mug)\n",
         md.threshold, r->precision_at_threshold, r->recall_at_threshold, r->average_precision,
         r->images_with_mug, md.shard.Size(md.images));
-    std::printf("wrote %s/pr_curve.csv, pr_curve.png, summary.json, trials.jsonl\n", out.c_str());
+    std::printf("wrote %s/pr_curve.csv, pr_curve.png, summary.json, summary.png, trials.jsonl\n",
+                out.c_str());
     return TrialsExitStatus(r->report.trials, "images (misses or false detections)");
   };
   return command;

@@ -58,8 +58,8 @@ Command AddEvalMugTrackCommand(CLI::App& eval) {
     if (!w.ok()) return Fail(w);
     std::printf("%s\n", eval::SummaryJson(*r).c_str());
     const int ok = eval::CountSuccesses(r->trials);
-    std::printf("%d of %zu sequences tracked\nwrote %s/summary.json, trials.jsonl\n", ok,
-                r->trials.size(), out.c_str());
+    std::printf("%d of %zu sequences tracked\nwrote %s/summary.json, summary.png, trials.jsonl\n",
+                ok, r->trials.size(), out.c_str());
     return TrialsExitStatus(r->trials, "sequences");
   };
   return command;

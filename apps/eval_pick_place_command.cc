@@ -41,7 +41,7 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
     progress->Finish();
     if (!r.ok()) return Fail(r.status());
     std::printf("%s\n", eval::SummaryJson(*r).c_str());
-    std::printf("wrote %s/summary.json and %s/trials.jsonl\n", so.out_dir.c_str(),
+    std::printf("wrote %s/summary.json, summary.png and %s/trials.jsonl\n", so.out_dir.c_str(),
                 so.out_dir.c_str());
     return ok == done ? 0 : 3;
   };

@@ -42,7 +42,7 @@ Command AddReportMergeCommand(CLI::App& report) {
       return Fail(w);
     }
     std::printf(
-        "merged %zu shards of %s: %zu trials, %d failed; wrote %s/summary.json and "
+        "merged %zu shards of %s: %zu trials, %d failed; wrote %s/summary.json, summary.png and "
         "%s/trials.jsonl\n",
         s->shards.size(), suite.c_str(), trials, failed, s->out.c_str(), s->out.c_str());
     return failed == 0 ? 0 : 3;
