@@ -43,7 +43,9 @@ void AddRobotOptions(CLI::App* cmd, RobotOptions* options) {
   cmd->add_option(
       "--robot", options->robot,
       "robot package under models/robots/ (default: the one models/scenes/pick_place.json names)");
-  cmd->add_option("--scene", options->scene, "scene description (default: the robot package's)");
+  cmd->add_option("--scene", options->scene,
+                  "scene description file, or the name of one of the robot package's "
+                  "pick-and-place scenes: default, wide (default: default)");
 }
 
 Status ApplyRobotDefaults(const std::string& root, RobotOptions* options,
@@ -51,6 +53,19 @@ Status ApplyRobotDefaults(const std::string& root, RobotOptions* options,
   auto defaults = eval::PickPlaceDefaultsForRobot(root, options->robot);
   if (!defaults.ok()) return defaults.status();
   if (options->scene.empty()) options->scene = defaults->scene;
+  // A bare name is one of the package's scenes (robot.json scenes.pick_place_NAME).
+  if (options->scene.find('/') == std::string::npos &&
+      options->scene.find(".json") == std::string::npos) {
+    auto it = defaults->named_scenes.find(options->scene);
+    if (it == defaults->named_scenes.end()) {
+      std::string known;
+      for (const auto& [name, file] : defaults->named_scenes)
+        known += (known.empty() ? "" : ", ") + name;
+      return InvalidInput("--scene " + options->scene + ": not a scene of the robot package (its " +
+                          "scenes: " + known + "; or give a scene file)");
+    }
+    options->scene = it->second;
+  }
   if (calibration != nullptr && calibration->empty()) *calibration = defaults->calibration_file;
   return Status::Ok();
 }

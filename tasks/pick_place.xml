@@ -11,7 +11,7 @@
       <LoadCalibration/>
       <Perceive attempts="3"/>
       <InspectObject item="red_box" height_m="0.30"/>
-      <ComputeGrasp item="red_box" grasp_height_m="0.038" pregrasp_height_m="0.12"/>
+      <ComputeGrasp item="red_box" place_on="green_pad" grasp_height_m="0.038" pregrasp_height_m="0.12"/>
       <Approach speed_mps="0.25" descend_speed_mps="0.06"/>
       <Grasp force_N="15" timeout_s="2"/>
       <Lift height_m="0.06"/>

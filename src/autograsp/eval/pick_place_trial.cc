@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "autograsp/common/files.h"
+#include "autograsp/common/format.h"
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/math/pose.h"
@@ -22,18 +23,27 @@ Status PickPlaceTrialOptions::Check() const {
   if (!(pixel_noise_sigma >= 0 && pixel_noise_sigma < 100)) {
     return InvalidInput("pixel_noise_sigma must be in [0, 100)");
   }
-  if (!(max_tilt_deg > 0 && max_tilt_deg < 90)) return InvalidInput("max_tilt_deg must be in (0, 90)");
+  if (!(max_tilt_deg > 0 && max_tilt_deg < 90))
+    return InvalidInput("max_tilt_deg must be in (0, 90)");
   return faults.Check();
 }
 
 std::map<std::string, std::string> PickPlaceMetricUnits() {
-  return {{"position_error_mm", "mm"},     {"orientation_error_deg", "deg"},
-          {"place_error_mm", "mm"},        {"calibration_rms_px", "px"},
-          {"baseline_error_mm", "mm"},     {"object_position_error_mm", "mm"},
-          {"hand_eye_error_mm", "mm"},     {"hand_eye_error_deg", "deg"},
-          {"limit_violations", "count"},   {"limit_peak_joint_position", "ratio"},
-          {"limit_peak_joint_velocity", "ratio"}, {"limit_peak_joint_torque", "ratio"},
-          {"limit_peak_contact_force", "ratio"},  {"limit_peak_table_speed", "ratio"}};
+  return {{"position_error_mm", "mm"},
+          {"orientation_error_deg", "deg"},
+          {"place_error_mm", "mm"},
+          {"calibration_rms_px", "px"},
+          {"baseline_error_mm", "mm"},
+          {"object_position_error_mm", "mm"},
+          {"hand_eye_error_mm", "mm"},
+          {"hand_eye_error_deg", "deg"},
+          {"limit_violations", "count"},
+          {"scene_rejected_draws", "count"},
+          {"limit_peak_joint_position", "ratio"},
+          {"limit_peak_joint_velocity", "ratio"},
+          {"limit_peak_joint_torque", "ratio"},
+          {"limit_peak_contact_force", "ratio"},
+          {"limit_peak_table_speed", "ratio"}};
 }
 
 Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root,
@@ -60,6 +70,10 @@ Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root
     }
     *value = it->second;
   }
+  for (const auto& [key, file] : d->scenes) {
+    if (key == "pick_place") out.named_scenes["default"] = file;
+    if (key.rfind("pick_place_", 0) == 0) out.named_scenes[key.substr(11)] = file;
+  }
   return out;
 }
 
@@ -70,12 +84,11 @@ Result<PickPlaceRoles> ReadPickPlaceRoles(const task::TaskTree& tree) {
     const char* port;
     std::string* role;
   };
-  const Source sources[] = {{"ComputeGrasp", "item", &roles.item},
-                            {"CarryOver", "item", &roles.item},
-                            {"Place", "item", &roles.item},
-                            {"CarryOver", "obstacle", &roles.obstacle},
-                            {"CarryOver", "target", &roles.target},
-                            {"Place", "target", &roles.target}};
+  const Source sources[] = {
+      {"ComputeGrasp", "item", &roles.item},  {"CarryOver", "item", &roles.item},
+      {"Place", "item", &roles.item},         {"CarryOver", "obstacle", &roles.obstacle},
+      {"CarryOver", "target", &roles.target}, {"ComputeGrasp", "place_on", &roles.target},
+      {"Place", "target", &roles.target}};
   Status bad;
   const std::function<void(const task::TaskNode&)> visit = [&](const task::TaskNode& n) {
     for (const Source& src : sources) {
@@ -155,6 +168,14 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   settings.keep_diagnostics = o.keep_diagnostics;
   settings.orientation_estimator = o.orientation_estimator;
   settings.orientation_weights = o.orientation_weights;
+  // The models of objects whose size the scene drew (sizes, never poses).
+  for (size_t i = 0; i < sim.scene().objects.size(); ++i) {
+    const sim::DrawnObject& drawn = sim.scene_draw().objects[i];
+    if (drawn.resized) {
+      settings.object_sizes_m[sim.scene().objects[i].name] =
+          Vec3(drawn.size_m[0], drawn.size_m[1], drawn.size_m[2]);
+    }
+  }
   task::TaskContext ctx(sim, settings);
   AG_RETURN_IF_ERROR(ctx.Initialize());
 
@@ -188,9 +209,9 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   const sim::ObjectTruth* item = truth.FindObject(roles->item);
   const sim::ObjectTruth* obstacle = truth.FindObject(roles->obstacle);
   const sim::ObjectTruth* target = truth.FindObject(roles->target);
-  for (const auto& [role, name, found] : {std::tuple{"item", &roles->item, item},
-                                          std::tuple{"obstacle", &roles->obstacle, obstacle},
-                                          std::tuple{"target", &roles->target, target}}) {
+  for (const auto& [role, name, found] :
+       {std::tuple{"item", &roles->item, item}, std::tuple{"obstacle", &roles->obstacle, obstacle},
+        std::tuple{"target", &roles->target, target}}) {
     if (!found) {
       return InvalidInput("task " + tree->source + ": the " + std::string(role) + " '" + *name +
                           "' is not an object of scene " + so.scene_path);
@@ -200,8 +221,8 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   // scored against where it stood when perceived (it has moved since).
   const std::vector<sim::PlanarPose>& placed = sim.placements();
   const sim::PlanarPose& item0 = placed[sim.scene().ObjectIndex(roles->item)];
-  const double z_item0 = truth.table_top.X_WO.translation().z() +
-                         truth.table_top.half_size_m.z() + item->box.half_size_m.z();
+  const double z_item0 = truth.table_top.X_WO.translation().z() + truth.table_top.half_size_m.z() +
+                         item->box.half_size_m.z();
   const Vec3 p_W_item0(item0.x_m, item0.y_m, z_item0);
   for (const auto& [name, perceived] : ctx.world.items) {
     const sim::ObjectTruth* o = truth.FindObject(name);
@@ -212,8 +233,7 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
     if (name != roles->item) continue;
     rec.metrics["object_position_error_mm"].push_back(err_mm);
     if (perceived.yaw_B) {
-      const double yaw_W =
-          *perceived.yaw_B + std::atan2(X_WB.linear()(1, 0), X_WB.linear()(0, 0));
+      const double yaw_W = *perceived.yaw_B + std::atan2(X_WB.linear()(1, 0), X_WB.linear()(0, 0));
       rec.metrics["orientation_error_deg"].push_back(
           PeriodicAngleDistance(yaw_W, item0.yaw_rad, M_PI) * 180 / M_PI);
     }
@@ -221,12 +241,17 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   const Vec3 d = item->box.X_WO.translation() - target->box.X_WO.translation();
   const double place_err_m = d.head<2>().norm();
   rec.metrics["place_error_mm"].push_back(place_err_m * 1e3);
+  // Draws the scene generator rejected before this trial's scene (by reason
+  // in the summary's scene_rejections).
+  int rejected = 0;
+  for (const auto& [why, n] : sim.scene_draw().rejected) rejected += n;
+  rec.metrics["scene_rejected_draws"].push_back(rejected);
 
   // Success: the task ended ok, the item rests on the target (touching it,
   // its centre over the target, at resting height), upright, and nothing
   // touched the obstacle.
-  const double rest_z = target->box.X_WO.translation().z() + target->box.half_size_m.z() +
-                        item->box.half_size_m.z();
+  const double rest_z =
+      target->box.X_WO.translation().z() + target->box.half_size_m.z() + item->box.half_size_m.z();
   const bool over_target = std::fabs(d.x()) <= target->box.half_size_m.x() &&
                            std::fabs(d.y()) <= target->box.half_size_m.y();
   const bool resting = std::fabs(item->box.X_WO.translation().z() - rest_z) < 0.005;
@@ -264,13 +289,25 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
     reason = "scoring: the item " + roles->item + " touched the obstacle " + roles->obstacle;
   } else if (truth.contacts.RobotTouched(roles->obstacle)) {
     reason = "scoring: the robot touched the obstacle " + roles->obstacle;
+    // Which link, when, and in which action (a detail after the class).
+    const auto& c = truth.contacts;
+    for (size_t k = 0; k < c.robot_touched.size(); ++k) {
+      if (c.robot_touched[k] != roles->obstacle || k >= c.robot_touched_at_s.size()) continue;
+      std::string action;
+      for (const auto& r : result.outcome.records) {
+        if (r.start_time_s <= c.robot_touched_at_s[k] && c.robot_touched_at_s[k] <= r.end_time_s) {
+          action = r.name;
+        }
+      }
+      reason += " (first with " + c.robot_touched_by[k] +
+                " at t = " + FormatFixed(c.robot_touched_at_s[k], 2) + " s" +
+                (action.empty() ? "" : ", in " + action) + ")";
+    }
   } else if (!on_target || !over_target || !resting) {
-    reason = "scoring: the item " + roles->item + " is not resting on the target " +
-             roles->target + " (centre " + std::to_string(place_err_m * 1e3) +
-             " mm from its centre)";
+    reason = "scoring: the item " + roles->item + " is not resting on the target " + roles->target +
+             " (centre " + std::to_string(place_err_m * 1e3) + " mm from its centre)";
   } else if (!upright) {
-    reason = "scoring: the item " + roles->item + " is tilted " + std::to_string(tilt_deg) +
-             " deg";
+    reason = "scoring: the item " + roles->item + " is tilted " + std::to_string(tilt_deg) + " deg";
   }
   rec.success = reason.empty();
   rec.failure_reason = reason;

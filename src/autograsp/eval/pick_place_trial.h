@@ -4,6 +4,7 @@
 /// through robot::Robot, and scoring from ground truth afterwards.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -33,7 +34,7 @@ struct PickPlaceTrialOptions {
   /// of calibration_file. The trial's record gets the calibration's metrics.
   std::string calibrate_to;
   CalibrationSessionOptions calibration;
-  double pixel_noise_sigma = 0;   ///< camera noise, intensity units (0 = off)
+  double pixel_noise_sigma = 0;  ///< camera noise, intensity units (0 = off)
   bool randomize_lighting = false;
   double frame_drop_probability = 0;  ///< injected lost camera frames, [0, 1]
   /// Lag and lost samples of the trial world's streamed sensors (encoders,
@@ -47,7 +48,7 @@ struct PickPlaceTrialOptions {
   /// moments if the weights do not load) or "moments".
   std::string orientation_estimator = "cnn";
   std::string orientation_weights = "data/orientation_cnn.pt";  ///< the CNN's weights
-  double max_tilt_deg = 10;       ///< "upright": object z within this of vertical
+  double max_tilt_deg = 10;  ///< "upright": object z within this of vertical
   Status Check() const;
 };
 
@@ -85,6 +86,10 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
 struct PickPlaceRobotDefaults {
   std::string scene;             ///< robot.json field scenes.pick_place, absolute
   std::string calibration_file;  ///< robot.json field calibrations.stereo, absolute
+  /// Every pick-and-place scene of the package by short name: "default"
+  /// (scenes.pick_place) and NAME for each field scenes.pick_place_NAME
+  /// (e.g. "wide"), absolute paths.
+  std::map<std::string, std::string> named_scenes;
 };
 
 /// Reads the defaults of the package `root`/models/robots/`robot`/robot.json;

@@ -60,8 +60,8 @@ std::string FailureClass(const std::string& reason) {
       status_code = status_code || word == StatusCodeName(static_cast<StatusCode>(c));
     }
     if (cls == "scoring") {
-      cls += ": " + next;
-    } else if (status_code || cls == "limits") {  // the limit kind
+      cls += ": " + next.substr(0, next.find(" ("));  // a detail in parentheses is not the class
+    } else if (status_code || cls == "limits") {      // the limit kind
       cls += ": " + word;
     }
   }

@@ -58,8 +58,8 @@ struct SuiteReport {
 /// The class of a failure reason, for counting failures by reason: its first
 /// ": "-separated field (the failed action, or "missed", ...); with the
 /// status code after it ("InspectObject: timeout"), the limit kind
-/// ("limits: joint_velocity"), or for "scoring" the whole second field;
-/// numbers replaced by '#'. "" for "".
+/// ("limits: joint_velocity"), or for "scoring" the second field up to a
+/// detail in parentheses; numbers replaced by '#'. "" for "".
 std::string FailureClass(const std::string& reason);
 
 /// Trials with success true.

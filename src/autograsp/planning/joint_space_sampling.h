@@ -52,10 +52,12 @@ struct SampleOptions {
   /// is r > 1 is slowed down uniformly by the factor r: its duration times r,
   /// its joint velocities over r, its geometry (the samples' q) unchanged, so
   /// its peak joint velocity equals the limit and it still starts and ends at
-  /// rest. Largest factor allowed, >= 1: a segment needing more (a path
-  /// through a singularity) is kLimitExceeded. 1 refuses every segment over a
-  /// limit (no time scaling).
-  double max_time_scale = 4.0;
+  /// rest. Largest factor allowed, >= 1: a segment needing more is
+  /// kLimitExceeded; at 20 the path runs through or next to a singularity
+  /// (the joint speed J^+ V grows without bound there), where no timing
+  /// keeps the segment's motion usable. 1 refuses every segment over a limit
+  /// (no time scaling).
+  double max_time_scale = 20.0;
   /// Redundancy resolution. Travel of the tool, m (position change plus
   /// posture_rotation_weight_m_per_rad times rotation change), over which
   /// the arm's self-motion closes 1 - 1/e of its gap to q_posture: before
@@ -107,7 +109,7 @@ struct SampleDiagnostics {
   std::vector<double> segment_time_scales;
   /// Largest |qd_i| / limit_i over the returned trajectory's samples, <= 1.
   double max_velocity_ratio = 0;
-  double elapsed_ms = 0;                        ///< wall time, ms
+  double elapsed_ms = 0;  ///< wall time, ms
 };
 
 /// Samples `path` (path time 0 .. duration) into joint space for `arm`,

@@ -1,7 +1,8 @@
 #pragma once
 /// Simulator ground truth. EVAL ONLY: the autonomy stack never sees these values
 /// (docs/design.md, "the one rule of honesty"); only sim/, scenes/ and eval/ include
-/// this file, to draw scenes, score a trial or check the sim itself. Units: metres, radians, seconds.
+/// this file, to draw scenes, score a trial or check the sim itself. Units: metres, radians,
+/// seconds.
 #include <map>
 #include <string>
 #include <utility>
@@ -13,8 +14,8 @@ namespace autograsp::sim {
 
 /// A box-shaped body: its pose in world W and its half-sizes along its own axes.
 struct BoxTruth {
-  std::string name;                 ///< MJCF body name
-  Pose X_WO = Pose::Identity();     ///< pose of the box's geom frame (its centre) in W
+  std::string name;              ///< MJCF body name
+  Pose X_WO = Pose::Identity();  ///< pose of the box's geom frame (its centre) in W
   /// Along the geom's x, y, z, m: a box's half-sizes; a cylinder's or
   /// sphere's bounding box (r, r, half-height).
   Vec3 half_size_m = Vec3::Zero();
@@ -52,7 +53,11 @@ struct ContactFlags {
   /// Pairs of objects that have touched, each pair once, names in scene order.
   std::vector<std::pair<std::string, std::string>> objects_touched;
   std::vector<std::string> robot_touched;  ///< objects any robot geom touched, in first-touch order
-  bool robot_touched_table = false;        ///< any robot geom with any table geom
+  /// For each robot_touched entry (same order): the robot body of the first
+  /// touch and its sim time, s.
+  std::vector<std::string> robot_touched_by;
+  std::vector<double> robot_touched_at_s;
+  bool robot_touched_table = false;  ///< any robot geom with any table geom
   /// Whether objects a and b (either order) have touched.
   bool ObjectsTouched(const std::string& a, const std::string& b) const;
   /// Whether the robot has touched object `name`.
@@ -90,13 +95,13 @@ struct ObjectTruth {
 
 /// The world's state as the simulator knows it, at time_s.
 struct GroundTruth {
-  double time_s = 0;             ///< sim clock, s (same clock as robot::Robot::time_s)
-  Pose X_WB = Pose::Identity();  ///< robot base frame B in W
-  Pose X_WG = Pose::Identity();  ///< gripper frame G (the tool frame: a site or a body) in W
+  double time_s = 0;                 ///< sim clock, s (same clock as robot::Robot::time_s)
+  Pose X_WB = Pose::Identity();      ///< robot base frame B in W
+  Pose X_WG = Pose::Identity();      ///< gripper frame G (the tool frame: a site or a body) in W
   std::vector<ObjectTruth> objects;  ///< every scene object, SceneConfig::objects order
-  BoxTruth table_top;            ///< the table's top slab; its top face is the support plane
+  BoxTruth table_top;                ///< the table's top slab; its top face is the support plane
   ContactFlags contacts;
-  LimitReport limits;  ///< safety limits exceeded since settling
+  LimitReport limits;                 ///< safety limits exceeded since settling
   bool chessboard_visible = false;    ///< false while hidden
   Pose X_W_board = Pose::Identity();  ///< board frame in W (see ChessboardSpec), if visible
   /// The object named `name`, or nullptr.

@@ -19,7 +19,6 @@ PlanarRegion ReadRegion(const Reader& r) {
   return g;
 }
 
-
 SceneConfig Parse(const json& root, const std::string& json_path) {
   const Reader top(root, "");
   SceneConfig c;
@@ -40,7 +39,7 @@ SceneConfig Parse(const json& root, const std::string& json_path) {
   if (objects.empty()) throw FieldError{"objects", "expected at least one object"};
   for (const Reader& o : objects) {
     const std::string& field = o.path();
-    o.CheckKnownKeys({"name", "body", "geom", "entry", "fixed", "place"});
+    o.CheckKnownKeys({"name", "body", "geom", "entry", "fixed", "place", "size_m"});
     SceneObject obj;
     obj.name = o.String("name");
     if (obj.name.empty()) throw FieldError{field + ".name", "must not be empty"};
@@ -48,8 +47,9 @@ SceneConfig Parse(const json& root, const std::string& json_path) {
       throw FieldError{field + ".name", "object '" + obj.name + "' is listed twice"};
     }
     if (o.Has("entry") == (o.Has("body") || o.Has("geom"))) {
-      throw FieldError{field, "expected either 'entry' (built from the object library) or "
-                              "'body' and 'geom' (in the MJCF)"};
+      throw FieldError{field,
+                       "expected either 'entry' (built from the object library) or "
+                       "'body' and 'geom' (in the MJCF)"};
     }
     if (o.Has("entry")) {
       obj.entry = o.String("entry");
@@ -59,15 +59,43 @@ SceneConfig Parse(const json& root, const std::string& json_path) {
         throw FieldError{"object_library", "required: object " + obj.name + " names an entry"};
       }
     } else {
-      if (o.Has("fixed")) throw FieldError{field + ".fixed", "only for objects built from an entry"};
+      if (o.Has("fixed"))
+        throw FieldError{field + ".fixed", "only for objects built from an entry"};
       obj.mjcf = ItemNames{o.String("body"), o.String("geom")};
     }
+    if (o.Has("size_m")) {
+      const Reader size = o.Child("size_m");
+      size.CheckKnownKeys({"x", "y", "z"});
+      obj.has_size_range = true;
+      const char* axes[3] = {"x", "y", "z"};
+      for (int k = 0; k < 3; ++k) {
+        std::tie(obj.size_range.lo_m[k], obj.size_range.hi_m[k]) = size.Interval(axes[k]);
+        if (!(obj.size_range.lo_m[k] > 0)) {
+          throw FieldError{size.Name(axes[k]), "expected extents > 0 m"};
+        }
+      }
+    }
     const Reader place = o.Child("place");
+    place.CheckKnownKeys({"region", "between", "along", "off_line_m", "jitter_m", "reach"});
+    if (place.Has("reach")) {
+      const Reader reach = place.Child("reach");
+      reach.CheckKnownKeys({"above_table_m", "above_top_m"});
+      if (reach.Has("above_table_m"))
+        obj.placement.reach_above_table_m = reach.Numbers("above_table_m");
+      if (reach.Has("above_top_m")) obj.placement.reach_above_top_m = reach.Numbers("above_top_m");
+      if (obj.placement.reach_above_table_m.empty() && obj.placement.reach_above_top_m.empty()) {
+        throw FieldError{reach.Name(""),
+                         "expected at least one height (above_table_m, above_top_m)"};
+      }
+    }
     if (place.Has("region") == place.Has("between")) {
       throw FieldError{field + ".place", "expected exactly one of 'region' and 'between'"};
     }
     if (place.Has("region")) {
       obj.placement.region = ReadRegion(place.Child("region"));
+      for (const char* k : {"along", "off_line_m", "jitter_m"}) {
+        if (place.Has(k)) throw FieldError{place.Name(k), "only for a 'between' placement"};
+      }
     } else {
       obj.placement.kind = PlacementRule::Kind::kBetween;
       const std::vector<std::string> two = place.Strings("between");
@@ -83,10 +111,40 @@ SceneConfig Parse(const json& root, const std::string& json_path) {
       obj.placement.between_a = two[0];
       obj.placement.between_b = two[1];
       obj.placement.jitter_m = place.NonNegative("jitter_m");
+      if (place.Has("along")) {
+        std::tie(obj.placement.along_min, obj.placement.along_max) = place.Interval("along");
+        if (obj.placement.along_min < 0 || obj.placement.along_max > 1) {
+          throw FieldError{place.Name("along"), "expected fractions in [0, 1]"};
+        }
+      }
+      if (place.Has("off_line_m")) {
+        std::tie(obj.placement.off_line_min_m, obj.placement.off_line_max_m) =
+            place.Interval("off_line_m");
+      }
     }
     c.objects.push_back(std::move(obj));
   }
 
+  if (top.Has("generator")) {
+    const Reader g = top.Child("generator");
+    c.generator.enabled = true;
+    g.CheckKnownKeys({"max_draws", "min_gap_m", "reach_joint_margin_rad", "visible_in",
+                      "visible_margin_px", "max_hidden_share"});
+    if (g.Has("max_hidden_share")) {
+      c.generator.max_hidden_share = g.NonNegative("max_hidden_share");
+      if (c.generator.max_hidden_share > 1) {
+        throw FieldError{g.Name("max_hidden_share"), "expected a share in [0, 1]"};
+      }
+    }
+    if (g.Has("visible_in")) c.generator.visible_in = g.Strings("visible_in");
+    if (g.Has("visible_margin_px"))
+      c.generator.visible_margin_px = g.NonNegative("visible_margin_px");
+    if (g.Has("max_draws")) c.generator.max_draws = g.PositiveInt("max_draws");
+    if (g.Has("min_gap_m")) c.generator.min_gap_m = g.NonNegative("min_gap_m");
+    if (g.Has("reach_joint_margin_rad")) {
+      c.generator.reach_joint_margin_rad = g.NonNegative("reach_joint_margin_rad");
+    }
+  }
   if (top.Has("object_library")) {
     c.object_library = (dir / top.String("object_library")).lexically_normal().string();
   }

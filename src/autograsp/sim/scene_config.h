@@ -28,12 +28,62 @@ struct ItemNames {
 struct PlacementRule {
   enum class Kind {
     kRegion,   ///< uniform in `region` (x, y, yaw)
-    kBetween,  ///< the midpoint of two objects listed earlier, + U(+-jitter_m) in x and y, yaw 0
+    kBetween,  ///< on or beside the segment between two objects listed earlier, yaw 0
   };
   Kind kind = Kind::kRegion;
   PlanarRegion region;
   std::string between_a, between_b;  ///< kBetween: the two objects' names
-  double jitter_m = 0;               ///< kBetween, m
+  /// kBetween: the point a + s (b - a), s ~ U[along_min, along_max] (0.5:
+  /// the midpoint), moved by o ~ U[off_line_min_m, off_line_max_m] along the
+  /// segment's left normal (W z cross (b - a), unit), then by U(+-jitter_m)
+  /// in x and then in y. Defaults: the midpoint, on the line.
+  double along_min = 0.5, along_max = 0.5;
+  double off_line_min_m = 0, off_line_max_m = 0;  ///< m
+  double jitter_m = 0;                            ///< m
+  /// Reachability the draw must have (`reach` in the file; both empty:
+  /// none): the robot's manipulator must reach, by IK from its home
+  /// posture, the tool frame G over the object's centre pointing down (G z =
+  /// -W z, G x along the object's yaw or yaw + pi; for an object of fixed
+  /// yaw, at any of 4 yaws in [0, pi) or + pi) at each of these heights of G
+  /// above the table top, m ...
+  std::vector<double> reach_above_table_m;
+  /// ... and of G above the object's own top face, m.
+  std::vector<double> reach_above_top_m;
+};
+
+/// A drawn box size: each full extent uniform in its interval, m (lo == hi
+/// is fixed). Only for objects whose geom is a box.
+struct SizeRange {
+  double lo_m[3] = {0, 0, 0};
+  double hi_m[3] = {0, 0, 0};
+};
+
+/// How the sim draws a trial's scene: up to `max_draws` draws of every
+/// object's size and place (scene order), the first that passes every check
+/// kept; a rejected draw is counted by its reason. Checks: every object's
+/// footprint inside the table top; every object in the view of the cameras
+/// `visible_in` names; footprints (bounding circles: half the
+/// diagonal of x and y) at least `min_gap_m` apart when min_gap_m > 0; each
+/// object's reach_heights_m. No draw passing within max_draws is an error
+/// naming the reasons.
+struct SceneGenerator {
+  /// The scene has a `generator`: the checks run. Without one a scene draws
+  /// once and nothing is checked (as before the generator existed).
+  bool enabled = false;
+  int max_draws = 1;                     ///< >= 1
+  double min_gap_m = 0;                  ///< m, >= 0; 0: footprints may overlap (not checked)
+  double reach_joint_margin_rad = 0.05;  ///< IK solutions this far inside the joint limits, rad
+  /// Camera roles of the robot package (e.g. "stereo_reference",
+  /// "stereo_second") whose images, at the robot's home posture, must hold
+  /// all 8 corners of every object's box at least visible_margin_px inside
+  /// the image edges (occlusion is not checked). Empty: not checked.
+  std::vector<std::string> visible_in;
+  double visible_margin_px = 8;  ///< px, >= 0
+  /// With two or more visible_in cameras: a draw is rejected when an object
+  /// is partly behind another object's silhouette in the first two of them
+  /// both, or more than this share of its points (a 3 x 3 x 3 grid over its
+  /// box) is behind one in either. [0, 1].
+  double max_hidden_share = 0.5;
 };
 
 /// One object of the scene: a name (the one the robot's object library and
@@ -48,6 +98,9 @@ struct SceneObject {
   PlacementRule placement;
   std::string entry;   ///< object library entry to build it from; empty: in the MJCF
   bool fixed = false;  ///< built objects: fixed to the table (mocap) rather than free
+  /// Drawn per trial when set (`size_m` in the file); otherwise the geom's own.
+  bool has_size_range = false;
+  SizeRange size_range;
 };
 
 /// The chessboard used for calibration. Board frame: origin at an inner corner,
@@ -69,11 +122,12 @@ struct SceneConfig {
   int image_width = 0, image_height = 0;  ///< pixels, every camera
   double settle_s = 0;                    ///< physics time to let items come to rest at start, s
 
-  std::string table_body;        ///< MJCF body holding every table geom
-  std::string table_top_geom;    ///< a box geom; its top face is the support plane
+  std::string table_body;      ///< MJCF body holding every table geom
+  std::string table_top_geom;  ///< a box geom; its top face is the support plane
   /// The objects on the table, any number, in the order their placements
   /// are drawn (a kBetween rule names objects listed before it).
   std::vector<SceneObject> objects;
+  SceneGenerator generator;  ///< `generator` in the file; defaults: one draw, no checks
   /// The object library the built objects come from (resolved against
   /// json_path's directory); empty when every object is in the MJCF.
   std::string object_library;
@@ -89,7 +143,7 @@ struct SceneConfig {
   /// Cameras fixed in the world that the scene adds to the robot's own (MJCF
   /// camera names); camera_names() lists the robot's, then these.
   std::vector<std::string> world_cameras;
-  ChessboardSpec chessboard;         ///< the calibration board
+  ChessboardSpec chessboard;  ///< the calibration board
 };
 
 /// Reads a scene description. A missing, unreadable or malformed file gives

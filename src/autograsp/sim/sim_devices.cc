@@ -17,15 +17,16 @@ double ClipToCtrlRange(const mjModel* m, int a, double u) {
 void CheckCommand(const std::string& who, robot::ControlMode expected, robot::ControlMode mode,
                   size_t expected_size, const Eigen::VectorXd& values) {
   if (mode != expected) {
-    throw UsageError(who + ": runs in " + robot::ControlModeName(expected) +
-                     " mode; a " + robot::ControlModeName(mode) + " command cannot be taken");
+    throw UsageError(who + ": runs in " + robot::ControlModeName(expected) + " mode; a " +
+                     robot::ControlModeName(mode) + " command cannot be taken");
   }
   if (static_cast<size_t>(values.size()) != expected_size) {
     throw UsageError(who + ": expected " + std::to_string(expected_size) + " values, got " +
                      std::to_string(values.size()));
   }
   if (!values.allFinite()) {
-    throw UsageError(who + ": non-finite command; hint: check the controller output before sending it");
+    throw UsageError(who +
+                     ": non-finite command; hint: check the controller output before sending it");
   }
 }
 
@@ -60,12 +61,8 @@ Named& FindDriver(const std::vector<std::unique_ptr<Named>>& drivers, const std:
   for (const auto& d : drivers) {
     if (d->name() == name) return *d;
   }
-  throw UsageError(std::string("SimWorld: no ") + kind + " '" + name + "'; the robot has: " +
-                   KnownNames(drivers));
-}
-
-Mat3 RowMajor3(const mjtNum* xmat) {
-  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(xmat);
+  throw UsageError(std::string("SimWorld: no ") + kind + " '" + name +
+                   "'; the robot has: " + KnownNames(drivers));
 }
 
 }  // namespace
@@ -133,7 +130,9 @@ const std::vector<std::string>& SimParallelJaw::actuator_names() const {
   return w_.jaw.description->actuators;
 }
 
-const std::vector<std::string>& SimParallelJaw::joint_names() const { return w_.jaw.description->joints; }
+const std::vector<std::string>& SimParallelJaw::joint_names() const {
+  return w_.jaw.description->joints;
+}
 
 void SimParallelJaw::CommandActuators(robot::ControlMode mode, const Eigen::VectorXd& values) {
   CheckCommand("SimWorld hand " + name(), control_mode(), mode, 2, values);
@@ -173,9 +172,7 @@ SimForceTorque::SimForceTorque(SimWorld::Impl& world, size_t index,
                                const SensorStreamOptions& stream)
     : StreamedDriver(world, stream), index_(index) {}
 
-const std::string& SimForceTorque::name() const {
-  return w_.ft_sensors[index_].description->name;
-}
+const std::string& SimForceTorque::name() const { return w_.ft_sensors[index_].description->name; }
 
 void SimForceTorque::Sample(Rng& rng) {
   // d->cfrc_int is current (SampleStreams ran mj_rnePostConstraint).
@@ -212,7 +209,7 @@ void SimTactile::Sample(Rng& rng) {
   s.cols = desc.cols;
   s.pressure_Pa.assign(static_cast<size_t>(desc.rows) * desc.cols, 0.0f);
   const double pitch = desc.cell_m;
-  const Mat3 R_WS = RowMajor3(d->site_xmat + 9 * t.site);
+  const Mat3 R_WS = RowMajor(d->site_xmat + 9 * t.site);
   const Vec3 p_WS(d->site_xpos + 3 * t.site);
   for (int k = 0; k < d->ncon; ++k) {
     const mjContact& c = d->contact[k];
@@ -319,8 +316,8 @@ robot::HandDriver& SimWorld::hand(const std::string& hand) {
   for (robot::HandDriver* h : impl_->hand_drivers) {
     if (h->name() == hand) return *h;
   }
-  throw UsageError("SimWorld: no hand '" + hand + "'; the robot has: " +
-                   impl_->hand_drivers.front()->name());
+  throw UsageError("SimWorld: no hand '" + hand +
+                   "'; the robot has: " + impl_->hand_drivers.front()->name());
 }
 
 robot::ForceTorqueDriver& SimWorld::ft_sensor(const std::string& sensor) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include "autograsp/common/check.h"
 #include "autograsp/sim/sim_world_internal.h"
@@ -62,10 +63,12 @@ void SimWorld::Impl::UpdateContactFlags() {
       if (!seen) contacts.object_pairs.emplace_back(a, b);
       seen = 1;
     }
-    for (auto [robot, o] : {std::pair{robot1, o2}, std::pair{robot2, o1}}) {
+    for (auto [robot, o, body] : {std::tuple{robot1, o2, b1}, std::tuple{robot2, o1, b2}}) {
       if (robot && o >= 0 && !contacts.robot_seen[o]) {
         contacts.robot_seen[o] = 1;
         contacts.robot_touched.push_back(o);
+        contacts.robot_touched_body.push_back(body);
+        contacts.robot_touched_time.push_back(d->time);
       }
     }
     if ((robot1 && b2 == table_body) || (robot2 && b1 == table_body)) {
@@ -85,7 +88,13 @@ ContactFlags SimWorld::Impl::NamedContacts() const {
   for (auto [a, b] : contacts.object_pairs) {
     f.objects_touched.emplace_back(scene.objects[a].name, scene.objects[b].name);
   }
-  for (int o : contacts.robot_touched) f.robot_touched.push_back(scene.objects[o].name);
+  for (size_t k = 0; k < contacts.robot_touched.size(); ++k) {
+    f.robot_touched.push_back(scene.objects[contacts.robot_touched[k]].name);
+    const char* body = mj_id2name(m, mjOBJ_BODY, contacts.robot_touched_body[k]);
+    f.robot_touched_by.push_back(body ? body
+                                      : "#" + std::to_string(contacts.robot_touched_body[k]));
+    f.robot_touched_at_s.push_back(contacts.robot_touched_time[k]);
+  }
   f.robot_touched_table = contacts.robot_touched_table;
   return f;
 }
@@ -173,6 +182,7 @@ Status SimWorld::Advance() {
 const SceneConfig& SimWorld::scene() const { return impl_->scene; }
 
 const std::vector<PlanarPose>& SimWorld::placements() const { return impl_->placements; }
+const SceneDraw& SimWorld::scene_draw() const { return impl_->scene_draw; }
 
 const InstanceTruth& SimWorld::ReadInstanceTruth() const { return impl_->instance; }
 

@@ -119,6 +119,9 @@ class SimWorld final : public robot::Robot {
   const InstanceTruth& ReadInstanceTruth() const;
   /// The item placements sampled from the seed. EVAL ONLY.
   const std::vector<PlanarPose>& placements() const;
+  /// The whole draw: each object's place and size (drawn or its geom's), and
+  /// the draws the scene generator rejected, by reason. EVAL ONLY.
+  const SceneDraw& scene_draw() const;
   /// The scene description this world was built from.
   const SceneConfig& scene() const;
   /// Render timings so far (diagnostics).

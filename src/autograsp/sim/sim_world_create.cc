@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <mutex>
 
-#include "autograsp/sim/sim_world_internal.h"
 #include "autograsp/sim/scene_objects_internal.h"
+#include "autograsp/sim/sim_world_internal.h"
 #include "autograsp/sim/urdf_model_internal.h"
 
 namespace autograsp::sim {
@@ -49,9 +49,9 @@ class Resolver {
   /// An object's geom: a box, cylinder (axis z) or sphere (GeomHalfExtents).
   int ItemGeom(const std::string& name, const std::string& field) {
     const int g = Id(mjOBJ_GEOM, name, field);
-    const bool primitive = g >= 0 && (m_->geom_type[g] == mjGEOM_BOX ||
-                                      m_->geom_type[g] == mjGEOM_CYLINDER ||
-                                      m_->geom_type[g] == mjGEOM_SPHERE);
+    const bool primitive =
+        g >= 0 && (m_->geom_type[g] == mjGEOM_BOX || m_->geom_type[g] == mjGEOM_CYLINDER ||
+                   m_->geom_type[g] == mjGEOM_SPHERE);
     if (g >= 0 && !primitive && status_.ok()) {
       status_ = InvalidInput("scene file " + s_.json_path + ": field '" + field + "': geom '" +
                              name + "' must be a box, cylinder or sphere");
@@ -139,7 +139,8 @@ void ResolveMultiFingerHand(Resolver& r, const mjModel* m, const robot::HandDesc
     ids.description = &fd;
     std::vector<int> joint_ids;
     for (size_t k = 0; k < fd.joints.size(); ++k) {
-      const int j = r.RobotId(mjOBJ_JOINT, fd.joints[k], rpath, ff + ".joints[" + std::to_string(k) + "]");
+      const int j =
+          r.RobotId(mjOBJ_JOINT, fd.joints[k], rpath, ff + ".joints[" + std::to_string(k) + "]");
       if (j < 0) return;
       joint_ids.push_back(j);
       ids.qadr.push_back(m->jnt_qposadr[j]);
@@ -158,9 +159,11 @@ void ResolveMultiFingerHand(Resolver& r, const mjModel* m, const robot::HandDesc
       if (m->eq_type[e] == mjEQ_JOINT && in_finger(m->eq_obj1id[e]) && in_finger(m->eq_obj2id[e])) {
         // joint1 = a1 * joint2 must be the description's coupling[i1] / coupling[i2].
         const auto index = [&](int j) {
-          return static_cast<size_t>(std::find(joint_ids.begin(), joint_ids.end(), j) - joint_ids.begin());
+          return static_cast<size_t>(std::find(joint_ids.begin(), joint_ids.end(), j) -
+                                     joint_ids.begin());
         };
-        const double expected = fd.coupling[index(m->eq_obj1id[e])] / fd.coupling[index(m->eq_obj2id[e])];
+        const double expected =
+            fd.coupling[index(m->eq_obj1id[e])] / fd.coupling[index(m->eq_obj2id[e])];
         const double a1 = m->eq_data[e * mjNEQDATA + 1];
         if (std::fabs(a1 - expected) > 1e-6) {
           const char* name = mj_id2name(m, mjOBJ_EQUALITY, e);
@@ -177,8 +180,8 @@ void ResolveMultiFingerHand(Resolver& r, const mjModel* m, const robot::HandDesc
     if (!fd.strain_sensor.empty()) {
       const auto it = std::find(fd.joints.begin(), fd.joints.end(), fd.strain_sensor);
       if (it == fd.joints.end()) {
-        r.Fail("robot", "robot description " + rpath + ", field '" + ff +
-                            ".strain_sensor': '" + fd.strain_sensor +
+        r.Fail("robot", "robot description " + rpath + ", field '" + ff + ".strain_sensor': '" +
+                            fd.strain_sensor +
                             "' is not one of the finger's joints (the gauged joint)");
         return;
       }
@@ -188,7 +191,8 @@ void ResolveMultiFingerHand(Resolver& r, const mjModel* m, const robot::HandDesc
   }
   if (!hand.spread_joint.empty()) {
     const int j = r.RobotId(mjOBJ_JOINT, hand.spread_joint, rpath, field + ".spread_joint");
-    const int a = r.RobotId(mjOBJ_ACTUATOR, hand.spread_actuator, rpath, field + ".spread_actuator");
+    const int a =
+        r.RobotId(mjOBJ_ACTUATOR, hand.spread_actuator, rpath, field + ".spread_actuator");
     if (j < 0 || a < 0) return;
     h.spread_qadr = m->jnt_qposadr[j];
     h.spread_dadr = m->jnt_dofadr[j];
@@ -247,10 +251,6 @@ size_t ChainIndex(const robot::RobotDescription& d, const std::string& name) {
     if (d.chains[i].name == name) return i;
   }
   return d.chains.size();
-}
-
-Mat3 RowMajor(const mjtNum* xmat) {
-  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(xmat);
 }
 
 /// Half-extent of box geom g along unit world direction a.
@@ -318,7 +318,8 @@ void SimWorld::Impl::ApplyInstanceErrors(const InstanceErrorOptions& o, Rng& rng
     t.camera_mount_error[i] = E;
     const Quat q_nom = QuatFromWxyz({m->cam_quat[4 * c], m->cam_quat[4 * c + 1],
                                      m->cam_quat[4 * c + 2], m->cam_quat[4 * c + 3]});
-    const Pose X_body_mj = MakePose(q_nom.normalized().toRotationMatrix(), Vec3(m->cam_pos + 3 * c));
+    const Pose X_body_mj =
+        MakePose(q_nom.normalized().toRotationMatrix(), Vec3(m->cam_pos + 3 * c));
     const Pose X_body_C = X_body_mj * MakePose(F, Vec3::Zero()) * E;
     const Pose X_body_mj_true = X_body_C * MakePose(F, Vec3::Zero());
     const Quat q_true(X_body_mj_true.linear());
@@ -358,8 +359,8 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   // ---- the robot package, then the scene's model (which includes the package's) ----
   Result<robot::RobotPackage> package = robot::LoadRobotPackage(s.robot_package);
   if (!package.ok()) {
-    return Status(package.status().code(), "scene file " + s.json_path + ": field 'robot': " +
-                                               package.status().message());
+    return Status(package.status().code(),
+                  "scene file " + s.json_path + ": field 'robot': " + package.status().message());
   }
   w.robot = std::make_unique<robot::RobotPackage>(std::move(package).value());
   Result<std::string> built = internal::BuiltObjectsMjcf(s);
@@ -411,8 +412,8 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
     if (c != w.manipulator && chain.control != robot::ControlMode::kPosition) {
       return InvalidInput("robot description " + rpath + ": field '" + field +
                           ".control': the sim drives chains other than the manipulator with "
-                          "position servos only; chain " + chain.name + " is '" +
-                          robot::ControlModeName(chain.control) + "'");
+                          "position servos only; chain " +
+                          chain.name + " is '" + robot::ControlModeName(chain.control) + "'");
     }
     ChainIds ids;
     ids.description = &chain;
@@ -432,7 +433,8 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
     w.jaw.home_m = hand.home_opening_m;
     std::array<int, 2>& pads = w.jaw.pad_geom;
     for (int i = 0; i < 2; ++i) {
-      pads[i] = r.RobotId(mjOBJ_GEOM, hand.pads[i], rpath, hand_field + ".pads[" + std::to_string(i) + "]");
+      pads[i] = r.RobotId(mjOBJ_GEOM, hand.pads[i], rpath,
+                          hand_field + ".pads[" + std::to_string(i) + "]");
       if (pads[i] >= 0 && m->geom_type[pads[i]] != mjGEOM_BOX) {
         r.Fail("robot", "finger pad " + hand.pads[i] + " must be a box geom (robot description " +
                             rpath + ")");
@@ -446,8 +448,8 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   ResolveSiteDevices(r, m, rd.tactile_arrays, rpath, "tactile_arrays", w.tactile_pads);
   for (size_t i = 0; i < rd.cameras.size(); ++i) {
     w.camera_names.push_back(rd.cameras[i].name);
-    w.camera_ids.push_back(
-        r.RobotId(mjOBJ_CAMERA, rd.cameras[i].name, rpath, "cameras[" + std::to_string(i) + "].name"));
+    w.camera_ids.push_back(r.RobotId(mjOBJ_CAMERA, rd.cameras[i].name, rpath,
+                                     "cameras[" + std::to_string(i) + "].name"));
   }
   for (const std::string& cam : s.world_cameras) {
     w.camera_names.push_back(cam);
@@ -493,7 +495,6 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   Rng instance_rng(master.NextSeed());
   w.stream_rng = Rng(master.NextSeed());
   w.sweep_fault_rng = Rng(master.NextSeed());
-  w.placements = SampleObjectPlacements(s, placement_seed);
   w.ApplyInstanceErrors(options.instance_errors, instance_rng);
   w.ApplyModelFaults();
 
@@ -535,7 +536,8 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
     const Vec3 axis_l(d->xaxis + 3 * m->actuator_trnid[2 * w.jaw.act[0]]);
     const Vec3 axis_r(d->xaxis + 3 * m->actuator_trnid[2 * w.jaw.act[1]]);
     if (axis_l.dot(a) < 0.999 || axis_r.dot(a) > -0.999) {
-      r.Fail("robot", "the finger joints of hand " + hand.name + " must slide apart along the pad-to-pad axis");
+      r.Fail("robot", "the finger joints of hand " + hand.name +
+                          " must slide apart along the pad-to-pad axis");
     }
     const double gap_now =
         (pl - pr).dot(a) - HalfExtentAlong(m, d, pads[0], a) - HalfExtentAlong(m, d, pads[1], a);
@@ -543,6 +545,7 @@ Result<std::unique_ptr<SimWorld>> SimWorld::Create(const SimOptions& options) {
   }
   AG_RETURN_IF_ERROR(r.status());
 
+  AG_RETURN_IF_ERROR(w.DrawScene(placement_seed));
   for (size_t i = 0; i < w.objects.size(); ++i) {
     PlaceItem(m, d, w.objects[i], w.placements[i], w.table_top_z_m);
   }

@@ -31,16 +31,17 @@ struct ItemIds {
 struct ChainIds {
   const robot::ChainDescription* description = nullptr;
   std::vector<int> qadr, dadr, act;  ///< base to tip
-  Eigen::VectorXd encoder_offset;    ///< added to every reading, rad (the manipulator's instance error)
-  std::vector<double> applied;       ///< actuator effort on each joint during the last step, N m
+  Eigen::VectorXd
+      encoder_offset;           ///< added to every reading, rad (the manipulator's instance error)
+  std::vector<double> applied;  ///< actuator effort on each joint during the last step, N m
 };
 
 /// The parallel-jaw hand: two slide joints, positive opens.
 struct JawIds {
   const robot::HandDescription* description = nullptr;
   std::array<int, 2> qadr{}, dadr{}, act{}, pad_geom{}, finger_body{};
-  double gap0_m = 0;   ///< pad gap with both finger joints at 0, m
-  double home_m = 0;   ///< each finger joint at start, m
+  double gap0_m = 0;                      ///< pad gap with both finger joints at 0, m
+  double home_m = 0;                      ///< each finger joint at start, m
   std::array<double, 2> applied_force{};  ///< N along each finger's opening axis, last step
 };
 
@@ -52,12 +53,12 @@ struct JawIds {
 /// SimWorld::Impl::UpdateBreakaway).
 struct FingerIds {
   const robot::FingerDescription* description = nullptr;
-  std::vector<int> qadr, dadr, body;  ///< per joint, proximal first
-  int act = -1;                       ///< the finger's motor
-  std::vector<int> couplings;         ///< its joint equality constraints
-  std::vector<double> nominal_offset; ///< each constraint's polycoef a0 in the model, rad
-  int strain_dof = -1;                ///< dof of the strain-gauged joint, or -1
-  bool broken_away = false;           ///< the clutch has slipped: couplings off
+  std::vector<int> qadr, dadr, body;   ///< per joint, proximal first
+  int act = -1;                        ///< the finger's motor
+  std::vector<int> couplings;          ///< its joint equality constraints
+  std::vector<double> nominal_offset;  ///< each constraint's polycoef a0 in the model, rad
+  int strain_dof = -1;                 ///< dof of the strain-gauged joint, or -1
+  bool broken_away = false;            ///< the clutch has slipped: couplings off
 };
 
 /// The manipulator's multi-finger hand.
@@ -67,7 +68,7 @@ struct MultiHandIds {
   int spread_qadr = -1, spread_dadr = -1, spread_act = -1;
   std::vector<std::string> actuator_names, joint_names;  ///< HandDriver order
   std::vector<int> actuators;                            ///< ids, actuator_names order
-  std::vector<double> applied;  ///< actuator_force per actuator, last step
+  std::vector<double> applied;                           ///< actuator_force per actuator, last step
 };
 
 /// A device at a site of the robot (an F/T sensor's frame, a tactile pad's):
@@ -87,6 +88,7 @@ struct SimWorld::Impl {
   /// chain, its hand, the held chains and the cameras.
   std::unique_ptr<robot::RobotPackage> robot;
   std::vector<PlanarPose> placements;  ///< per scene object, drawn at creation
+  SceneDraw scene_draw;                ///< the draw they come from (sizes, rejections)
 
   mjModel* m = nullptr;
   mjData* d = nullptr;
@@ -94,9 +96,9 @@ struct SimWorld::Impl {
   int steps_per_period = 1;
 
   int base_body = -1, table_body = -1, table_top_geom = -1;
-  int grip_site = -1;        ///< the tool frame G when it is a site, else -1
-  int grip_body = -1;        ///< the tool frame G when it is a body (URDF tool link), else -1
-  double table_top_z_m = 0;  ///< world z of the table's support plane
+  int grip_site = -1;            ///< the tool frame G when it is a site, else -1
+  int grip_body = -1;            ///< the tool frame G when it is a body (URDF tool link), else -1
+  double table_top_z_m = 0;      ///< world z of the table's support plane
   std::vector<ItemIds> objects;  ///< per scene object (SceneConfig::objects order)
   std::vector<int> body_object;  ///< per MJCF body: its scene object index, or -1
   int board_body = -1, board_mocap = -1;
@@ -107,7 +109,7 @@ struct SimWorld::Impl {
   /// commanded).
   std::vector<ChainIds> chains;
   size_t manipulator = 0;
-  JawIds jaw;  ///< the manipulator's hand when a parallel jaw (description set)
+  JawIds jaw;          ///< the manipulator's hand when a parallel jaw (description set)
   MultiHandIds multi;  ///< the manipulator's hand when multi-finger (description set)
   std::vector<ForceTorqueIds> ft_sensors;
   std::vector<TactileIds> tactile_pads;
@@ -117,7 +119,7 @@ struct SimWorld::Impl {
   /// The drivers (sim_devices.cc), one per device, in robot::DeviceNames order.
   robot::DeviceNames device_names;
   std::vector<std::unique_ptr<internal::SimArm>> arm_drivers;
-  std::unique_ptr<internal::SimParallelJaw> jaw_driver;       ///< or
+  std::unique_ptr<internal::SimParallelJaw> jaw_driver;  ///< or
   std::unique_ptr<internal::SimMultiFingerHand> multi_driver;
   std::vector<robot::HandDriver*> hand_drivers;  ///< the one above
   std::vector<std::unique_ptr<internal::SimForceTorque>> ft_drivers;
@@ -125,7 +127,7 @@ struct SimWorld::Impl {
   std::vector<std::unique_ptr<internal::SimCamera>> camera_drivers;
   Rng stream_rng{0};  ///< lost samples of the streamed sensors
 
-  InstanceTruth instance;          ///< this robot instance's errors (EVAL ONLY)
+  InstanceTruth instance;  ///< this robot instance's errors (EVAL ONLY)
 
   /// Sticky contacts by scene object index, updated every physics step
   /// (ReadGroundTruth names them as ContactFlags).
@@ -133,12 +135,14 @@ struct SimWorld::Impl {
     std::vector<std::pair<int, int>> object_pairs;  ///< i < j, first-touch order
     std::vector<char> pair_seen;                    ///< n x n, row-major
     std::vector<int> robot_touched;                 ///< first-touch order
+    std::vector<int> robot_touched_body;            ///< the robot body of each first touch
+    std::vector<double> robot_touched_time;         ///< its sim time, s
     std::vector<char> robot_seen;                   ///< per object
     bool robot_touched_table = false;
   } contacts;
   Rng sweep_fault_rng{0};  ///< FaultOptions' draws (mount directions, encoder noise, pushes)
-  int push_body = -1;       ///< body being pushed this step, or -1
-  bool pushed = false;      ///< the push fault has fired
+  int push_body = -1;      ///< body being pushed this step, or -1
+  bool pushed = false;     ///< the push fault has fired
   /// The image-latency fault's past states, one per control period, oldest
   /// first (time, qpos, mocap poses), reaching back image_latency_s.
   struct PastState {
@@ -228,6 +232,12 @@ struct SimWorld::Impl {
   /// (cam_pos/cam_quat in their parent bodies), encoder offsets (kept here,
   /// added on reading), the object's mass and friction.
   void ApplyInstanceErrors(const InstanceErrorOptions& options, Rng& rng);
+  /// Draws the objects' sizes and places (scene.generator; sim_world_draw.cc)
+  /// with the table and reach checks, resizes the drawn box geoms in the
+  /// model (size, bounding radius, the body's inertia from its current mass)
+  /// and fills `placements` and `scene_draw`. Needs the table top's pose
+  /// (mj_forward done). kNoSolution when no draw passes.
+  Status DrawScene(uint64_t seed);
   /// Sets the sticky flags from the contacts of the last step.
   void UpdateContactFlags();
   /// kInternal if MuJoCo raised a divergence warning since the last call.
@@ -254,6 +264,11 @@ struct SimWorld::Impl {
   /// Whether bodies body_a and body_b touch in the current contact list.
   bool Touching(int body_a, int body_b) const;
 };
+
+/// A MuJoCo 3x3 rotation (row-major, e.g. xmat, geom_xmat) as an Eigen matrix.
+inline Mat3 RowMajor(const mjtNum* xmat) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(xmat);
+}
 
 /// Half-extents of primitive geom g's bounding box in its own frame, m: a
 /// box's half-sizes; a cylinder's (r, r, half-length); a sphere's (r, r, r).

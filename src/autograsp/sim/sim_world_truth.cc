@@ -7,10 +7,6 @@
 namespace autograsp::sim {
 namespace {
 
-Mat3 RowMajor(const mjtNum* xmat) {
-  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(xmat);
-}
-
 Pose GeomPose(const mjData* d, int g) {
   return MakePose(RowMajor(d->geom_xmat + 9 * g), Vec3(d->geom_xpos + 3 * g));
 }

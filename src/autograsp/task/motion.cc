@@ -1,12 +1,15 @@
 #include "autograsp/task/motion.h"
 
 #include <cmath>
+#include <vector>
 
+#include "autograsp/common/format.h"
 #include "autograsp/control/gripper_controller.h"
 #include "autograsp/control/joint_controller.h"
 #include "autograsp/planning/cartesian_path.h"
 #include "autograsp/planning/joint_space_sampling.h"
 #include "autograsp/planning/joint_trajectory.h"
+#include "autograsp/planning/transit_path.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_package.h"
 #include "autograsp/task/task_context.h"
@@ -41,7 +44,8 @@ Result<planning::JointTrajectory> PlanPath(TaskContext& ctx, const planning::Car
       ctx.q_target.size() ? ctx.q_target : Eigen::VectorXd(ctx.robot().ReadArmState().q);
   planning::SampleOptions options;
   // The robot's own joint speed limits, when its package gives them.
-  options.max_joint_velocities_radps = ctx.robot_package().description.manipulator_chain().max_velocity_rad_s;
+  options.max_joint_velocities_radps =
+      ctx.robot_package().description.manipulator_chain().max_velocity_rad_s;
   Result<planning::JointTrajectory> traj =
       planning::SampleIntoJointSpace(path, ctx.arm(), q_start, options);
   if (traj.ok() && ctx.settings().keep_diagnostics) {
@@ -64,6 +68,34 @@ Result<planning::JointTrajectory> PlanLine(TaskContext& ctx, const std::string& 
   planning::CartesianPath path(X_BG_start);
   AG_RETURN_IF_ERROR(path.AppendLine(name, X_BG_goal, duration));
   return PlanPath(ctx, path);
+}
+
+Status MoveTransit(TaskContext& ctx, const std::string& name, const Pose& X_BG_goal,
+                   const MotionLimits& limits) {
+  if (!IsFinite(X_BG_goal)) return InvalidInput(name + ": goal pose is not finite");
+  const Eigen::VectorXd q_start =
+      ctx.q_target.size() ? ctx.q_target : Eigen::VectorXd(ctx.robot().ReadArmState().q);
+  std::vector<planning::TransitObstacle> obstacles;
+  for (const auto& [item_name, item] : ctx.world.items) {
+    obstacles.push_back(
+        {item_name, item.p_B, item.spec.size_m.head<2>().norm() / 2, item.spec.height_m()});
+  }
+  planning::TransitOptions options;
+  options.max_speed_mps = limits.max_speed_mps;
+  options.max_angular_speed_radps = limits.max_angular_speed_radps;
+  options.min_duration_s = limits.min_duration_s;
+  Result<planning::TransitPlan> plan = planning::TransitPath(
+      name, ctx.arm().ForwardKinematics(q_start), X_BG_goal, obstacles, options);
+  if (!plan.ok()) return plan.status();
+  if (!plan->avoided.empty()) {
+    std::string names;
+    for (const std::string& n : plan->avoided) names += (names.empty() ? "" : ", ") + n;
+    ctx.diagnostics.events.push_back(name + ": over " + names + " at G height " +
+                                     FormatFixed(plan->via_height_m, 3) + " m (base frame)");
+  }
+  Result<planning::JointTrajectory> traj = PlanPath(ctx, plan->path);
+  if (!traj.ok()) return traj.status();
+  return ExecuteTrajectory(ctx, *traj, name);
 }
 
 Status ExecuteTrajectory(TaskContext& ctx, const planning::JointTrajectory& traj,
@@ -103,7 +135,8 @@ Status MoveLine(TaskContext& ctx, const std::string& name, const Pose& X_BG_goal
 Status HoldFor(TaskContext& ctx, double duration_s, const std::string& what) {
   const double t_end = ctx.robot().time_s() + duration_s;
   return HoldUntil(
-      ctx, [&]() -> std::optional<Status> {
+      ctx,
+      [&]() -> std::optional<Status> {
         if (ctx.robot().time_s() >= t_end) return Status::Ok();
         return std::nullopt;
       },

@@ -22,9 +22,9 @@ class TaskContext;
 
 /// Speed limits of planned tool motions.
 struct MotionLimits {
-  double max_speed_mps = 0.25;            ///< peak linear speed of G, m/s
-  double max_angular_speed_radps = 1.0;   ///< peak angular speed of G, rad/s
-  double min_duration_s = 0.3;            ///< shortest segment, s
+  double max_speed_mps = 0.25;           ///< peak linear speed of G, m/s
+  double max_angular_speed_radps = 1.0;  ///< peak angular speed of G, rad/s
+  double min_duration_s = 0.3;           ///< shortest segment, s
 };
 
 /// End conditions of trajectory tracking.
@@ -51,6 +51,14 @@ Result<planning::JointTrajectory> PlanPath(TaskContext& ctx, const planning::Car
 /// timed by `limits`, planned into joint space.
 Result<planning::JointTrajectory> PlanLine(TaskContext& ctx, const std::string& name,
                                            const Pose& X_BG_goal, const MotionLimits& limits);
+
+/// A move of the empty hand from where the controller holds it to X_BG_goal
+/// over every item perception has located (planning::TransitPath: the
+/// straight line when the hand clears them all, else up, across and down),
+/// timed by `limits`, planned into joint space and tracked. Lifting over an
+/// item is noted in ctx.diagnostics.events.
+Status MoveTransit(TaskContext& ctx, const std::string& name, const Pose& X_BG_goal,
+                   const MotionLimits& limits);
 
 /// Tracks `traj` (its clock starts now). Ok when its end is reached within
 /// tolerance; kTimeout naming `what`, the joint and the error otherwise.

@@ -1,7 +1,10 @@
 #include "autograsp/task/pick_place_actions.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "autograsp/common/format.h"
 #include "autograsp/common/timer.h"
 #include "autograsp/control/gripper_controller.h"
 #include "autograsp/perception/camera/calibration.h"
@@ -9,8 +12,10 @@
 #include "autograsp/perception/color/orientation_estimator.h"
 #include "autograsp/perception/color/stereo_box_locator.h"
 #include "autograsp/planning/cartesian_path.h"
+#include "autograsp/planning/cartesian_segments.h"
 #include "autograsp/planning/joint_trajectory.h"
 #include "autograsp/planning/lift_over_spline.h"
+#include "autograsp/planning/transit_path.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/inverse_kinematics.h"
 #include "autograsp/robot/robot_package.h"
@@ -25,20 +30,20 @@ using ActionPtr = std::unique_ptr<Action>;
 
 /// Reads a number port or returns its error from the enclosing factory.
 // The name of an object of the task's object library that a role port gives.
-#define AG_ROLE(var, ports, name, what)                           \
-  std::string var;                                                \
-  {                                                               \
-    Result<std::string> r_ = (ports).RequiredString(name, what);  \
-    if (!r_.ok()) return r_.status();                             \
-    var = *r_;                                                    \
-  }
-
-#define AG_PORT(var, ports, name, fallback, lo, hi)              \
-  double var = 0;                                                \
+#define AG_ROLE(var, ports, name, what)                          \
+  std::string var;                                               \
   {                                                              \
-    Result<double> r_ = (ports).Number(name, fallback, lo, hi);  \
+    Result<std::string> r_ = (ports).RequiredString(name, what); \
     if (!r_.ok()) return r_.status();                            \
     var = *r_;                                                   \
+  }
+
+#define AG_PORT(var, ports, name, fallback, lo, hi)             \
+  double var = 0;                                               \
+  {                                                             \
+    Result<double> r_ = (ports).Number(name, fallback, lo, hi); \
+    if (!r_.ok()) return r_.status();                           \
+    var = *r_;                                                  \
   }
 
 Result<world::PerceivedItem> Item(TaskContext& ctx, const std::string& name) {
@@ -55,7 +60,8 @@ class LoadCalibration : public Action {
   explicit LoadCalibration(std::string file) : file_(std::move(file)) {}
   Status Run(TaskContext& ctx) override {
     // No `file` port: the run's calibration (TaskSettings::calibration_file).
-    const std::string path = ctx.settings().Resolve(file_.empty() ? ctx.settings().calibration_file : file_);
+    const std::string path =
+        ctx.settings().Resolve(file_.empty() ? ctx.settings().calibration_file : file_);
     Result<perception::StereoCalibration> cal = perception::LoadStereoCalibration(path);
     if (!cal.ok()) return cal.status();
     if (cal->camera1 != ctx.settings().camera1 || cal->camera2 != ctx.settings().camera2) {
@@ -202,13 +208,14 @@ class InspectObject : public Action {
     if (!X_BC_home.ok()) return X_BC_home.status();
     const Vec3 x_home = X_BC_home->linear().col(0);
     if (x_home.head<2>().norm() < 1e-3) {
-      return Failed("hand camera " + cam + ": its x axis is vertical at home_q, no image yaw to keep");
+      return Failed("hand camera " + cam +
+                    ": its x axis is vertical at home_q, no image yaw to keep");
     }
     const Vec3 x_C = Vec3(x_home.x(), x_home.y(), 0).normalized(), z_C(0, 0, -1);
     Mat3 R_BC;
     R_BC << x_C, z_C.cross(x_C), z_C;
     const Pose X_BC = MakePose(R_BC, item->p_B + Vec3(0, 0, height_m_ + item->spec.height_m() / 2));
-    AG_RETURN_IF_ERROR(MoveLine(ctx, "inspect", X_BC * X_CG, limits_));
+    AG_RETURN_IF_ERROR(MoveTransit(ctx, "inspect", X_BC * X_CG, limits_));
     AG_RETURN_IF_ERROR(HoldFor(ctx, settle_s_, "inspect settle"));
     Result<robot::CameraImage> img =
         CaptureWithRetries(ctx, ctx.settings().hand_camera, &ctx.diagnostics.events);
@@ -238,23 +245,46 @@ class InspectObject : public Action {
 // ---------------------------------------------------------------- ComputeGrasp
 /// A top grasp across the object's narrow side: G's z down, G's x along the
 /// object's major axis, at `grasp_height_m` above the table (the finger tips
-/// must clear it), with a pre-grasp `pregrasp_height_m` above. Of the two
-/// equivalent yaws (psi, psi + pi) the one IK reaches nearer the current
-/// joint angles is taken. Fails if IK reaches neither.
+/// must clear it) or higher, so that G is at most `max_depth_m` below the
+/// item's top (the palm must clear it), with a pre-grasp `pregrasp_height_m`
+/// above. Of the two equivalent yaws (psi, psi + pi) the one IK reaches
+/// nearer the current joint angles and farther from the joint limits is
+/// taken; with `place_on` (the target) the yaw must also reach the place
+/// pose over it (the carry keeps the tool's orientation). Fails if IK reaches
+/// neither.
 class ComputeGrasp : public Action {
  public:
-  ComputeGrasp(std::string item, double grasp_height_m, double pregrasp_height_m)
-      : item_(std::move(item)), grasp_height_m_(grasp_height_m), pregrasp_m_(pregrasp_height_m) {}
+  ComputeGrasp(std::string item, std::string place_on, double grasp_height_m, double max_depth_m,
+               double pregrasp_height_m)
+      : item_(std::move(item)),
+        place_on_(std::move(place_on)),
+        grasp_height_m_(grasp_height_m),
+        max_depth_m_(max_depth_m),
+        pregrasp_m_(pregrasp_height_m) {}
   Status Run(TaskContext& ctx) override {
     Result<world::PerceivedItem> item = Item(ctx, item_);
     if (!item.ok()) return item.status();
     if (!item->yaw_B) return Failed(item_ + " has no orientation (InspectObject must run first)");
+    std::optional<world::PerceivedItem> target;
+    if (!place_on_.empty()) {
+      Result<world::PerceivedItem> t = Item(ctx, place_on_);
+      if (!t.ok()) return t.status();
+      target = *t;
+    }
     const Eigen::VectorXd q = ctx.robot().ReadArmState().q;
     const double z_table = ctx.world.table_height_B();
-    const double grasp_z = z_table + std::max(grasp_height_m_, 0.0);
+    // G at grasp_height_m above the table, but no deeper than max_depth_m
+    // below the item's top (the palm above G must clear a tall item).
+    const double grasp_z =
+        z_table + std::max(grasp_height_m_, item->spec.height_m() - max_depth_m_);
     std::optional<GraspPlan> best;
     double best_cost = 1e300;
     std::string why;
+    const robot::ArmKinematics& arm = ctx.arm();
+    // Smallest distance of q to a joint limit, rad.
+    auto margin_of = [&](const Eigen::VectorXd& x) {
+      return std::min((x - arm.lower_limits()).minCoeff(), (arm.upper_limits() - x).minCoeff());
+    };
     for (double yaw : {*item->yaw_B, *item->yaw_B + M_PI}) {
       const Vec3 x(std::cos(yaw), std::sin(yaw), 0), z(0, 0, -1);
       Mat3 R;
@@ -264,17 +294,36 @@ class ComputeGrasp : public Action {
       plan.X_BG_pregrasp = MakePose(R, plan.X_BG_grasp.translation() + Vec3(0, 0, pregrasp_m_));
       plan.p_GO_G = R.transpose() * (item->p_B - plan.X_BG_grasp.translation());
       plan.object_width_m = std::min(item->spec.size_m.x(), item->spec.size_m.y());
-      Result<robot::IkSolution> pre = robot::SolveIk(ctx.arm(), plan.X_BG_pregrasp, q);
+      Result<robot::IkSolution> pre = robot::SolveIk(arm, plan.X_BG_pregrasp, q);
       if (!pre.ok()) {
         why = "pre-grasp: " + pre.status().message();
         continue;
       }
-      Result<robot::IkSolution> at = robot::SolveIk(ctx.arm(), plan.X_BG_grasp, pre->q);
+      Result<robot::IkSolution> at = robot::SolveIk(arm, plan.X_BG_grasp, pre->q);
       if (!at.ok()) {
         why = "grasp: " + at.status().message();
         continue;
       }
-      const double cost = (pre->q - q).norm();
+      double margin = std::min(margin_of(pre->q), margin_of(at->q));
+      if (target) {
+        // The carry keeps the tool's orientation: this yaw must also set the
+        // item down on the target (and reach 0.1 m above that).
+        const Vec3 p_place(target->p_B.x(), target->p_B.y(),
+                           target->p_B.z() + target->spec.height_m() / 2 + grasp_z - z_table);
+        Result<robot::IkSolution> above =
+            robot::SolveIk(arm, MakePose(R, p_place + Vec3(0, 0, 0.1)), at->q);
+        Result<robot::IkSolution> place =
+            above.ok() ? robot::SolveIk(arm, MakePose(R, p_place), above->q) : above;
+        if (!place.ok()) {
+          why = "setting it down on " + place_on_ + " at this yaw: " + place.status().message();
+          continue;
+        }
+        margin = std::min({margin, margin_of(above->q), margin_of(place->q)});
+      }
+      // Nearest to the current joints, and away from the joint limits (the
+      // carry's posture drift needs room): 4 rad of cost per rad of margin
+      // below 0.35 rad.
+      const double cost = (pre->q - q).norm() + 4 * std::max(0.0, 0.35 - margin);
       if (cost < best_cost) {
         best_cost = cost;
         best = plan;
@@ -286,8 +335,8 @@ class ComputeGrasp : public Action {
   }
 
  private:
-  std::string item_;
-  double grasp_height_m_, pregrasp_m_;
+  std::string item_, place_on_;
+  double grasp_height_m_, max_depth_m_, pregrasp_m_;
 };
 
 // ---------------------------------------------------------------- Approach
@@ -298,7 +347,7 @@ class Approach : public Action {
   Status Run(TaskContext& ctx) override {
     if (!ctx.grasp) return Failed("no grasp planned (ComputeGrasp must run first)");
     ctx.gripper().Open();
-    AG_RETURN_IF_ERROR(MoveLine(ctx, "approach", ctx.grasp->X_BG_pregrasp, fast_));
+    AG_RETURN_IF_ERROR(MoveTransit(ctx, "approach", ctx.grasp->X_BG_pregrasp, fast_));
     return MoveLine(ctx, "descend", ctx.grasp->X_BG_grasp, slow_);
   }
 
@@ -317,7 +366,8 @@ class Grasp : public Action {
     ctx.gripper().Close(force_N_);
     const double expected = ctx.grasp->object_width_m;
     Status s = HoldUntil(
-        ctx, [&]() -> std::optional<Status> {
+        ctx,
+        [&]() -> std::optional<Status> {
           const auto state = ctx.gripper().Detect(ctx.robot().ReadGripperState());
           if (state == control::GraspState::kHolding) return Status::Ok();
           if (state == control::GraspState::kEmpty) {
@@ -372,9 +422,19 @@ class Lift : public Action {
 class CarryOver : public Action {
  public:
   CarryOver(std::string item, std::string obstacle, std::string target, double k1, double k2,
-            double duration_s, double min_clearance_m)
-      : item_(std::move(item)), obstacle_(std::move(obstacle)), target_(std::move(target)),
-        k1_(k1), k2_(k2), duration_s_(duration_s), min_clearance_m_(min_clearance_m) {}
+            double duration_s, double min_clearance_m, double time_budget_s,
+            double max_velocity_jump_mps, double max_duration_s, double hand_radius_m)
+      : item_(std::move(item)),
+        obstacle_(std::move(obstacle)),
+        target_(std::move(target)),
+        k1_(k1),
+        k2_(k2),
+        duration_s_(duration_s),
+        min_clearance_m_(min_clearance_m),
+        time_budget_s_(time_budget_s),
+        max_velocity_jump_mps_(max_velocity_jump_mps),
+        max_duration_s_(max_duration_s),
+        hand_radius_m_(hand_radius_m) {}
   Status Run(TaskContext& ctx) override {
     if (!ctx.grasp) return Failed("no grasp planned");
     Result<world::PerceivedItem> object = Item(ctx, item_);
@@ -386,38 +446,140 @@ class CarryOver : public Action {
     const Pose X_BG = MeasuredGripPose(ctx);
     const Pose X_GO = Translation(ctx.grasp->p_GO_G);
     const Pose X_BO = MakePose(X_BG.linear(), (X_BG * X_GO).translation());
-    planning::LiftOverSplineOptions opt;
-    opt.k1 = k1_;
-    opt.k2 = k2_;
-    opt.duration_s = duration_s_;
-    Result<planning::LiftOverSpline> spline = planning::LiftOverSpline::Create(
-        X_BO.translation(), object->spec.height_m(), obstacle->p_B, obstacle->spec.height_m(),
-        pad->p_B, pad->spec.height_m(), opt);
-    if (!spline.ok()) return spline.status();
     planning::ObstacleBox box;
     box.p_T_center = obstacle->p_B;
     box.half_extents_m = obstacle->spec.size_m.head<2>() / 2;
     box.height_m = obstacle->spec.height_m();
-    const double object_radius = object->spec.size_m.head<2>().norm() / 2;
-    const double clearance = spline->MinClearance(box, object_radius + 0.01);
-    if (clearance < min_clearance_m_) {
-      return NoSolution("carry-over path clears the obstacle by " +
-                        std::to_string(clearance * 1000) + " mm, less than the " +
-                        std::to_string(min_clearance_m_ * 1000) + " mm required (raise k1)");
+    // The swept width: the carried item's footprint or the hand around G,
+    // whichever reaches farther, plus 1 cm.
+    const double sweep_radius =
+        std::max(object->spec.size_m.head<2>().norm() / 2, hand_radius_m_) + 0.01;
+    // The spline's free parameters: the paper's first (the port values),
+    // then K1 spaced around the clearance wanted (too high an arc leaves the
+    // arm's reach, too low touches the obstacle), each with both horizontal
+    // closures; then the same after rising straight up until the item clears
+    // the obstacle's top (an arc from beside a tall obstacle sweeps the hand
+    // into its side), ending as high over the pad (Place then lowers it),
+    // until one clears the obstacle and plans within the limits.
+    struct Candidate {
+      double k1;
+      planning::HorizontalClosure closure;
+      bool rise = false;
+    };
+    std::vector<Candidate> candidates{{k1_, planning::HorizontalClosure::kPaperViaPoint}};
+    const double h_sum = object->spec.height_m() + obstacle->spec.height_m();
+    for (double extra_m : {0.03, 0.05, 0.01, 0.08, 0.12, 0.0, 0.18}) {
+      // Midpoint clearance (K1 - 1/2) h_sum = min_clearance + extra.
+      const double k1 = std::clamp(0.5 + (min_clearance_m_ + extra_m) / h_sum, 0.5, 5.0);
+      candidates.push_back({k1, planning::HorizontalClosure::kPaperViaPoint});
     }
-    Result<planning::LiftOverSegment> seg =
-        planning::LiftOverSegment::Create(*spline, X_BO.linear(), 0.0, X_GO.inverse());
-    if (!seg.ok()) return seg.status();
-    planning::CartesianPath path;
-    AG_RETURN_IF_ERROR(path.Append("carry_over", *seg));
-    Result<planning::JointTrajectory> traj = PlanPath(ctx, path);
-    if (!traj.ok()) return traj.status();
-    return ExecuteTrajectory(ctx, *traj, "carry_over", {}, HoldingWatchdog(ctx, "carry_over"));
+    const size_t n_via = candidates.size();
+    for (size_t i = 0; i < n_via; ++i) {
+      candidates.push_back({candidates[i].k1, planning::HorizontalClosure::kC1Midpoint});
+    }
+    for (size_t i = 0, n = candidates.size(); i < n; ++i) {
+      Candidate c = candidates[i];
+      c.rise = true;
+      candidates.push_back(c);
+    }
+    // The rise: the item's bottom min_clearance + 2 cm over the obstacle's top.
+    const double z_top = obstacle->p_B.z() + obstacle->spec.height_m() / 2;
+    const double z_risen = z_top + min_clearance_m_ + 0.02 + object->spec.height_m() / 2;
+    const double rise_m = std::max(0.0, z_risen - X_BO.translation().z());
+    const WallTimer budget;
+    std::string tried;
+    int attempt = 0;
+    for (const Candidate& c : candidates) {
+      ++attempt;
+      if (attempt > 1 && budget.ElapsedMs() > 1e3 * time_budget_s_) {
+        tried += "; time budget " + std::to_string(time_budget_s_) + " s spent";
+        break;
+      }
+      if (c.rise && rise_m <= 0) continue;  // already clear of the top: as without
+      const Vec3 p_start = X_BO.translation() + Vec3(0, 0, c.rise ? rise_m : 0.0);
+      planning::LiftOverSplineOptions opt;
+      opt.k1 = c.k1;
+      opt.k2 = k2_;
+      if (c.rise) {
+        // Not below the risen start over the obstacle, and ending as high.
+        opt.k1 = std::max(c.k1, (p_start.z() - obstacle->p_B.z()) / h_sum);
+        opt.k2 = std::max(
+            k2_, (p_start.z() - pad->p_B.z() - pad->spec.height_m() / 2) / object->spec.height_m());
+      }
+      opt.duration_s = duration_s_;
+      opt.horizontal = c.closure;
+      const std::string name =
+          "k1 " + FormatFixed(opt.k1, 3) +
+          (c.closure == planning::HorizontalClosure::kC1Midpoint ? " (C1)" : "") +
+          (c.rise ? ", k2 " + FormatFixed(opt.k2, 3) + " after rising " +
+                        FormatFixed(rise_m * 1000, 0) + " mm"
+                  : "");
+      auto make_spline = [&] {
+        return planning::LiftOverSpline::Create(p_start, object->spec.height_m(), obstacle->p_B,
+                                                obstacle->spec.height_m(), pad->p_B,
+                                                pad->spec.height_m(), opt);
+      };
+      Result<planning::LiftOverSpline> spline = make_spline();
+      if (!spline.ok()) return spline.status();
+      // The paper's via point makes the velocity jump over the obstacle when
+      // it is not midway between object and pad (a kink the arm cannot follow
+      // within its joint speeds). The jump falls as 1 / duration: past
+      // max_velocity_jump_mps the spline is slowed until it is within it (up
+      // to max_duration_s); the C1 closure candidates come later.
+      const double jump = spline->midpoint_velocity_jump().norm();
+      if (c.closure == planning::HorizontalClosure::kPaperViaPoint &&
+          jump > max_velocity_jump_mps_) {
+        const double stretched_s = duration_s_ * jump / max_velocity_jump_mps_;
+        if (stretched_s > max_duration_s_) {
+          tried += "; " + name + ": velocity jumps " + FormatFixed(jump, 3) +
+                   " m/s over the obstacle (" + FormatFixed(stretched_s, 1) + " s to bring it to " +
+                   FormatFixed(max_velocity_jump_mps_, 3) + ")";
+          continue;
+        }
+        opt.duration_s = stretched_s;
+        spline = make_spline();
+        if (!spline.ok()) return spline.status();
+      }
+      const double clearance = spline->MinClearance(box, sweep_radius);
+      if (clearance < min_clearance_m_) {
+        tried += "; " + name + ": clears by " + FormatFixed(clearance * 1000, 1) + " mm";
+        continue;
+      }
+      Result<planning::LiftOverSegment> seg =
+          planning::LiftOverSegment::Create(*spline, X_BO.linear(), 0.0, X_GO.inverse());
+      if (!seg.ok()) return seg.status();
+      planning::CartesianPath path;
+      if (c.rise) {
+        Pose X_BG_risen = X_BG;
+        X_BG_risen.translation().z() += rise_m;
+        path = planning::CartesianPath(X_BG);
+        AG_RETURN_IF_ERROR(path.AppendLine(
+            "carry_rise", X_BG_risen, planning::MinJerkDuration(X_BG, X_BG_risen, 0.1, 1.0, 0.5)));
+      }
+      AG_RETURN_IF_ERROR(path.Append("carry_over", *seg));
+      Result<planning::JointTrajectory> traj = PlanPath(ctx, path);
+      if (!traj.ok()) {
+        if (traj.status().code() == StatusCode::kInvalidInput) return traj.status();
+        tried += "; " + name + ": " + traj.status().message();
+        continue;
+      }
+      ctx.diagnostics.events.push_back(
+          "carry_over: " + name + (c.rise ? "" : ", k2 " + FormatFixed(k2_, 3)) + ", " +
+          FormatFixed(traj->end_time_s() - traj->start_time_s(), 2) + " s (spline " +
+          FormatFixed(opt.duration_s, 2) + " s, the paper's " + FormatFixed(duration_s_, 2) +
+          " s), clears the obstacle by " + FormatFixed(clearance * 1000, 1) + " mm; candidate " +
+          std::to_string(attempt) + " of " + std::to_string(candidates.size()));
+      return ExecuteTrajectory(ctx, *traj, "carry_over", {}, HoldingWatchdog(ctx, "carry_over"));
+    }
+    return NoSolution("no carry-over spline clears the obstacle by " +
+                      FormatFixed(min_clearance_m_ * 1000, 1) +
+                      " mm within the arm's reach and limits" + tried);
   }
 
  private:
   std::string item_, obstacle_, target_;
-  double k1_, k2_, duration_s_, min_clearance_m_;
+  double k1_, k2_, duration_s_, min_clearance_m_, time_budget_s_, max_velocity_jump_mps_,
+      max_duration_s_, hand_radius_m_;
 };
 
 // ---------------------------------------------------------------- Place
@@ -438,8 +600,9 @@ class Place : public Action {
     // the object's centre goes over the pad's centre, its bottom gap_m above it.
     const Pose X_BG_planned = ctx.arm().ForwardKinematics(ctx.q_target);
     const Vec3 p_BO = X_BG_planned * ctx.grasp->p_GO_G;
-    const Vec3 p_BO_goal(pad->p_B.x(), pad->p_B.y(),
-                         pad->p_B.z() + pad->spec.height_m() / 2 + object->spec.height_m() / 2 + gap_m_);
+    const Vec3 p_BO_goal(
+        pad->p_B.x(), pad->p_B.y(),
+        pad->p_B.z() + pad->spec.height_m() / 2 + object->spec.height_m() / 2 + gap_m_);
     Pose goal = X_BG_planned;
     goal.translation() += p_BO_goal - p_BO;
     TrackingEnd end;
@@ -461,7 +624,8 @@ class Release : public Action {
     const double needed = (ctx.grasp ? ctx.grasp->object_width_m : 0.0) + 0.02;
     ctx.gripper().Open();
     return HoldUntil(
-        ctx, [&]() -> std::optional<Status> {
+        ctx,
+        [&]() -> std::optional<Status> {
           if (ctx.robot().ReadGripperState().width_m >= needed) return Status::Ok();
           return std::nullopt;
         },
@@ -519,9 +683,11 @@ void RegisterPickPlaceActions(ActionRegistry& reg) {
   });
   reg.Register("ComputeGrasp", [](PortReader& p) -> Result<ActionPtr> {
     AG_ROLE(item, p, "item", "the object to grasp");
+    const std::string place_on = p.String("place_on", "");
     AG_PORT(gh, p, "grasp_height_m", 0.038, 0.0, 0.3);
+    AG_PORT(depth, p, "max_depth_m", 0.015, 0.0, 0.3);
     AG_PORT(ph, p, "pregrasp_height_m", 0.12, 0.02, 0.5);
-    return ActionPtr(new ComputeGrasp(item, gh, ph));
+    return ActionPtr(new ComputeGrasp(item, place_on, gh, depth, ph));
   });
   reg.Register("Approach", [](PortReader& p) -> Result<ActionPtr> {
     Result<MotionLimits> fast = ReadLimits(p, 0.25, 0.5);
@@ -547,10 +713,15 @@ void RegisterPickPlaceActions(ActionRegistry& reg) {
     AG_PORT(k2, p, "k2", 0.6, 0.5, 5.0);
     AG_PORT(d, p, "duration_s", 4.0, 0.5, 30);
     AG_PORT(c, p, "min_clearance_m", 0.02, 0.0, 0.5);
+    AG_PORT(budget, p, "time_budget_s", 1.0, 0.0, 30);
+    AG_PORT(jump, p, "max_velocity_jump_mps", 0.08, 0.001, 10);
+    AG_PORT(max_d, p, "max_duration_s", 12.0, 0.5, 60);
+    AG_PORT(hand_r, p, "hand_radius_m", planning::TransitOptions().hand_radius_m, 0.0, 0.5);
     AG_ROLE(item, p, "item", "the object held");
     AG_ROLE(obstacle, p, "obstacle", "the object to carry it over");
     AG_ROLE(target, p, "target", "the object to set it down on");
-    return ActionPtr(new CarryOver(item, obstacle, target, k1, k2, d, c));
+    return ActionPtr(
+        new CarryOver(item, obstacle, target, k1, k2, d, c, budget, jump, max_d, hand_r));
   });
   reg.Register("Place", [](PortReader& p) -> Result<ActionPtr> {
     AG_PORT(gap, p, "gap_m", 0.002, -0.01, 0.05);

@@ -1,5 +1,6 @@
 #include "autograsp/task/task_context.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "autograsp/common/log.h"
@@ -24,14 +25,16 @@ Result<std::unique_ptr<perception::OrientationEstimator>> MakeOrientationEstimat
         perception::CnnOrientationEstimator::Load(settings.Resolve(settings.orientation_weights));
     if (cnn.ok()) {
       events->push_back("orientation estimator: cnn (" + settings.orientation_weights + ", " +
-                        perception::OrientationCnnOutputName((*cnn)->architecture().output) + " head)");
+                        perception::OrientationCnnOutputName((*cnn)->architecture().output) +
+                        " head)");
       return std::unique_ptr<perception::OrientationEstimator>(std::move(cnn).value());
     }
     const std::string why = "orientation: CNN unavailable (" + cnn.status().ToString() +
                             "); falling back to the moments estimator";
     events->push_back(why);
     log::Warn(why);
-    return std::unique_ptr<perception::OrientationEstimator>(new perception::MomentsOrientationEstimator());
+    return std::unique_ptr<perception::OrientationEstimator>(
+        new perception::MomentsOrientationEstimator());
   }
   if (name == "moments") {
     events->push_back("orientation estimator: moments");
@@ -86,8 +89,10 @@ Result<Pose> TaskContext::CameraPose(const Eigen::VectorXd& q, const std::string
   for (const robot::CameraDescription& c : package_->description.cameras) {
     if (c.name != camera) continue;
     if (c.optical_frame.empty() || !arm_->HasFrame(c.optical_frame)) {
-      return NotFound("camera " + camera + " has no calibrated mount and no nominal optical frame "
-                      "fixed to the arm or base (robot description " + package_->description.path + ")");
+      return NotFound("camera " + camera +
+                      " has no calibrated mount and no nominal optical frame "
+                      "fixed to the arm or base (robot description " +
+                      package_->description.path + ")");
     }
     return arm_->FramePose(q, c.optical_frame);
   }
@@ -122,9 +127,23 @@ Status TaskContext::Initialize() {
     Result<Pose> X_BC = CameraPose(robot_.ReadArmState().q, camera);
     if (!X_BC.ok()) return InvalidInput(X_BC.status().message());
   }
-  Result<world::ObjectLibrary> lib = world::LoadObjectLibrary(settings_.Resolve(settings_.object_library));
+  Result<world::ObjectLibrary> lib =
+      world::LoadObjectLibrary(settings_.Resolve(settings_.object_library));
   if (!lib.ok()) return lib.status();
   library_ = std::move(lib).value();
+  for (const auto& [name, size] : settings_.object_sizes_m) {
+    auto it = std::find_if(library_.items.begin(), library_.items.end(),
+                           [&](const world::ItemSpec& i) { return i.name == name; });
+    if (it == library_.items.end()) {
+      return InvalidInput("TaskSettings.object_sizes_m: '" + name + "' is not an item of " +
+                          settings_.Resolve(settings_.object_library));
+    }
+    if (!size.allFinite() || !(size.array() > 0).all()) {
+      return InvalidInput("TaskSettings.object_sizes_m['" + name +
+                          "']: extents must be finite and > 0 m");
+    }
+    it->size_m = size;
+  }
   Result<std::unique_ptr<perception::OrientationEstimator>> est =
       MakeOrientationEstimator(settings_, &diagnostics.events);
   if (!est.ok()) return est.status();
@@ -132,14 +151,16 @@ Status TaskContext::Initialize() {
   Result<control::JointControllerOptions> gains =
       control::JointControllerOptions::ForArm(*arm_, robot_.control_period_s());
   if (!gains.ok()) return gains.status();
-  Result<control::JointTrackingController> ctrl = control::JointTrackingController::Create(*arm_, *gains);
+  Result<control::JointTrackingController> ctrl =
+      control::JointTrackingController::Create(*arm_, *gains);
   if (!ctrl.ok()) return ctrl.status();
   controller_ = std::make_unique<control::JointTrackingController>(std::move(ctrl).value());
   const robot::HandDescription& hand = d.manipulator_hand();
   if (hand.kind != robot::HandKind::kParallelJaw) {
-    return InvalidInput("robot description " + d.path + ": the task's gripper control needs a "
-                        "parallel-jaw hand; hand " + hand.name + " is " +
-                        robot::HandKindName(hand.kind));
+    return InvalidInput("robot description " + d.path +
+                        ": the task's gripper control needs a "
+                        "parallel-jaw hand; hand " +
+                        hand.name + " is " + robot::HandKindName(hand.kind));
   }
   control::GripperControllerOptions gripper_options;
   gripper_options.open_width_m = hand.max_opening_m;

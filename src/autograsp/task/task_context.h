@@ -37,22 +37,28 @@ namespace autograsp::task {
 /// "stereo_second" and "hand_eye", and the manipulator chain); a non-empty
 /// value overrides the package.
 struct TaskSettings {
-  std::string root_dir = ".";                ///< resolves relative paths
+  std::string root_dir = ".";  ///< resolves relative paths
   /// The robot package (folder holding robot.json); required.
   std::string robot_package;
   std::string object_library = "models/objects/pick_place_items.json";
+  /// Object models of this run that replace the library's extents (full x,
+  /// y, z, m) of the items named: a scene that draws its objects' sizes
+  /// tells the robot each object's model, as a benchmark hands out the
+  /// models of its objects (never their poses). Every name must be a
+  /// library item; extents finite and > 0.
+  std::map<std::string, Eigen::Vector3d> object_sizes_m;
   std::string calibration_file = "data/calibration/stereo.yml";  ///< LoadCalibration's default
-  std::string camera1;            ///< stereo reference camera (fixed to the robot)
-  std::string camera2;            ///< second stereo camera
-  std::string hand_camera;        ///< camera on the hand
-  std::string arm_root;           ///< frame B: the manipulator chain's base
-  std::string arm_tip;            ///< frame G: the manipulator's tool frame
+  std::string camera1;      ///< stereo reference camera (fixed to the robot)
+  std::string camera2;      ///< second stereo camera
+  std::string hand_camera;  ///< camera on the hand
+  std::string arm_root;     ///< frame B: the manipulator chain's base
+  std::string arm_tip;      ///< frame G: the manipulator's tool frame
   /// "cnn" (paper 002's network, falling back to "moments" with a logged
   /// reason in diagnostics.events when orientation_weights cannot be loaded)
   /// or "moments".
   std::string orientation_estimator = "cnn";
   std::string orientation_weights = "data/orientation_cnn.pt";  ///< the CNN's weights file
-  bool keep_diagnostics = false;             ///< keep images and paths for --record
+  bool keep_diagnostics = false;  ///< keep images and paths for --record
   /// Resolves `path` against root_dir unless it is absolute.
   std::string Resolve(const std::string& path) const;
 };
@@ -60,7 +66,7 @@ struct TaskSettings {
 /// Detection of one item in one image, for drawing.
 struct ImageDetection {
   std::string item;
-  double u = 0, v = 0;                 ///< centroid, px
+  double u = 0, v = 0;                       ///< centroid, px
   std::vector<std::pair<int, int>> contour;  ///< outer contour, px
 };
 
@@ -71,14 +77,14 @@ struct Diagnostics {
   std::vector<Vec3> planned_path_B;   ///< planned grasp-frame positions, m
   std::vector<Vec3> executed_path_B;  ///< measured grasp-frame positions (FK of encoders), m
   std::vector<world::PerceivedItem> perceived;  ///< the items as Perceive found them
-  std::vector<std::string> events;    ///< human-readable notes (fallbacks taken etc.)
+  std::vector<std::string> events;              ///< human-readable notes (fallbacks taken etc.)
 };
 
 /// The grasp the planner chose.
 struct GraspPlan {
-  Pose X_BG_grasp;     ///< grasp frame at the grasp, in B
-  Pose X_BG_pregrasp;  ///< above it, in B
-  Vec3 p_GO_G;         ///< object centre in the grasp frame while held, m
+  Pose X_BG_grasp;            ///< grasp frame at the grasp, in B
+  Pose X_BG_pregrasp;         ///< above it, in B
+  Vec3 p_GO_G;                ///< object centre in the grasp frame while held, m
   double object_width_m = 0;  ///< jaw opening the object needs (its narrow side), m
 };
 

@@ -1,16 +1,19 @@
 // One complete seeded pick-and-place inside the test run, plus the
 // properties eval promises: determinism per seed, scoring from ground truth,
 // clear errors for bad inputs.
+#include "autograsp/eval/pick_place_trial.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "autograsp/eval/pick_place_suite.h"
-#include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/perception/camera/calibration.h"
+#include "autograsp/sim/scene_config.h"
 #include "autograsp/sim/sim_world.h"
 #include "autograsp/task/pick_place_actions.h"
 #include "autograsp/world/object_library.h"
@@ -132,15 +135,58 @@ TEST(PickPlaceTrialTest, OneSeededTrialSucceedsAndIsDeterministic) {
   // Every action of the task ran and succeeded, in order.
   std::vector<std::string> names;
   for (const auto& rec : a->outcome.records) names.push_back(rec.name);
-  const std::vector<std::string> expected = {"LoadCalibration", "Perceive", "InspectObject",
-                                             "ComputeGrasp",    "Approach", "Grasp",
-                                             "Lift",            "CarryOver", "Place",
-                                             "Release",         "Retreat"};
+  const std::vector<std::string> expected = {
+      "LoadCalibration", "Perceive", "InspectObject", "ComputeGrasp", "Approach", "Grasp", "Lift",
+      "CarryOver",       "Place",    "Release",       "Retreat"};
   EXPECT_EQ(names, expected);
 
   auto b = RunPickPlaceTrial(0, 7, Options());
   ASSERT_TRUE(b.ok());
   EXPECT_EQ(Deterministic(a->record), Deterministic(b->record));
+}
+
+// The task file with the CarryOver's min_clearance_m replaced.
+std::string TaskWithClearance(const std::string& clearance) {
+  std::ifstream in(kRoot + "/tasks/pick_place.xml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  const std::string key = "min_clearance_m=\"0.02\"";
+  const size_t at = xml.find(key);
+  if (at == std::string::npos) throw std::runtime_error("tasks/pick_place.xml has no " + key);
+  xml.replace(at, key.size(), "min_clearance_m=\"" + clearance + "\"");
+  const std::string path = ::testing::TempDir() + "/clearance_" + clearance + ".xml";
+  std::ofstream(path) << xml;
+  return path;
+}
+
+// A failure class of the wide suite: no carry-over spline both clears the
+// obstacle and stays within the arm's reach. The reason names the class and
+// lists every try with its own reason.
+TEST(PickPlaceTrialTest, ACarryOverThatNothingClearsFailsWithEveryTrysReason) {
+  PickPlaceTrialOptions o = Options();
+  o.task = TaskWithClearance("0.4");  // 40 cm over the obstacle: beyond the arm
+  auto r = RunPickPlaceTrial(0, 7, o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_FALSE(r->record.success);
+  EXPECT_EQ(FailureClass(r->record.failure_reason), "CarryOver: no_solution")
+      << r->record.failure_reason;
+  EXPECT_NE(r->record.failure_reason.find("no carry-over spline clears the obstacle by 400.0 mm"),
+            std::string::npos);
+  EXPECT_NE(r->record.failure_reason.find("k1 1.000: "), std::string::npos);
+  EXPECT_NE(r->record.failure_reason.find(" (C1): "), std::string::npos);
+}
+
+// The wide scene end to end: sizes drawn and told to the robot, the transit
+// over located items, the carry-over's choice logged.
+TEST(PickPlaceTrialTest, AWideSceneTrialSucceedsAndLogsTheCarryOverChoice) {
+  PickPlaceTrialOptions o = Options();
+  o.scene = "models/scenes/pick_place_wide.json";
+  auto r = RunPickPlaceTrial(0, 15004, o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_TRUE(r->record.success) << r->record.failure_reason;
+  EXPECT_TRUE(HasEvent(*r, "carry_over: k1 ")) << "no carry-over choice logged";
+  ASSERT_EQ(r->record.metrics.count("scene_rejected_draws"), 1u);
 }
 
 TEST(PickPlaceTrialTest, TickedSleepsHoldTheObjectBetweenBlockingActions) {
@@ -232,7 +278,8 @@ TEST(PickPlaceTrialTest, TheTaskFileNamesTheRoles) {
   // No obstacle named: an error saying which role and where it comes from.
   auto partial = task::ParseTaskString(R"(<root BTCPP_format="4"><BehaviorTree ID="T"><Sequence>
       <ComputeGrasp item="red_box"/><Place item="red_box" target="green_pad"/>
-      </Sequence></BehaviorTree></root>)", "partial.xml");
+      </Sequence></BehaviorTree></root>)",
+                                       "partial.xml");
   ASSERT_TRUE(partial.ok()) << partial.status().ToString();
   auto missing = ReadPickPlaceRoles(*partial);
   ASSERT_FALSE(missing.ok());
@@ -242,21 +289,50 @@ TEST(PickPlaceTrialTest, TheTaskFileNamesTheRoles) {
   auto clash = task::ParseTaskString(R"(<root BTCPP_format="4"><BehaviorTree ID="T"><Sequence>
       <ComputeGrasp item="red_box"/>
       <CarryOver item="blue_block" obstacle="blue_block" target="green_pad"/>
-      </Sequence></BehaviorTree></root>)", "clash.xml");
+      </Sequence></BehaviorTree></root>)",
+                                     "clash.xml");
   ASSERT_TRUE(clash.ok()) << clash.status().ToString();
   auto bad = ReadPickPlaceRoles(*clash);
   ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.status().message().find("clash.xml:3"), std::string::npos) << bad.status().message();
+  EXPECT_NE(bad.status().message().find("clash.xml:3"), std::string::npos)
+      << bad.status().message();
+  // ComputeGrasp's place_on is the target role too.
+  auto place_on = task::ParseTaskString(R"(<root BTCPP_format="4"><BehaviorTree ID="T"><Sequence>
+      <ComputeGrasp item="red_box" place_on="blue_block"/>
+      <CarryOver item="red_box" obstacle="blue_block" target="green_pad"/>
+      </Sequence></BehaviorTree></root>)",
+                                        "place_on.xml");
+  ASSERT_TRUE(place_on.ok()) << place_on.status().ToString();
+  auto bad_target = ReadPickPlaceRoles(*place_on);
+  ASSERT_FALSE(bad_target.ok());
+  EXPECT_NE(bad_target.status().message().find("place_on.xml:3"), std::string::npos)
+      << bad_target.status().message();
   // An action without its role port does not build.
   task::ActionRegistry registry;
   task::RegisterPickPlaceActions(registry);
   auto no_role = task::ParseTaskString(R"(<root BTCPP_format="4"><BehaviorTree ID="T">
-      <Place gap_m="0.002"/></BehaviorTree></root>)", "no_role.xml");
+      <Place gap_m="0.002"/></BehaviorTree></root>)",
+                                       "no_role.xml");
   ASSERT_TRUE(no_role.ok());
   auto exe = task::ExecutableTree::Build(*no_role, registry);
   ASSERT_FALSE(exe.ok());
   EXPECT_NE(exe.status().message().find("port 'item' is required"), std::string::npos)
       << exe.status().message();
+}
+
+TEST(PickPlaceTrialTest, EachRobotNamesItsDefaultAndWideScenes) {
+  for (const char* robot : {"baxter_like", "panda_like"}) {
+    auto d = PickPlaceDefaultsForRobot(kRoot, robot);
+    ASSERT_TRUE(d.ok()) << d.status().ToString();
+    ASSERT_EQ(d->named_scenes.count("default"), 1u) << robot;
+    ASSERT_EQ(d->named_scenes.count("wide"), 1u) << robot;
+    EXPECT_EQ(d->named_scenes.at("default"), d->scene);
+    // The wide scene loads and names this robot.
+    auto scene = sim::LoadSceneConfig(d->named_scenes.at("wide"));
+    ASSERT_TRUE(scene.ok()) << scene.status().ToString();
+    EXPECT_NE(scene->robot_package.find(robot), std::string::npos);
+    EXPECT_GT(scene->generator.max_draws, 1);
+  }
 }
 
 TEST(PickPlaceTrialTest, BadInputsAreClearErrors) {

@@ -1,10 +1,10 @@
+#include "autograsp/eval/report.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-
-#include "autograsp/eval/report.h"
 
 namespace autograsp::eval {
 namespace {
@@ -32,8 +32,8 @@ SuiteReport Sample() {
 
 TEST(ReportTest, SummaryHasTheDesignSchema) {
   const auto j = nlohmann::json::parse(SummaryJson(Sample()));
-  for (const char* k : {"suite", "seed", "trials", "successes", "success_rate", "wilson95", "metrics",
-                        "timings_ms"}) {
+  for (const char* k : {"suite", "seed", "trials", "successes", "success_rate", "wilson95",
+                        "metrics", "timings_ms"}) {
     EXPECT_TRUE(j.contains(k)) << k;
   }
   EXPECT_EQ(j["trials"], 4);
@@ -97,7 +97,10 @@ TEST(FailureClass, GroupsReasonsByWhatFailed) {
             "limits: joint_velocity");
   EXPECT_EQ(FailureClass("scoring: the item box is not resting on the target pad (centre "
                          "12.5 mm from its centre)"),
-            "scoring: the item box is not resting on the target pad (centre # mm from its centre)");
+            "scoring: the item box is not resting on the target pad");
+  EXPECT_EQ(FailureClass("scoring: the robot touched the obstacle block (first with hand at t = "
+                         "12.30 s, in CarryOver)"),
+            "scoring: the robot touched the obstacle block");
   EXPECT_EQ(FailureClass("missed: best score 0.586 < 0.650 (at the mug)"), "missed");
   EXPECT_EQ(FailureClass("false detection 3.1 cm from the mug: score 0.70"),
             "false detection # cm from the mug");

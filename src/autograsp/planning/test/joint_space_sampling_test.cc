@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -208,7 +207,19 @@ TEST(JointSpaceSamplingTest, TooFastSegmentExceedsVelocityLimitWithoutTimeScalin
   o.max_time_scale = 1.5;
   auto r2 = SampleIntoJointSpace(medium, RightArm(), HomeQ(), o);
   ASSERT_EQ(r2.status().code(), StatusCode::kLimitExceeded) << r2.status().ToString();
-  EXPECT_NE(r2.status().message().find("slow-down 1.5"), std::string::npos) << r2.status().message();
+  EXPECT_NE(r2.status().message().find("slow-down 1.5"), std::string::npos)
+      << r2.status().message();
+  // The default largest slow-down (issue 15: slow a segment down, do not
+  // refuse it) times the first, too-fast line to the limits.
+  SampleOptions by_default = Options();
+  by_default.max_time_scale = SampleOptions().max_time_scale;
+  by_default.max_joint_velocity_radps = 0.2;  // peak 2.4 rad/s: 12 x too fast
+  SampleDiagnostics diag;
+  auto r3 = SampleIntoJointSpace(medium, RightArm(), HomeQ(), by_default, &diag);
+  ASSERT_TRUE(r3.ok()) << r3.status().ToString();
+  ASSERT_EQ(diag.segment_time_scales.size(), 1u);
+  EXPECT_GT(diag.segment_time_scales[0], 4.0);  // more than the old cap of 4
+  EXPECT_LE(diag.max_velocity_ratio, 1.0 + 1e-9);
 }
 
 // A segment too fast for the speed limit is slowed down uniformly: the same
@@ -220,7 +231,8 @@ TEST(JointSpaceSamplingTest, TooFastSegmentIsTimeScaledToTheLimit) {
   CartesianPath path(X_TG_home);
   ASSERT_TRUE(path.AppendLine(sn::kApproach, Translation(Vec3(0, 0, -0.05)) * X_TG_home, 2.0).ok());
   // 30 cm in 1 s: peak tool speed 0.56 m/s.
-  ASSERT_TRUE(path.AppendLine(sn::kRetreat, Translation(Vec3(0.3, 0, 0)) * path.end_pose(), 1.0).ok());
+  ASSERT_TRUE(
+      path.AppendLine(sn::kRetreat, Translation(Vec3(0.3, 0, 0)) * path.end_pose(), 1.0).ok());
 
   // Unlimited: the path's own timing; its peak joint speed on the fast segment.
   SampleOptions fast = Options();
@@ -313,8 +325,8 @@ TEST(JointSpaceSamplingTest, PostureDriftReachesTheSelfMotionOptimumOnThePath) {
   const double gap_start = null_gap(HomeQ());
   const double gap_off = null_gap(r_off->positions().back());
   const double gap_on = null_gap(r_on->positions().back());
-  ASSERT_GT(gap_start, 0.9);             // home is far from the optimum
-  EXPECT_GT(gap_off, 0.5 * gap_start);   // minimum norm keeps (about) the posture
+  ASSERT_GT(gap_start, 0.9);            // home is far from the optimum
+  EXPECT_GT(gap_off, 0.5 * gap_start);  // minimum norm keeps (about) the posture
   // 12 e-foldings of travel: at the optimum, up to the drift's first-order
   // lag behind it (the optimum moves with the tool; 0.019 here).
   EXPECT_LT(gap_on, 0.04 * gap_start);
