@@ -75,8 +75,9 @@ struct SceneGenerator {
   double reach_joint_margin_rad = 0.05;  ///< IK solutions this far inside the joint limits, rad
   /// Camera roles of the robot package (e.g. "stereo_reference",
   /// "stereo_second") whose images, at the robot's home posture, must hold
-  /// all 8 corners of every object's box at least visible_margin_px inside
-  /// the image edges (occlusion is not checked). Empty: not checked.
+  /// every object's box (a 3 x 3 x 3 grid of its points) at least
+  /// visible_margin_px inside the image edges (and, with two of them,
+  /// max_hidden_share below). Empty: not checked.
   std::vector<std::string> visible_in;
   double visible_margin_px = 8;  ///< px, >= 0
   /// With two or more visible_in cameras: a draw is rejected when an object
