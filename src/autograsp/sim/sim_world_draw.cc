@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "autograsp/math/convex_hull.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/inverse_kinematics.h"
 #include "autograsp/sim/sim_world_internal.h"
@@ -37,40 +38,6 @@ Mat3 ToolDown(double yaw) {
   Mat3 R;
   R << x, z.cross(x), z;
   return R;
-}
-
-/// Convex hull of 2D points (Andrew's monotone chain), counter-clockwise.
-std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  if (p.size() < 3) return p;
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  std::vector<Eigen::Vector2d> h(2 * p.size());
-  size_t k = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
-/// Is q inside the counter-clockwise convex polygon `hull`?
-bool InsideHull(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& q) {
-  if (hull.size() < 3) return false;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Eigen::Vector2d& a = hull[i];
-    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
-    if ((b - a).x() * (q - a).y() - (b - a).y() * (q - a).x() < 0) return false;
-  }
-  return true;
 }
 
 }  // namespace
@@ -190,7 +157,7 @@ Status SimWorld::Impl::DrawScene(uint64_t seed) {
           if (i == j) continue;
           int behind = 0;
           for (const Eigen::Vector3d& q : uvz[i]) {
-            behind += q.z() > nearest && InsideHull(hull, q.head<2>()) ? 1 : 0;
+            behind += q.z() > nearest && InsideConvexPolygon(hull, q.head<2>()) ? 1 : 0;
           }
           hidden_share[i][c] = std::max(hidden_share[i][c], behind / 27.0);
         }

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "autograsp/math/convex_hull.h"
+
 namespace autograsp::perception {
 namespace {
 
@@ -13,29 +15,6 @@ bool Project(const CameraIntrinsics& cam, const Vec3& p_C, Eigen::Vector2d* px) 
   if (p_C.z() <= 1e-6) return false;
   *px = ProjectPoint(cam, p_C);
   return true;
-}
-
-double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-/// Convex hull (Andrew's monotone chain), counter-clockwise in (u, v).
-std::vector<Eigen::Vector2d> Hull(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  std::vector<Eigen::Vector2d> h(2 * p.size());
-  size_t k = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && Cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && Cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k > 0 ? k - 1 : 0);
-  return h;
 }
 
 /// Orientation features of normalized moments: anisotropy-weighted doubled
@@ -57,7 +36,8 @@ struct Model {
 };
 
 /// Predicted observations of the box with centre p_C1 and yaw (about T z).
-bool Predict(const Model& m, const Vec3& p_C1, double yaw, BlobObservation* o1, BlobObservation* o2) {
+bool Predict(const Model& m, const Vec3& p_C1, double yaw, BlobObservation* o1,
+             BlobObservation* o2) {
   const Mat3 R_C1O = m.R_C1T * RotZ(yaw);
   std::vector<Eigen::Vector2d> c1, c2;
   c1.reserve(8);
@@ -72,8 +52,8 @@ bool Predict(const Model& m, const Vec3& p_C1, double yaw, BlobObservation* o1, 
     c1.push_back(px1);
     c2.push_back(px2);
   }
-  *o1 = PolygonObservation(Hull(c1));
-  *o2 = PolygonObservation(Hull(c2));
+  *o1 = PolygonObservation(ConvexHull(c1));
+  *o2 = PolygonObservation(ConvexHull(c2));
   return true;
 }
 
@@ -90,13 +70,14 @@ Residuals Residual(const Model& m, const Vec3& p, double yaw, const BlobObservat
   const double w = o.orientation_weight_px;
   r.segment<2>(0) = o.camera1_weight * (o1.centroid_px - z1.centroid_px);
   r.segment<2>(2) = o.camera2_weight * (o2.centroid_px - z2.centroid_px);
-  r.segment<2>(4) = o.camera1_weight * w *
-                    (AxisFeature(o1.normalized_moments_px2) - AxisFeature(z1.normalized_moments_px2));
-  r.segment<2>(6) = o.camera2_weight * w *
-                    (AxisFeature(o2.normalized_moments_px2) - AxisFeature(z2.normalized_moments_px2));
+  r.segment<2>(4) =
+      o.camera1_weight * w *
+      (AxisFeature(o1.normalized_moments_px2) - AxisFeature(z1.normalized_moments_px2));
+  r.segment<2>(6) =
+      o.camera2_weight * w *
+      (AxisFeature(o2.normalized_moments_px2) - AxisFeature(z2.normalized_moments_px2));
   // Height of the centre above the table plane should be half the box's.
-  r[8] = o.support_plane_weight_px_per_m *
-         (m.R_C1T.col(2).dot(p - m.p_C1T) - m.half.z());
+  r[8] = o.support_plane_weight_px_per_m * (m.R_C1T.col(2).dot(p - m.p_C1T) - m.half.z());
   return r;
 }
 
@@ -127,14 +108,18 @@ BlobObservation PolygonObservation(const std::vector<Eigen::Vector2d>& poly) {
   iyy /= 12;
   ixy /= 24;
   o.centroid_px = p0 + Eigen::Vector2d(cx, cy);
-  o.normalized_moments_px2 = Eigen::Vector3d(ixx / A - cx * cx, ixy / A - cx * cy, iyy / A - cy * cy);
+  o.normalized_moments_px2 =
+      Eigen::Vector3d(ixx / A - cx * cx, ixy / A - cx * cy, iyy / A - cy * cy);
   return o;
 }
 
 Status BoxLocalizerOptions::Check() const {
-  if (max_iterations < 1 || max_iterations > 1000) return InvalidInput("box localizer: max_iterations in [1, 1000]");
-  if (!(orientation_weight_px >= 0)) return InvalidInput("box localizer: orientation_weight_px >= 0");
-  if (!(camera1_weight >= 0 && camera1_weight <= 1) || !(camera2_weight >= 0 && camera2_weight <= 1)) {
+  if (max_iterations < 1 || max_iterations > 1000)
+    return InvalidInput("box localizer: max_iterations in [1, 1000]");
+  if (!(orientation_weight_px >= 0))
+    return InvalidInput("box localizer: orientation_weight_px >= 0");
+  if (!(camera1_weight >= 0 && camera1_weight <= 1) ||
+      !(camera2_weight >= 0 && camera2_weight <= 1)) {
     return InvalidInput("box localizer: camera weights must be in [0, 1]");
   }
   if (!(support_plane_weight_px_per_m >= 0)) {
@@ -142,9 +127,11 @@ Status BoxLocalizerOptions::Check() const {
   }
   if ((camera1_weight == 0 || camera2_weight == 0) && support_plane_weight_px_per_m == 0) {
     return InvalidInput(
-        "box localizer: with one camera the depth is unobservable: set support_plane_weight_px_per_m");
+        "box localizer: with one camera the depth is unobservable: set "
+        "support_plane_weight_px_per_m");
   }
-  if (!(yaw_step_deg > 0 && yaw_step_deg <= 90)) return InvalidInput("box localizer: yaw_step_deg in (0, 90]");
+  if (!(yaw_step_deg > 0 && yaw_step_deg <= 90))
+    return InvalidInput("box localizer: yaw_step_deg in (0, 90]");
   return Status::Ok();
 }
 
@@ -159,8 +146,8 @@ Result<BoxFit> RefineBoxCentre(const StereoCalibration& calib, const Vec3& size_
   if (!p_C1_guess.allFinite() || !obs1.centroid_px.allFinite() || !obs2.centroid_px.allFinite()) {
     return InvalidInput("box localizer: non-finite guess or observation");
   }
-  const Model m{calib, calib.X_C1T.linear(), calib.X_C1T.translation(), size_m / 2, calib.R_21,
-                calib.t_21_m};
+  const Model m{calib,      calib.X_C1T.linear(), calib.X_C1T.translation(),
+                size_m / 2, calib.R_21,           calib.t_21_m};
   // Coarse yaw search at the guess (a box's silhouette is pi-periodic in yaw).
   double best_yaw = 0, best_cost = std::numeric_limits<double>::infinity();
   bool ok = false;
