@@ -18,10 +18,7 @@ void PrintPackage(const robot::RobotPackage& p) {
   const robot::RobotDescription& d = p.description;
   std::printf("%s  (%s)\n", d.name.c_str(), p.dir.c_str());
   if (!d.summary.empty()) std::printf("  %s\n", d.summary.c_str());
-  const std::string urdf =
-      p.model.format() == robot::ModelFormat::kUrdf
-          ? ", " + std::to_string(p.model.num_geoms()) + " collision primitives"
-          : "";
+  const std::string urdf = ", " + std::to_string(p.model.num_geoms()) + " geoms";
   std::printf("  model  %s: %d bodies, %d joints, %d actuators%s; base %s\n", d.model_path.c_str(),
               p.model.num_bodies(), p.model.num_joints(), p.model.num_actuators(), urdf.c_str(),
               d.base.c_str());
@@ -35,8 +32,8 @@ void PrintPackage(const robot::RobotPackage& p) {
   for (const robot::HandDescription& h : d.hands) {
     if (h.kind == robot::HandKind::kParallelJaw) {
       std::printf("  hand   %-12s parallel jaw on %s, %s control <= %.0f N, opening %.3f-%.3f m\n",
-                  h.name.c_str(), h.mount.c_str(), robot::ControlModeName(h.control),
-                  h.max_force_N, h.min_opening_m, h.max_opening_m);
+                  h.name.c_str(), h.mount.c_str(), robot::ControlModeName(h.control), h.max_force_N,
+                  h.min_opening_m, h.max_opening_m);
     } else {
       std::printf("  hand   %-12s %zu fingers on %s, %s control <= %.0f N%s%s\n", h.name.c_str(),
                   h.fingers.size(), h.mount.c_str(), robot::ControlModeName(h.control),
@@ -70,8 +67,9 @@ void PrintPackage(const robot::RobotPackage& p) {
 Command AddRobotsCommand(CLI::App& app) {
   Command command;
   command.app = app.add_subcommand(
-      "robots", "list the robot packages (models/robots/<name>/robot.json) with their chains, "
-                "hands and sensors");
+      "robots",
+      "list the robot packages (models/robots/<name>/robot.json) with their chains, "
+      "hands and sensors");
   auto dir = std::make_shared<std::string>("models/robots");
   command.app->add_option("--dir", *dir, "folder of robot packages (relative to --root)");
   command.run = [dir](const std::string& root) {

@@ -1,4 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(autograsp-bench perceive_bench.cc planning_bench.cc cns_bench.cc mesh_bench.cc cns_search_bench.cc)
-target_link_libraries(autograsp-bench PRIVATE autograsp::eval ${OpenCV_LIBS} benchmark::benchmark
+add_executable(autograsp-bench perceive_bench.cc planning_bench.cc cns_bench.cc mesh_bench.cc cns_search_bench.cc
+               collision_bench.cc)
+target_link_libraries(autograsp-bench PRIVATE autograsp::eval autograsp::collision ${OpenCV_LIBS} benchmark::benchmark
                       benchmark::benchmark_main)

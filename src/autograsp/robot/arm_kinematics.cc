@@ -116,6 +116,15 @@ Result<ArmKinematics> ArmKinematics::Create(const RobotModel& model, const std::
     }
   }
 
+  arm.body_placements_.assign(model.num_bodies(), BodyPlacement{});
+  for (int b : subtree) {
+    BodyPlacement& p = arm.body_placements_[b];
+    p.below_root = true;
+    p.joint = att[b].joint;
+    p.X_JF = att[b].X_JF;
+    p.locked_by = lock[b];
+  }
+
   // Named frames: bodies, then sites (a site shadows a body of the same name).
   for (int b : subtree) {
     const Body& body = model.body(b);
@@ -212,6 +221,20 @@ void ArmKinematics::ComputeFrames(const Eigen::VectorXd& q, Frames* f) const {
     }
     f->X_root_J[i] = (i == 0 ? j.X_prev_J : f->X_root_J[i - 1] * j.X_prev_J) * motion;
   }
+}
+
+const ArmKinematics::ChainJoint& ArmKinematics::chain_joint(int i) const {
+  if (i < 0 || i >= num_joints()) {
+    throw UsageError("ArmKinematics::chain_joint(" + std::to_string(i) + "): the chain has " +
+                     std::to_string(num_joints()) + " joints");
+  }
+  return joints_[i];
+}
+
+void ArmKinematics::JointFrames(const Eigen::VectorXd& q, std::vector<Pose>* X_root_J) const {
+  Frames f;
+  ComputeFrames(q, &f);
+  *X_root_J = std::move(f.X_root_J);
 }
 
 Pose ArmKinematics::AttachedPose(const Frames& f, const Attachment& a) const {

@@ -79,6 +79,34 @@ class ArmKinematics {
   /// Geometric Jacobian of frame F's origin (as Jacobian(), for FramePose frames).
   Jacobian6X FrameJacobian(const Eigen::VectorXd& q, const std::string& frame) const;
 
+  /// One chain joint. Its frame J_i: X_root_Ji(q) = X_root_J(i-1)(q) * X_prev_J * Motion(q_i -
+  /// ref), Motion a rotation about `axis` (hinge) or a translation along it (slide).
+  struct ChainJoint {
+    JointType type = JointType::kHinge;
+    Pose X_prev_J =
+        Pose::Identity();       ///< fixed offset from the previous joint's moving frame (or root)
+    Vec3 axis = Vec3::UnitZ();  ///< unit axis in J_i
+    double ref = 0;
+  };
+  /// Chain joint i (root to tip); an index out of range throws UsageError.
+  const ChainJoint& chain_joint(int i) const;
+  /// Moving frame X_root_Ji of every chain joint at q (a collision model's
+  /// links); a q of the wrong size throws UsageError.
+  void JointFrames(const Eigen::VectorXd& q, std::vector<Pose>* X_root_J) const;
+
+  /// Where a model body sits on the chain: fixed to chain joint `joint`'s
+  /// moving frame (-1: the root frame) at X_JF. A body behind a joint outside
+  /// the chain (a finger's slide) is placed with that joint at its ref, and
+  /// `locked_by` names the joint (the first one on its path from the chain).
+  struct BodyPlacement {
+    bool below_root = false;  ///< false for bodies outside the root's subtree
+    int joint = -1;
+    Pose X_JF = Pose::Identity();
+    std::string locked_by;
+  };
+  /// One entry per body of the model the chain was built from, by body index.
+  const std::vector<BodyPlacement>& body_placements() const { return body_placements_; }
+
   /// Joint torques that hold the arm still against gravity (G(q) in
   /// M qdd + C qd + G = tau), N m. `g_root` is gravity in the root frame, m/s^2;
   /// `payload_kg` a point mass at the tip frame origin.
@@ -100,15 +128,6 @@ class ArmKinematics {
   double MovingMass() const;
 
  private:
-  /// One chain joint. Its frame J_i: X_root_Ji(q) = X_root_J(i-1)(q) * X_prev_J * Motion(q_i -
-  /// ref).
-  struct ChainJoint {
-    JointType type = JointType::kHinge;
-    Pose X_prev_J =
-        Pose::Identity();       ///< fixed offset from the previous joint's moving frame (or root)
-    Vec3 axis = Vec3::UnitZ();  ///< unit axis in J_i
-    double ref = 0;
-  };
   /// A frame fixed to joint `joint`'s moving frame (-1: the root).
   struct Attachment {
     int joint = -1;
@@ -146,6 +165,7 @@ class ArmKinematics {
   /// Frames below a joint outside the chain: name -> that joint's name.
   std::unordered_map<std::string, std::string> non_rigid_frames_;
   std::vector<LinkInertia> links_;
+  std::vector<BodyPlacement> body_placements_;
 };
 
 }  // namespace autograsp::robot

@@ -11,6 +11,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -440,6 +441,7 @@ class MjcfBuilder {
       const std::string t = c.tag();
       if (t == "body") return ParseBody(c, body, childclass);
       if (t == "site") return ParseSite(c, body, childclass);
+      if (t == "geom") return ParseGeom(c, body, childclass);
       if (t == "inertial" || t == "joint" || t == "freejoint") {
         if (is_world) return ErrorAt(c, "not allowed in <worldbody>");
         if (t == "inertial") return ParseInertial(c, body);
@@ -450,7 +452,7 @@ class MjcfBuilder {
         return ErrorAt(
             c, "element not supported by the autograsp MJCF reader (it adds or moves bodies)");
       }
-      return Status::Ok();  // geoms, cameras, lights: no kinematic or inertial content here
+      return Status::Ok();  // cameras, lights: no kinematic or inertial content here
     });
   }
 
@@ -598,6 +600,90 @@ class MjcfBuilder {
     return Status::Ok();
   }
 
+  /// A <geom>: shape, size and pose from the element or its class (MuJoCo's
+  /// defaults: type sphere, contype = conaffinity = 1). With fromto (capsule,
+  /// cylinder) the geom's z runs from the first point to the second and size
+  /// gives the radius only.
+  Status ParseGeom(const Elem& el, int body, const std::string& childclass) {
+    const DefaultClass* cls = nullptr;
+    AG_RETURN_IF_ERROR(ClassFor(el, childclass, &cls));
+    auto get = [&](const char* a) { return el.attr(a) ? el.attr(a) : cls->Get("geom", a); };
+    Geom g;
+    g.body = body;
+    g.source_line = el.e->GetLineNum();
+    if (const char* n = el.attr("name")) g.name = n;
+    double contype = 1, conaffinity = 1;
+    if (const char* v = get("contype")) AG_RETURN_IF_ERROR(ParseScalar(el, "contype", v, &contype));
+    if (const char* v = get("conaffinity"))
+      AG_RETURN_IF_ERROR(ParseScalar(el, "conaffinity", v, &conaffinity));
+    g.collides = contype != 0 || conaffinity != 0;
+    const std::string type = get("type") ? get("type") : "sphere";
+    if (type == "box") {
+      g.type = GeomType::kBox;
+    } else if (type == "cylinder") {
+      g.type = GeomType::kCylinder;
+    } else if (type == "sphere") {
+      g.type = GeomType::kSphere;
+    } else if (type == "capsule") {
+      g.type = GeomType::kCapsule;
+    } else if (type == "mesh" || type == "ellipsoid" || type == "plane" || type == "hfield" ||
+               type == "sdf") {
+      std::ostringstream os;
+      os << el.src->path << ":" << g.source_line << ": " << Describe(el) << ": type " << type;
+      model_.unsupported_geoms_.push_back(UnsupportedGeom{os.str(), body, g.collides});
+      return Status::Ok();
+    } else {
+      return ErrorAt(el, "unknown geom type '" + type + "'");
+    }
+    std::vector<double> size;
+    if (const char* v = get("size")) AG_RETURN_IF_ERROR(ParseNumberList(el, "size", v, &size));
+    for (double x : size) {
+      if (!(x > 0)) return ErrorAt(el, "attribute 'size' must be > 0 m");
+    }
+    const char* fromto = get("fromto");
+    const size_t needed = fromto ? 1
+                                 : (g.type == GeomType::kBox      ? 3
+                                    : g.type == GeomType::kSphere ? 1
+                                                                  : 2);
+    if (size.size() < needed) {
+      std::ostringstream os;
+      os << "a " << type << (fromto ? " with fromto" : "") << " needs " << needed
+         << " size number(s), got " << size.size();
+      return ErrorAt(el, os.str());
+    }
+    if (fromto) {
+      if (g.type != GeomType::kCapsule && g.type != GeomType::kCylinder) {
+        return ErrorAt(el,
+                       "'fromto' is supported on capsules and cylinders only, not on a " + type);
+      }
+      double f[6];
+      AG_RETURN_IF_ERROR(ParseFixed(el, "fromto", fromto, 6, f));
+      const Vec3 a(f[0], f[1], f[2]), b(f[3], f[4], f[5]);
+      const double length = (b - a).norm();
+      if (length < 1e-9) return ErrorAt(el, "attribute 'fromto' has two equal points");
+      const Mat3 R = Quat::FromTwoVectors(Vec3::UnitZ(), (b - a) / length).toRotationMatrix();
+      g.X_BG = MakePose(R, 0.5 * (a + b));
+      g.radius_m = size[0];
+      g.length_m = length;
+    } else {
+      Vec3 p = Vec3::Zero();
+      if (const char* v = get("pos")) AG_RETURN_IF_ERROR(ParseVec3(el, "pos", v, &p));
+      Mat3 R;
+      AG_RETURN_IF_ERROR(ParseOrientation(el, cls, "geom", &R));
+      g.X_BG = MakePose(R, p);
+      if (g.type == GeomType::kBox) {
+        g.box_size_m = 2 * Vec3(size[0], size[1], size[2]);
+      } else {
+        g.radius_m = size[0];
+        if (g.type != GeomType::kSphere) g.length_m = 2 * size[1];
+      }
+    }
+    if (!g.name.empty() && !geom_names_.insert(g.name).second)
+      return ErrorAt(el, "duplicate geom name '" + g.name + "'");
+    model_.geoms_.push_back(g);
+    return Status::Ok();
+  }
+
   Status ParseActuators(const Elem& section) {
     return ForEachChild(section, [&](const Elem& el) -> Status {
       const std::string t = el.tag();
@@ -663,6 +749,7 @@ class MjcfBuilder {
   RobotModel model_;
   std::vector<std::unique_ptr<Source>> sources_;
   std::map<std::string, DefaultClass> classes_;
+  std::set<std::string> geom_names_;
   std::string main_dir_;
   bool autolimits_ = false;  // MuJoCo 2.2's default
 };

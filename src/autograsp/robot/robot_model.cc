@@ -31,6 +31,8 @@ const char* GeomTypeName(GeomType type) {
       return "cylinder";
     case GeomType::kSphere:
       return "sphere";
+    case GeomType::kCapsule:
+      return "capsule";
   }
   return "unknown";
 }

@@ -18,8 +18,12 @@
 ///   not usable in an ArmKinematics chain), <freejoint>; <inertial> (pos, optional
 ///   orientation, mass, diaginertia or fullinertia); <site>; <include file>;
 ///   <actuator> motor/position/velocity/general with joint, gear, ctrlrange,
-///   forcerange. Geoms, cameras, lights, assets and other sections are ignored:
-///   bodies get their mass only from an explicit <inertial>.
+///   forcerange; <geom> box, cylinder, sphere and capsule (size, pos and
+///   orientation or fromto, contype/conaffinity, from the element or its class)
+///   as geoms(); geoms of other types (mesh, ellipsoid, plane, hfield) are listed
+///   in unsupported_geoms(). Cameras, lights, assets and other sections are
+///   ignored, and geoms give no mass: bodies get their mass only from an
+///   explicit <inertial>.
 #include <limits>
 #include <string>
 #include <unordered_map>
@@ -91,23 +95,36 @@ struct Site {
 };
 
 /// Kind of a collision primitive.
-enum class GeomType { kBox, kCylinder, kSphere };
+enum class GeomType { kBox, kCylinder, kSphere, kCapsule };
 
-/// Stable lowercase name of a geom type ("box", "cylinder", "sphere").
+/// Stable lowercase name of a geom type ("box", "cylinder", "sphere", "capsule").
 const char* GeomTypeName(GeomType type);
 
-/// One collision primitive fixed to a body. Read from URDF <collision> elements
-/// (the MJCF reader does not read geoms: there num_geoms() is 0). A cylinder's
-/// axis is the geom frame's z, centred on its origin; a box is centred too.
+/// One geometric primitive fixed to a body: a URDF <collision> element or an
+/// MJCF <geom>. A cylinder's or capsule's axis is the geom frame's z, centred
+/// on its origin; a box is centred too.
 struct Geom {
-  std::string name;  ///< the <collision name>; may be empty
+  std::string name;  ///< the <collision name> or <geom name>; may be empty
   int body = -1;     ///< index of the body it is fixed to
   GeomType type = GeomType::kBox;
   Pose X_BG = Pose::Identity();    ///< pose of the geom frame in the body frame
   Vec3 box_size_m = Vec3::Zero();  ///< box: full edge lengths along geom x, y, z, m
-  double radius_m = 0;             ///< cylinder, sphere: radius, m
-  double length_m = 0;             ///< cylinder: full length along geom z, m
-  int source_line = 0;             ///< line of the <collision> element, for messages
+  double radius_m = 0;             ///< cylinder, sphere, capsule: radius, m
+  /// Cylinder: full length along geom z; capsule: distance between the centres
+  /// of its two end caps (MJCF: twice the half-length, or |to - from|), m.
+  double length_m = 0;
+  /// False for geoms that take part in no contact (MJCF contype = conaffinity =
+  /// 0: visual geometry such as a camera mast); always true for URDF <collision>.
+  bool collides = true;
+  int source_line = 0;  ///< line of the element, for messages
+};
+
+/// An MJCF geom whose shape geoms() cannot hold (mesh, ellipsoid, plane,
+/// hfield, sdf): kept so that a collision model can refuse a link it cannot cover.
+struct UnsupportedGeom {
+  std::string description;  ///< "file:line: <geom name=\"...\">: type mesh"
+  int body = -1;            ///< index of the body it is fixed to
+  bool collides = true;     ///< as Geom::collides
 };
 
 /// An actuator acting on a joint. The generalized force it can apply on the joint
@@ -182,8 +199,10 @@ class RobotModel {
   int num_joints() const { return static_cast<int>(joints_.size()); }
   int num_sites() const { return static_cast<int>(sites_.size()); }
   int num_actuators() const { return static_cast<int>(actuators_.size()); }
-  /// Count of collision geoms (URDF only; 0 for MJCF).
+  /// Count of geoms (box, cylinder, sphere, capsule).
   int num_geoms() const { return static_cast<int>(geoms_.size()); }
+  /// Geoms of other shapes (MJCF only), which geoms() leaves out.
+  const std::vector<UnsupportedGeom>& unsupported_geoms() const { return unsupported_geoms_; }
 
   /// Element by index; an index out of range throws UsageError.
   const Body& body(int i) const;
@@ -221,6 +240,7 @@ class RobotModel {
   std::vector<Site> sites_;
   std::vector<Actuator> actuators_;
   std::vector<Geom> geoms_;
+  std::vector<UnsupportedGeom> unsupported_geoms_;
   std::unordered_map<std::string, int> body_index_, joint_index_, site_index_, actuator_index_;
 };
 

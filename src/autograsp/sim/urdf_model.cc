@@ -46,6 +46,8 @@ const char* MjcfGeomType(robot::GeomType t) {
       return "cylinder";
     case robot::GeomType::kSphere:
       return "sphere";
+    case robot::GeomType::kCapsule:
+      return "capsule";
   }
   return "";
 }

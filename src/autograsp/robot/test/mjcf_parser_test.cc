@@ -294,6 +294,95 @@ TEST(MjcfParserErrorTest, UnknownClassAndJointAreRejected) {
   EXPECT_TRUE(Contains(s.message(), "unknown joint 'ghost'")) << s.message();
 }
 
+/// Index of the geom named `name`, or -1.
+int FindGeom(const RobotModel& m, const std::string& name) {
+  for (int g = 0; g < m.num_geoms(); ++g) {
+    if (m.geom(g).name == name) return g;
+  }
+  return -1;
+}
+
+TEST(MjcfParserTest, GeomsWithSizesPosesFromtoAndClasses) {
+  Result<RobotModel> m = RobotModel::ParseMjcfString(R"(<mujoco><compiler angle="radian"/>
+  <default>
+    <geom contype="2" conaffinity="1"/>
+    <default class="visual"><geom contype="0" conaffinity="0" type="box" size="0.1 0.2 0.3"/></default>
+  </default>
+  <worldbody>
+    <body name="b" pos="1 0 0">
+      <geom name="ball" size="0.05" pos="0 0 0.1"/>
+      <geom name="cap" type="capsule" size="0.04" fromto="0 0 0 0 0.3 0"/>
+      <geom name="cyl" type="cylinder" size="0.02 0.15" zaxis="1 0 0"/>
+      <geom name="vis" class="visual"/>
+      <geom name="m" type="mesh" mesh="foo"/>
+    </body>
+  </worldbody></mujoco>)");
+  ASSERT_TRUE(m.ok()) << m.status().ToString();
+  ASSERT_EQ(m->num_geoms(), 4);
+  const Geom& ball = m->geom(FindGeom(*m, "ball"));
+  EXPECT_EQ(ball.type, GeomType::kSphere);  // MuJoCo's default type
+  EXPECT_EQ(ball.body, m->FindBody("b"));
+  EXPECT_DOUBLE_EQ(ball.radius_m, 0.05);
+  EXPECT_TRUE(ball.X_BG.translation().isApprox(Vec3(0, 0, 0.1)));
+  EXPECT_TRUE(ball.collides);
+  // fromto: the geom's z runs from the first point to the second; centre halfway.
+  const Geom& cap = m->geom(FindGeom(*m, "cap"));
+  EXPECT_EQ(cap.type, GeomType::kCapsule);
+  EXPECT_DOUBLE_EQ(cap.radius_m, 0.04);
+  EXPECT_NEAR(cap.length_m, 0.3, 1e-12);
+  EXPECT_TRUE(cap.X_BG.translation().isApprox(Vec3(0, 0.15, 0)));
+  EXPECT_TRUE((cap.X_BG.linear() * Vec3::UnitZ()).isApprox(Vec3::UnitY(), 1e-12));
+  // size is radius and half-length: length_m is the full length.
+  const Geom& cyl = m->geom(FindGeom(*m, "cyl"));
+  EXPECT_DOUBLE_EQ(cyl.length_m, 0.3);
+  EXPECT_TRUE((cyl.X_BG.linear() * Vec3::UnitZ()).isApprox(Vec3::UnitX(), 1e-12));
+  // Type, size and contype from the class; box sizes are half-extents in MJCF.
+  const Geom& vis = m->geom(FindGeom(*m, "vis"));
+  EXPECT_EQ(vis.type, GeomType::kBox);
+  EXPECT_TRUE(vis.box_size_m.isApprox(Vec3(0.2, 0.4, 0.6)));
+  EXPECT_FALSE(vis.collides);
+  ASSERT_EQ(m->unsupported_geoms().size(), 1u);
+  EXPECT_TRUE(Contains(m->unsupported_geoms()[0].description, "type mesh"))
+      << m->unsupported_geoms()[0].description;
+}
+
+TEST(MjcfParserTest, PandaLikeLinksHaveTheirCapsules) {
+  Result<RobotModel> m = RobotModel::LoadMjcf(std::string(AUTOGRASP_SOURCE_DIR) +
+                                              "/models/robots/panda_like/model.xml");
+  ASSERT_TRUE(m.ok()) << m.status().ToString();
+  const int g = FindGeom(*m, "link1_geom");
+  ASSERT_GE(g, 0);
+  EXPECT_EQ(m->geom(g).type, GeomType::kCapsule);
+  EXPECT_DOUBLE_EQ(m->geom(g).radius_m, 0.06);
+  EXPECT_NEAR(m->geom(g).length_m, 0.215, 1e-12);
+  EXPECT_FALSE(m->geom(FindGeom(*m, "rig_mast")).collides);  // class "rig": visual only
+  EXPECT_TRUE(m->unsupported_geoms().empty());
+}
+
+TEST(MjcfParserErrorTest, BadGeomsAreRejectedWithElementAndLine) {
+  std::string path;
+  Status s = LoadError("geomsize", R"(<mujoco><compiler angle="radian"/><worldbody>
+    <body name="b"><geom name="g" type="box" size="0.1 0.1"/></body></worldbody></mujoco>)",
+                       &path);
+  EXPECT_TRUE(Contains(s.message(), ":2: <geom name=\"g\">: a box needs 3 size")) << s.message();
+  s = LoadError("geomneg", R"(<mujoco><compiler angle="radian"/><worldbody>
+    <geom name="g" size="-1"/></worldbody></mujoco>)",
+                &path);
+  EXPECT_TRUE(Contains(s.message(), "'size' must be > 0")) << s.message();
+  s = LoadError("geomtype", R"(<mujoco><compiler angle="radian"/><worldbody>
+    <geom name="g" type="blob" size="1"/></worldbody></mujoco>)",
+                &path);
+  EXPECT_TRUE(Contains(s.message(), "unknown geom type 'blob'")) << s.message();
+  s = LoadError("geomft", R"(<mujoco><compiler angle="radian"/><worldbody>
+    <geom name="g" type="capsule" size="0.1" fromto="0 0 0 0 0 0"/></worldbody></mujoco>)",
+                &path);
+  EXPECT_TRUE(Contains(s.message(), "two equal points")) << s.message();
+  s = LoadError("geomdup", R"(<mujoco><compiler angle="radian"/><worldbody>
+    <geom name="g" size="1"/><geom name="g" size="1"/></worldbody></mujoco>)",
+                &path);
+  EXPECT_TRUE(Contains(s.message(), "duplicate geom name 'g'")) << s.message();
+}
+
 TEST(MjcfParserTest, ParsesFromAString) {
   Result<RobotModel> m = RobotModel::ParseMjcfString(
       R"(<mujoco><compiler angle="radian"/><worldbody><body name="b"/></worldbody></mujoco>)");
