@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   app.add_option("--root", root, "project directory (models/, tasks/, data/)");
   std::vector<apps::Command> commands;
   commands.push_back(apps::AddRobotsCommand(app));
+  commands.push_back(apps::AddPlanProblemsCommand(app));
+  commands.push_back(apps::AddPlanBenchCommand(app));
 
   CLI::App* calibrate = app.add_subcommand("calibrate", "calibrate sensors");
   calibrate->require_subcommand(1);

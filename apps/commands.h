@@ -21,6 +21,14 @@ struct Command {
 /// hands and sensors; exit status 1 if a package does not load.
 Command AddRobotsCommand(CLI::App& app);
 
+/// `autograsp plan-problems --out FILE [--robot NAME] [--per-family N] [--seed S]
+/// [--families A,B]`: motion-planning problems for the robot's arm.
+Command AddPlanProblemsCommand(CLI::App& app);
+
+/// `autograsp plan-bench --problems FILE --out DIR [--robot NAME] [--planner rrtc]
+/// [--seed S]`: a planner on the problems; exit status 3 if one was not solved.
+Command AddPlanBenchCommand(CLI::App& app);
+
 /// `autograsp calibrate stereo --seed S [--robot NAME] [--scene FILE] [--out FILE]`:
 /// chessboard stereo calibration and the table frame.
 Command AddCalibrateStereoCommand(CLI::App& calibrate);

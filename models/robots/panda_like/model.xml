@@ -15,7 +15,7 @@
      MuJoCo Menagerie Panda model (derived from franka_description); armature 0.1 and
      damping 1 as there. Collision geometry: franka_description's capsule collision model
      (cylinder + end spheres per link, radii 0.06 / 0.05 / 0.04 m), as MJCF capsules;
-     link 1's starts 6.8 cm above the base (not at it), so that it stays out of the
+     link 1's starts 7.5 cm above the base (not at it), so that it stays out of the
      table the base stands on (link 0's geoms cover the column below).
      The hand: the Franka Hand's geometry (mounted on the flange turned -pi/4 about z,
      fingers from 0.0584 m, tool centre point 0.1034 m from the flange, 0-0.08 m opening)
@@ -71,7 +71,7 @@
         <inertial mass="4.970684" pos="0.003875 0.002081 -0.04762"
                   fullinertia="0.70337 0.70661 0.0091170 -0.00013900 0.0067720 0.019169"/>
         <joint name="joint1" range="-2.8973 2.8973"/>
-        <geom name="link1_geom" type="capsule" size="0.06" fromto="0 0 -0.265 0 0 -0.05"/>
+        <geom name="link1_geom" type="capsule" size="0.06" fromto="0 0 -0.258 0 0 -0.05"/>
         <body name="link2" pos="0 0 0" quat="0.70710678 -0.70710678 0 0">
           <inertial mass="0.646926" pos="-0.003141 -0.02872 0.003495"
                     fullinertia="0.0079620 2.8110e-2 2.5995e-2 -3.925e-3 1.0254e-2 7.04e-4"/>

@@ -110,7 +110,11 @@ inline void Run(const PackedScene& S, const double* q, int n, uint8_t* out) {
   const int nlinks = dof + 1;
   const int nspheres = S.sphere_begin.back();
   // Scratch kept per thread: planners call with a handful of states at a time.
-  thread_local std::vector<vf> wx, wy, wz, lx, ly, lz, qv;
+  const int ngroups = S.group_begin.back();
+  thread_local std::vector<vf> wx, wy, wz, lx, ly, lz, qv, gx, gy, gz;
+  gx.resize(ngroups);
+  gy.resize(ngroups);
+  gz.resize(ngroups);
   wx.resize(nspheres);
   wy.resize(nspheres);
   wz.resize(nspheres);
@@ -118,11 +122,23 @@ inline void Run(const PackedScene& S, const double* q, int n, uint8_t* out) {
   ly.resize(nlinks);
   lz.resize(nlinks);
   qv.resize(dof);
-  for (int s = 0; s < S.sphere_begin[1]; ++s) {
-    wx[s] = Splat(S.sx[s]);
-    wy[s] = Splat(S.sy[s]);
-    wz[s] = Splat(S.sz[s]);
-  }
+  // Link 0 (fixed in B): its spheres and bounds as splats, made when a self
+  // pair first needs them in this call.
+  bool root_ready = false;
+  auto ready_root = [&]() {
+    if (root_ready) return;
+    root_ready = true;
+    for (int s = 0; s < S.sphere_begin[1]; ++s) {
+      wx[s] = Splat(S.sx[s]);
+      wy[s] = Splat(S.sy[s]);
+      wz[s] = Splat(S.sz[s]);
+    }
+    for (int g = 0; g < S.group_begin[1]; ++g) {
+      gx[g] = Splat(S.gx[g]);
+      gy[g] = Splat(S.gy[g]);
+      gz[g] = Splat(S.gz[g]);
+    }
+  };
   lx[0] = Splat(S.bx[0]);
   ly[0] = Splat(S.by[0]);
   lz[0] = Splat(S.bz[0]);
@@ -193,24 +209,41 @@ inline void Run(const PackedScene& S, const double* q, int n, uint8_t* out) {
       lx[k] = R[0] * S.bx[k] + R[1] * S.by[k] + R[2] * S.bz[k] + t[0];
       ly[k] = R[3] * S.bx[k] + R[4] * S.by[k] + R[5] * S.bz[k] + t[1];
       lz[k] = R[6] * S.bx[k] + R[7] * S.by[k] + R[8] * S.bz[k] + t[2];
+      const int g0 = S.group_begin[k], g1 = S.group_begin[k + 1];
+      for (int g = g0; g < g1; ++g) {
+        gx[g] = R[0] * S.gx[g] + R[1] * S.gy[g] + R[2] * S.gz[g] + t[0];
+        gy[g] = R[3] * S.gx[g] + R[4] * S.gy[g] + R[5] * S.gz[g] + t[1];
+        gz[g] = R[6] * S.gx[g] + R[7] * S.gy[g] + R[8] * S.gz[g] + t[2];
+      }
+      // Lanes still open whose spheres (x, y, z, r) come within reach of each other.
+      auto near = [&](vf x0, vf y0, vf z0, vf x1, vf y1, vf z1, float reach) {
+        const vf dx = x0 - x1, dy = y0 - y1, dz = z0 - z1;
+        return (dx * dx + dy * dy + dz * dz < Splat(reach * reach)) & ~(hit | done_pad);
+      };
       for (const PackedObstacle& o : S.obstacles) {
-        const vf dx = lx[k] - Splat(o.c_B[0]), dy = ly[k] - Splat(o.c_B[1]),
-                 dz = lz[k] - Splat(o.c_B[2]);
-        const float reach = S.br[k] + o.bound_m;
-        const vi near = dx * dx + dy * dy + dz * dz < Splat(reach * reach);
-        if (!Any(near & ~(hit | done_pad))) continue;
-        for (int s = b0; s < b1; ++s) hit |= near & SphereMeets(o, wx[s], wy[s], wz[s], S.sr[s]);
+        const vf ox = Splat(o.c_B[0]), oy = Splat(o.c_B[1]), oz = Splat(o.c_B[2]);
+        if (!Any(near(lx[k], ly[k], lz[k], ox, oy, oz, S.br[k] + o.bound_m))) continue;
+        for (int g = g0; g < g1; ++g) {
+          const vi open = near(gx[g], gy[g], gz[g], ox, oy, oz, S.gr[g] + o.bound_m);
+          if (!Any(open)) continue;
+          for (int s = S.group_sphere[g]; s < S.group_sphere[g + 1]; ++s)
+            hit |= open & SphereMeets(o, wx[s], wy[s], wz[s], S.sr[s]);
+        }
       }
       for (int a : S.partners[k]) {
-        const vf dx = lx[k] - lx[a], dy = ly[k] - ly[a], dz = lz[k] - lz[a];
-        const float reach = S.br[k] + S.br[a];
-        const vi near = dx * dx + dy * dy + dz * dz < Splat(reach * reach);
-        if (!Any(near & ~(hit | done_pad))) continue;
-        for (int s = b0; s < b1; ++s) {
-          for (int u = S.sphere_begin[a]; u < S.sphere_begin[a + 1]; ++u) {
-            const vf ex = wx[s] - wx[u], ey = wy[s] - wy[u], ez = wz[s] - wz[u];
-            const float rr = S.sr[s] + S.sr[u];
-            hit |= near & (ex * ex + ey * ey + ez * ez < Splat(rr * rr));
+        if (!Any(near(lx[k], ly[k], lz[k], lx[a], ly[a], lz[a], S.br[k] + S.br[a]))) continue;
+        if (a == 0) ready_root();
+        for (int g = g0; g < g1; ++g) {
+          for (int h = S.group_begin[a]; h < S.group_begin[a + 1]; ++h) {
+            const vi open = near(gx[g], gy[g], gz[g], gx[h], gy[h], gz[h], S.gr[g] + S.gr[h]);
+            if (!Any(open)) continue;
+            for (int s = S.group_sphere[g]; s < S.group_sphere[g + 1]; ++s) {
+              for (int u = S.group_sphere[h]; u < S.group_sphere[h + 1]; ++u) {
+                const vf ex = wx[s] - wx[u], ey = wy[s] - wy[u], ez = wz[s] - wz[u];
+                const float rr = S.sr[s] + S.sr[u];
+                hit |= open & (ex * ex + ey * ey + ez * ez < Splat(rr * rr));
+              }
+            }
           }
         }
       }

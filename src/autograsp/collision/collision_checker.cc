@@ -47,7 +47,17 @@ Result<CollisionChecker> CollisionChecker::Create(const RobotCollisionModel& mod
   }
   const auto& links = model.links();
   P->sphere_begin.push_back(0);
+  P->group_begin.push_back(0);
   for (const CollisionLink& L : links) {
+    const int first = static_cast<int>(P->sx.size());
+    for (const SphereGroup& g : L.groups) {
+      P->group_sphere.push_back(first + g.begin);
+      P->gx.push_back(static_cast<float>(g.bound.center.x()));
+      P->gy.push_back(static_cast<float>(g.bound.center.y()));
+      P->gz.push_back(static_cast<float>(g.bound.center.z()));
+      P->gr.push_back(static_cast<float>(g.bound.radius_m + 1e-4));
+    }
+    P->group_begin.push_back(static_cast<int>(P->gx.size()));
     for (const Sphere& s : L.spheres) {
       P->sx.push_back(static_cast<float>(s.center.x()));
       P->sy.push_back(static_cast<float>(s.center.y()));
@@ -61,6 +71,7 @@ Result<CollisionChecker> CollisionChecker::Create(const RobotCollisionModel& mod
     // Rounded up so that float rounding never skips a link the reference tests.
     P->br.push_back(static_cast<float>(L.bound.radius_m + 1e-4));
   }
+  P->group_sphere.push_back(static_cast<int>(P->sx.size()));
   for (const Obstacle& o : c.obstacles_) {
     PackedObstacle po;
     po.kind = static_cast<int>(o.shape.kind);

@@ -3,6 +3,7 @@
 #include <fcl/fcl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "autograsp/common/check.h"
@@ -76,13 +77,20 @@ struct FclReference::Impl {
   }
 };
 
-FclReference::FclReference(const CollisionChecker& checker) : impl_(std::make_unique<Impl>()) {
+FclReference::FclReference(const CollisionChecker& checker, double padding_m)
+    : impl_(std::make_unique<Impl>()) {
+  if (!(padding_m >= 0) || !std::isfinite(padding_m))
+    throw UsageError("FclReference: padding_m must be finite and >= 0");
   impl_->model = &checker.model();
   for (const LinkGeom& g : checker.model().geoms()) {
     Impl::RobotGeom rg;
     rg.link = g.link;
     rg.X_LG = g.X_LG;
-    rg.object = std::make_unique<fcl::CollisionObjectd>(FclShape(g.shape));
+    Shape shape = g.shape;
+    shape.radius_m += padding_m;
+    shape.box_size_m += Vec3::Constant(2 * padding_m);
+    if (shape.kind == ShapeKind::kCylinder) shape.length_m += 2 * padding_m;
+    rg.object = std::make_unique<fcl::CollisionObjectd>(FclShape(shape));
     impl_->robot.push_back(std::move(rg));
   }
   const auto& names = checker.root_contacts();

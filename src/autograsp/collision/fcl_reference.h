@@ -18,8 +18,10 @@ namespace autograsp::collision {
 
 class FclReference {
  public:
-  /// Built from a checker's model, obstacles and root contacts.
-  explicit FclReference(const CollisionChecker& checker);
+  /// Built from a checker's model, obstacles and root contacts. `padding_m`
+  /// (>= 0) grows every robot primitive: radii by it, box sides by twice it
+  /// (a box grown so contains the primitive's Minkowski sum with a ball).
+  explicit FclReference(const CollisionChecker& checker, double padding_m = 0);
   FclReference(FclReference&&) noexcept;
   ~FclReference();
 

@@ -26,6 +26,10 @@ struct PackedScene {
   std::vector<int> sphere_begin;
   std::vector<float> sx, sy, sz, sr;
   std::vector<float> bx, by, bz, br;  ///< per link: bounding sphere, link frame
+  /// Groups of link k are [group_begin[k], group_begin[k+1]); group g holds
+  /// spheres [group_sphere[g], group_sphere[g+1]) and its bound (link frame).
+  std::vector<int> group_begin, group_sphere;
+  std::vector<float> gx, gy, gz, gr;
   /// Tested against links 1..dof only: the root link meets none of them
   /// (CollisionChecker leaves out the ones it meets).
   std::vector<PackedObstacle> obstacles;

@@ -134,11 +134,16 @@ Result<RobotCollisionModel> RobotCollisionModel::Create(const RobotModel& model,
     }
     m.max_overshoot_m_ = std::max(m.max_overshoot_m_, CoverOvershoot(lg.shape, cover, 64, 29 + gi));
     CollisionLink& L = m.links_[lg.link];
+    SphereGroup group;
+    group.begin = static_cast<int>(L.spheres.size());
     for (Sphere s : cover) {
       s.center = lg.X_LG * s.center;
       s.radius_m += options.padding_m;
       L.spheres.push_back(s);
     }
+    group.end = static_cast<int>(L.spheres.size());
+    group.bound = Bound(std::vector<Sphere>(L.spheres.begin() + group.begin, L.spheres.end()));
+    L.groups.push_back(group);
     m.geoms_.push_back(lg);
   }
   for (CollisionLink& L : m.links_) L.bound = Bound(L.spheres);
@@ -179,6 +184,16 @@ void RobotCollisionModel::LinkFrames(const Eigen::VectorXd& q, std::vector<Pose>
   X->resize(joints.size() + 1);
   (*X)[0] = Pose::Identity();
   for (size_t k = 0; k < joints.size(); ++k) (*X)[k + 1] = joints[k];
+}
+
+Result<RobotCollisionModel> ManipulatorCollisionModel(const robot::RobotPackage& package,
+                                                      CollisionModelOptions options) {
+  const robot::RobotDescription& d = package.description;
+  const robot::ChainDescription& chain = d.manipulator_chain();
+  Result<ArmKinematics> arm = ArmKinematics::Create(package.model, chain.base, d.tool_frame);
+  if (!arm.ok()) return arm.status();
+  for (const auto& pair : d.collision_allowed_pairs) options.allowed_body_pairs.push_back(pair);
+  return RobotCollisionModel::Create(package.model, *arm, options);
 }
 
 }  // namespace autograsp::collision

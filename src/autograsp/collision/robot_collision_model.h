@@ -22,6 +22,7 @@
 #include "autograsp/common/status.h"
 #include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_model.h"
+#include "autograsp/robot/robot_package.h"
 
 namespace autograsp::collision {
 
@@ -54,11 +55,20 @@ struct LinkGeom {
   int source_line = 0;           ///< the model file's line
 };
 
+/// The spheres of one geom within its link: spheres [begin, end) of the
+/// link, and a sphere containing them all (link frame). Checkers test a
+/// group's bound before its spheres.
+struct SphereGroup {
+  int begin = 0, end = 0;
+  Sphere bound;
+};
+
 /// One link: the spheres fixed to one frame.
 struct CollisionLink {
   std::string name;                 ///< its first body's name (link 0: the root body)
   std::vector<std::string> bodies;  ///< every body whose geoms it carries
   std::vector<Sphere> spheres;      ///< in the link frame, padding included
+  std::vector<SphereGroup> groups;  ///< one per geom, covering `spheres` in order
   Sphere bound;                     ///< a sphere containing all of them, link frame
 };
 
@@ -96,5 +106,10 @@ class RobotCollisionModel {
   std::vector<std::pair<int, int>> self_pairs_;
   double max_overshoot_m_ = 0;
 };
+
+/// The model of a package's manipulator chain (its base to the tool frame),
+/// with the package's collision.allowed_pairs added to `options`' own.
+Result<RobotCollisionModel> ManipulatorCollisionModel(const robot::RobotPackage& package,
+                                                      CollisionModelOptions options = {});
 
 }  // namespace autograsp::collision

@@ -1,8 +1,10 @@
 #include "autograsp/robot/robot_description.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
+#include <tuple>
 
 #include "autograsp/common/check.h"
 #include "autograsp/common/json_fields_internal.h"
@@ -33,7 +35,7 @@ Eigen::VectorXd ToVector(const std::vector<double>& v) {
 
 ChainDescription ReadChain(const JsonFields& f) {
   f.CheckKnownKeys({"name", "base", "tip", "joints", "actuators", "control", "home_q",
-                    "max_velocity_rad_s"});
+                    "max_velocity_rad_s", "max_acceleration_rad_s2"});
   ChainDescription c;
   c.name = f.String("name");
   c.base = f.String("base");
@@ -43,12 +45,15 @@ ChainDescription ReadChain(const JsonFields& f) {
   c.control = ReadControlMode(f, "control",
                               {ControlMode::kTorque, ControlMode::kPosition, ControlMode::kVelocity});
   c.home_q = ToVector(f.Numbers("home_q", c.joints.size()));
-  if (f.Has("max_velocity_rad_s")) {
-    c.max_velocity_rad_s = ToVector(f.Numbers("max_velocity_rad_s", c.joints.size()));
-    for (Eigen::Index i = 0; i < c.max_velocity_rad_s.size(); ++i) {
-      if (!(c.max_velocity_rad_s[i] > 0)) {
-        throw FieldError{f.Name("max_velocity_rad_s") + "[" + std::to_string(i) + "]",
-                         "a speed limit must be > 0"};
+  for (auto [key, out, what] :
+       {std::tuple{"max_velocity_rad_s", &c.max_velocity_rad_s, "a speed limit"},
+        std::tuple{"max_acceleration_rad_s2", &c.max_acceleration_rad_s2, "an acceleration limit"}}) {
+    if (!f.Has(key)) continue;
+    *out = ToVector(f.Numbers(key, c.joints.size()));
+    for (Eigen::Index i = 0; i < out->size(); ++i) {
+      if (!((*out)[i] > 0) || !std::isfinite((*out)[i])) {
+        throw FieldError{f.Name(key) + "[" + std::to_string(i) + "]",
+                         std::string(what) + " must be > 0 (and finite)"};
       }
     }
   }
@@ -161,7 +166,7 @@ RobotDescription Parse(const nlohmann::json& root, const std::string& json_path)
   const JsonFields top(root, "");
   top.CheckKnownKeys({"format", "name", "summary", "model", "base", "chains", "manipulator",
                       "hands", "cameras", "camera_roles", "ft_sensors", "tactile_arrays", "neck",
-                      "scenes", "calibrations"});
+                      "scenes", "calibrations", "collision"});
   const std::string format = top.String("format");
   if (format != kFormat) {
     throw FieldError{"format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\""};
@@ -230,6 +235,24 @@ RobotDescription Parse(const nlohmann::json& root, const std::string& json_path)
   d.neck = top.String("neck", "");
   if (!d.neck.empty() && !FindNamed(d.chains, d.neck)) {
     throw FieldError{"neck", "no chain named '" + d.neck + "' (chains: " + Names(d.chains) + ")"};
+  }
+  if (top.Has("collision")) {
+    const JsonFields collision = top.Child("collision");
+    collision.CheckKnownKeys({"allowed_pairs"});
+    if (collision.Has("allowed_pairs")) {
+      const auto& pairs = root.at("collision").at("allowed_pairs");
+      const std::string field = "collision.allowed_pairs";
+      if (!pairs.is_array()) throw FieldError{field, "expected an array of [body, body] pairs"};
+      for (size_t i = 0; i < pairs.size(); ++i) {
+        const auto& p = pairs[i];
+        if (!p.is_array() || p.size() != 2 || !p[0].is_string() || !p[1].is_string() ||
+            p[0].get<std::string>().empty() || p[1].get<std::string>().empty()) {
+          throw FieldError{field + "[" + std::to_string(i) + "]",
+                           "expected a pair of body names, e.g. [\"link1\", \"link3\"]"};
+        }
+        d.collision_allowed_pairs.emplace_back(p[0].get<std::string>(), p[1].get<std::string>());
+      }
+    }
   }
   for (auto [key, paths] : {std::pair{"scenes", &d.scenes}, std::pair{"calibrations", &d.calibrations}}) {
     if (!top.Has(key)) continue;

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "autograsp/common/status.h"
@@ -41,6 +42,8 @@ struct ChainDescription {
   Eigen::VectorXd home_q;              ///< start configuration, rad (one per joint)
   /// Joint speed limits, rad/s; empty when the package gives none.
   Eigen::VectorXd max_velocity_rad_s;
+  /// Joint acceleration limits, rad/s^2; empty when the package gives none.
+  Eigen::VectorXd max_acceleration_rad_s2;
 };
 
 /// Kind of hand.
@@ -138,6 +141,10 @@ struct RobotDescription {
   /// Task name -> the scene (models/scenes/*.json) that task runs in with this
   /// robot by default, e.g. "pick_place"; paths resolved against path's folder.
   std::map<std::string, std::string> scenes;
+  /// Body-name pairs the collision model never tests against each other
+  /// (robot.json "collision": {"allowed_pairs"}): links whose simplified
+  /// geometry overlaps where the real robot's does not (docs/collision.md).
+  std::vector<std::pair<std::string, std::string>> collision_allowed_pairs;
   /// Calibration kind -> the robot's calibration file, e.g. "stereo" (OpenCV
   /// YAML of its stereo pair); paths resolved against path's folder. The file
   /// need not exist yet (`autograsp calibrate` writes it).

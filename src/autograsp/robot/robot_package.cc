@@ -191,6 +191,11 @@ Status CheckAgainstModel(const RobotDescription& d, const RobotModel& m) {
   for (size_t i = 0; i < d.tactile_arrays.size(); ++i) {
     c.Site(d.tactile_arrays[i].frame, "tactile_arrays[" + std::to_string(i) + "].frame");
   }
+  for (size_t i = 0; i < d.collision_allowed_pairs.size(); ++i) {
+    const std::string field = "collision.allowed_pairs[" + std::to_string(i) + "]";
+    c.Body(d.collision_allowed_pairs[i].first, field);
+    c.Body(d.collision_allowed_pairs[i].second, field);
+  }
   return c.status();
 }
 

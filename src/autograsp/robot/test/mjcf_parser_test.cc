@@ -354,7 +354,7 @@ TEST(MjcfParserTest, PandaLikeLinksHaveTheirCapsules) {
   ASSERT_GE(g, 0);
   EXPECT_EQ(m->geom(g).type, GeomType::kCapsule);
   EXPECT_DOUBLE_EQ(m->geom(g).radius_m, 0.06);
-  EXPECT_NEAR(m->geom(g).length_m, 0.215, 1e-12);
+  EXPECT_NEAR(m->geom(g).length_m, 0.208, 1e-12);
   EXPECT_FALSE(m->geom(FindGeom(*m, "rig_mast")).collides);  // class "rig": visual only
   EXPECT_TRUE(m->unsupported_geoms().empty());
 }

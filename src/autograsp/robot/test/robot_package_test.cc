@@ -129,6 +129,11 @@ TEST(RobotPackage, BadLimitsAreNamed) {
   ExpectError(LoadEdited("speed_negative",
                          [](json& j) { j["chains"][0]["max_velocity_rad_s"][2] = -1.0; }),
               "chains[0].max_velocity_rad_s[2]", "must be > 0");
+  ExpectError(LoadEdited("accel_zero",
+                         [](json& j) {
+                           j["chains"][0]["max_acceleration_rad_s2"] = {1, 1, 1, 0, 1, 1, 1};
+                         }),
+              "chains[0].max_acceleration_rad_s2[3]", "an acceleration limit must be > 0");
   ExpectError(LoadEdited("opening", [](json& j) { j["hands"][0]["max_opening_m"] = 0.005; }),
               "hands[0].max_opening_m", "must be > min_opening_m");
   ExpectError(LoadEdited("force", [](json& j) { j["hands"][0]["max_force_N"] = 0; }),
@@ -157,6 +162,27 @@ TEST(RobotPackage, OtherDescriptionErrorsAreNamed) {
                                                 {"max_force_N", 100}, {"max_torque_Nm", 10}}});
               }),
               "ft_sensors[0].frame", "no site 'r_wrist_ft'");
+}
+
+TEST(RobotPackage, CollisionAllowedPairsAreReadAndChecked) {
+  Result<RobotPackage> panda = LoadRobotPackage(kRobots + "/panda_like");
+  ASSERT_TRUE(panda.ok()) << panda.status().ToString();
+  ASSERT_EQ(panda->description.collision_allowed_pairs.size(), 1u);
+  EXPECT_EQ(panda->description.collision_allowed_pairs[0].second, "link3");
+  EXPECT_EQ(panda->description.manipulator_chain().max_acceleration_rad_s2.size(), 7);
+  ExpectError(LoadEdited("pair_body",
+                         [](json& j) {
+                           j["collision"]["allowed_pairs"] =
+                               json::array({json::array({"r_link1", "r_link9"})});
+                         }),
+              "collision.allowed_pairs[0]", "r_link9");
+  ExpectError(LoadEdited("pair_shape",
+                         [](json& j) {
+                           j["collision"]["allowed_pairs"] = json::array({json::array({"r_link1"})});
+                         }),
+              "collision.allowed_pairs[0]", "expected a pair of body names");
+  ExpectError(LoadEdited("collision_key", [](json& j) { j["collision"]["padding"] = 1; }),
+              "collision.padding", "unknown field");
 }
 
 TEST(RobotPackage, MultiFingerHandsAreCheckedAgainstTheModel) {
