@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   commands.push_back(apps::AddEvalMugDetectCommand(*eval));
   commands.push_back(apps::AddEvalMugTrackCommand(*eval));
   commands.push_back(apps::AddEvalOrientationCommand(*eval));
+  commands.push_back(apps::AddEvalIkCommand(*eval));
 
   CLI::App* sweep = app.add_subcommand("sweep", "run a suite at each value of one fault");
   sweep->require_subcommand(1);

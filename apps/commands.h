@@ -49,6 +49,10 @@ Command AddRunPickPlaceCommand(CLI::App& run);
 /// the suite; exit status 3 if a trial failed.
 Command AddEvalPickPlaceCommand(CLI::App& eval);
 
+/// `autograsp eval ik --out DIR [--robot NAME] [--samples N] [--seed S]`: IK on
+/// random reachable targets; exit status 3 if one was not solved.
+Command AddEvalIkCommand(CLI::App& eval);
+
 /// `autograsp eval mug-convergence --seed S --out DIR [--trials-per-cell N]`.
 Command AddEvalMugConvergenceCommand(CLI::App& eval);
 
