@@ -32,6 +32,16 @@ int TrialsExitStatus(const std::vector<eval::TrialRecord>& trials, const char* w
   return 3;
 }
 
+int WriteReportAndExitStatus(const std::string& dir, const eval::SuiteReport& report,
+                             const char* what) {
+  const Status w = eval::WriteSuiteReport(dir, report);
+  if (!w.ok()) return Fail(w);
+  std::printf("%s\n", eval::SummaryJson(report).c_str());
+  std::printf("wrote %s/summary.json, summary.png and %s/trials.jsonl\n", dir.c_str(),
+              dir.c_str());
+  return TrialsExitStatus(report.trials, what);
+}
+
 bool StderrIsTerminal() { return isatty(fileno(stderr)); }
 
 void UseOneThreadForTimings() {

@@ -17,6 +17,7 @@ struct PickPlaceTrialOptions;
 struct PickPlaceSuiteOptions;
 struct Shard;
 struct TrialRecord;
+struct SuiteReport;
 }  // namespace autograsp::eval
 
 namespace autograsp::apps {
@@ -27,6 +28,12 @@ int Fail(const Status& s);
 /// An eval's exit status: 0 if every trial succeeded, else 3 (a result, not
 /// an error: errors exit 1 or 2), with "N of M <what> failed" on stderr.
 int TrialsExitStatus(const std::vector<eval::TrialRecord>& trials, const char* what);
+
+/// Writes an eval's report to `dir` (eval::WriteSuiteReport), prints its
+/// summary and where it went, and returns TrialsExitStatus(trials, what), or
+/// Fail's 1 when the report cannot be written.
+int WriteReportAndExitStatus(const std::string& dir, const eval::SuiteReport& report,
+                             const char* what);
 
 /// True if stderr is a terminal: long runs rewrite one progress line there,
 /// and log plain progress lines otherwise (ProgressReporter).

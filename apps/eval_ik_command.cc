@@ -33,12 +33,7 @@ Command AddEvalIkCommand(CLI::App& eval) {
     auto r = eval::RunIkEval(*package, s->options, [&](int done, int) { progress->Update(done); });
     progress->Finish();
     if (!r.ok()) return Fail(r.status());
-    const Status w = eval::WriteSuiteReport(s->out, *r);
-    if (!w.ok()) return Fail(w);
-    std::printf("%s\n", eval::SummaryJson(*r).c_str());
-    std::printf("wrote %s/summary.json, summary.png and %s/trials.jsonl\n", s->out.c_str(),
-                s->out.c_str());
-    return TrialsExitStatus(r->trials, "targets (no IK solution)");
+    return WriteReportAndExitStatus(s->out, *r, "targets (no IK solution)");
   };
   return command;
 }

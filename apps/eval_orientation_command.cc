@@ -47,12 +47,7 @@ Command AddEvalOrientationCommand(CLI::App& eval) {
     });
     progress->Finish();
     if (!r.ok()) return Fail(r.status());
-    const Status w = eval::WriteSuiteReport(s->out, *r);
-    if (!w.ok()) return Fail(w);
-    std::printf("%s\n", eval::SummaryJson(*r).c_str());
-    std::printf("wrote %s/summary.json, summary.png and %s/trials.jsonl\n", s->out.c_str(),
-                s->out.c_str());
-    return TrialsExitStatus(r->trials, "samples (an estimator gave no angle)");
+    return WriteReportAndExitStatus(s->out, *r, "samples (an estimator gave no angle)");
   };
   return command;
 }
