@@ -124,27 +124,9 @@ Result<RobotCollisionModel> RobotCollisionModel::Create(const RobotModel& model,
       lg.shape.box_size_m[aligned] += hi - lo;
       lg.X_LG = p.X_JF * Translation(j.axis_B * 0.5 * (lo + hi)) * g.X_BG;
     }
-    std::vector<Sphere> cover = CoverShape(lg.shape, options.cover);
-    const double uncovered = UncoveredDistance(lg.shape, cover, options.verify_samples, 17 + gi);
-    if (uncovered > 1e-9) {
-      std::ostringstream os;
-      os << model.source_path() << ":" << g.source_line << ": geom '" << g.name
-         << "': its sphere cover leaves a point " << uncovered << " m outside";
-      return InvalidInput(os.str());
-    }
-    m.max_overshoot_m_ = std::max(m.max_overshoot_m_, CoverOvershoot(lg.shape, cover, 64, 29 + gi));
-    CollisionLink& L = m.links_[lg.link];
-    SphereGroup group;
-    group.begin = static_cast<int>(L.spheres.size());
-    for (Sphere s : cover) {
-      s.center = lg.X_LG * s.center;
-      s.radius_m += options.padding_m;
-      L.spheres.push_back(s);
-    }
-    group.end = static_cast<int>(L.spheres.size());
-    group.bound = Bound(std::vector<Sphere>(L.spheres.begin() + group.begin, L.spheres.end()));
-    L.groups.push_back(group);
-    m.geoms_.push_back(lg);
+    AG_RETURN_IF_ERROR(m.AddGeom(
+        lg, 17 + gi,
+        model.source_path() + ":" + std::to_string(g.source_line) + ": geom '" + g.name + "'"));
   }
   for (CollisionLink& L : m.links_) L.bound = Bound(L.spheres);
 
@@ -161,13 +143,74 @@ Result<RobotCollisionModel> RobotCollisionModel::Create(const RobotModel& model,
   }
   for (int a = 0; a <= n; ++a) {
     for (int b = a + options.min_link_separation; b <= n; ++b) {
-      if (m.links_[a].spheres.empty() || m.links_[b].spheres.empty()) continue;
       bool skip = false;
       for (const std::string& x : m.links_[a].bodies) {
         for (const std::string& y : m.links_[b].bodies) skip = skip || allowed.count({x, y}) > 0;
       }
-      if (!skip) m.self_pairs_.push_back({a, b});
+      if (skip) {
+        m.skipped_pairs_.push_back({a, b});
+      } else if (!m.links_[a].spheres.empty() && !m.links_[b].spheres.empty()) {
+        m.self_pairs_.push_back({a, b});
+      }
     }
+  }
+  return m;
+}
+
+Status RobotCollisionModel::AddGeom(const LinkGeom& lg, uint64_t seed, const std::string& what) {
+  std::vector<Sphere> cover = CoverShape(lg.shape, options_.cover);
+  const double uncovered = UncoveredDistance(lg.shape, cover, options_.verify_samples, seed);
+  if (uncovered > 1e-9) {
+    std::ostringstream os;
+    os << what << ": its sphere cover leaves a point " << uncovered << " m outside";
+    return InvalidInput(os.str());
+  }
+  max_overshoot_m_ = std::max(max_overshoot_m_, CoverOvershoot(lg.shape, cover, 64, seed + 12));
+  CollisionLink& L = links_[lg.link];
+  SphereGroup group;
+  group.begin = static_cast<int>(L.spheres.size());
+  for (Sphere s : cover) {
+    s.center = lg.X_LG * s.center;
+    s.radius_m += options_.padding_m;
+    L.spheres.push_back(s);
+  }
+  group.end = static_cast<int>(L.spheres.size());
+  group.bound = Bound(std::vector<Sphere>(L.spheres.begin() + group.begin, L.spheres.end()));
+  L.groups.push_back(group);
+  L.bound = Bound(L.spheres);
+  geoms_.push_back(lg);
+  return Status::Ok();
+}
+
+Result<RobotCollisionModel> RobotCollisionModel::Attach(const std::string& name, const Shape& shape,
+                                                        const Pose& X_G_O) const {
+  const Status s = shape.Check();
+  if (!s.ok()) return InvalidInput("RobotCollisionModel::Attach('" + name + "'): " + s.message());
+  if (!IsFinite(X_G_O) ||
+      !(X_G_O.linear().transpose() * X_G_O.linear()).isApprox(Mat3::Identity(), 1e-6))
+    return InvalidInput("RobotCollisionModel::Attach('" + name +
+                        "'): the pose in the tool frame is not finite or not rigid");
+  RobotCollisionModel m = *this;
+  // The tool frame on the last link: X_J_G = X_B_J(q)^-1 X_B_G(q) at any q.
+  const Eigen::VectorXd q = arm_.MidRange();
+  std::vector<Pose> frames;
+  arm_.JointFrames(q, &frames);
+  const Pose X_J_G = frames.back().inverse() * arm_.ForwardKinematics(q);
+  LinkGeom lg;
+  lg.name = name;
+  lg.link = dof();
+  lg.shape = shape;
+  lg.X_LG = X_J_G * X_G_O;
+  AG_RETURN_IF_ERROR(m.AddGeom(lg, 91, "attached '" + name + "'"));
+  // The last link may have had no spheres (and so no self pairs) before.
+  for (int a = 0; a + options_.min_link_separation <= dof(); ++a) {
+    const std::pair<int, int> pair{a, dof()};
+    if (m.links_[a].spheres.empty()) continue;
+    if (std::find(m.self_pairs_.begin(), m.self_pairs_.end(), pair) != m.self_pairs_.end())
+      continue;
+    if (std::find(m.skipped_pairs_.begin(), m.skipped_pairs_.end(), pair) != m.skipped_pairs_.end())
+      continue;
+    m.self_pairs_.push_back(pair);
   }
   return m;
 }

@@ -13,6 +13,7 @@
 /// chain is covered over the joint's whole range (the finger anywhere from
 /// closed to open), when sweep_finger_slides is set.
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -94,6 +95,14 @@ class RobotCollisionModel {
   double max_overshoot_m() const { return max_overshoot_m_; }
   const CollisionModelOptions& options() const { return options_; }
 
+  /// A copy carrying `shape` (a grasped item) fixed to the tool frame G at
+  /// X_G_O (the item's frame O in G): its spheres join the last link's, so
+  /// they move with the hand and are tested against every obstacle and the
+  /// links the last link is tested against (never the hand's own link or
+  /// its neighbour). kInvalidInput for a bad shape or a non-rigid pose.
+  Result<RobotCollisionModel> Attach(const std::string& name, const Shape& shape,
+                                     const Pose& X_G_O) const;
+
   /// Pose of every link frame in B at q (link 0: identity). q of the wrong
   /// size throws UsageError.
   void LinkFrames(const Eigen::VectorXd& q, std::vector<Pose>* X_B_link) const;
@@ -103,7 +112,11 @@ class RobotCollisionModel {
   CollisionModelOptions options_;
   std::vector<CollisionLink> links_;
   std::vector<LinkGeom> geoms_;
+  /// Covers a geom, checks the cover and adds it to its link; `what` names it in errors.
+  Status AddGeom(const LinkGeom& geom, uint64_t seed, const std::string& what);
+
   std::vector<std::pair<int, int>> self_pairs_;
+  std::vector<std::pair<int, int>> skipped_pairs_;  ///< allowed by the options
   double max_overshoot_m_ = 0;
 };
 

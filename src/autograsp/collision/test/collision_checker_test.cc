@@ -150,5 +150,34 @@ TEST(CollisionCheckerTest, SphereModelAgreesWithFclWithinItsOvershoot) {
   EXPECT_GT(agree, total * 9 / 10) << spheres_only << " contacts found by the spheres only";
 }
 
+/// A grasped item moves with the hand: a shelf board just below the item
+/// meets it, not the bare arm; FCL, given the same model, agrees.
+TEST(CollisionCheckerTest, AnAttachedItemMovesWithTheHandAndIsChecked) {
+  const RobotCollisionModel bare = Panda();
+  const Shape item = MakeBox("item", Pose::Identity(), Vec3(0.05, 0.05, 0.12)).shape;
+  // The item held between the fingers, reaching 9 cm beyond the tool centre point (G z).
+  auto held = bare.Attach("item", item, Translation(Vec3(0, 0, 0.03)));
+  ASSERT_TRUE(held.ok()) << held.status().ToString();
+  EXPECT_GT(held->num_spheres(), bare.num_spheres());
+  EXPECT_EQ(held->geoms().back().name, "item");
+  const Pose X_B_G = PandaArm().ForwardKinematics(Home());
+  // A board whose top is 5 cm below the tool centre point, along G z.
+  const Vec3 below = X_B_G * Vec3(0, 0, 0.05 + 0.01);
+  const Obstacle board = MakeBox("board", MakePose(X_B_G.linear(), below), Vec3(0.3, 0.3, 0.02));
+  auto without = CollisionChecker::Create(bare, {board}).value();
+  auto with = CollisionChecker::Create(*held, {board}).value();
+  EXPECT_FALSE(without.InCollision(Home())) << without.DescribeCollision(Home());
+  EXPECT_TRUE(with.InCollision(Home()));
+  uint8_t out = 0;
+  const Eigen::VectorXd q = Home();
+  with.InCollisionBatch(q.data(), 1, &out);
+  EXPECT_EQ(out, 1);
+  EXPECT_TRUE(FclReference(with).InCollision(Home()));
+  EXPECT_FALSE(FclReference(without).InCollision(Home()));
+  // The held item is never tested against the hand's own link or its neighbour.
+  for (const auto& [a, b] : held->self_pairs()) EXPECT_LE(a, 5) << a << "-" << b;
+  EXPECT_FALSE(bare.Attach("bad", item, Pose(Eigen::Matrix4d::Constant(std::nan("")))).ok());
+}
+
 }  // namespace
 }  // namespace autograsp::collision
