@@ -158,8 +158,12 @@ Result<std::vector<SuiteReport>> RunPlanBench(
         t.metrics["states_checked"] = {static_cast<double>(checks)};
         if (plan_s > 0) t.metrics["checks_per_s"] = {checks / plan_s};
         const auto& w = plan->waypoints;
-        for (size_t s = 1; s < w.size() && t.failure_reason.empty(); ++s) {
-          if (!fine->MotionValid(w[s - 1], w[s])) {
+        for (size_t s = 0; s < w.size() && t.failure_reason.empty(); ++s) {
+          if (!fine->StateValid(w[s])) {
+            t.failure_reason = "validate: waypoint " + std::to_string(s) + " of " +
+                               std::to_string(w.size()) +
+                               " is invalid: " + fine->DescribeInvalid(w[s]);
+          } else if (s > 0 && !fine->MotionValid(w[s - 1], w[s])) {
             std::ostringstream os;
             os << "validate: segment " << s << " of " << w.size() - 1
                << " is in collision at 1 mm resolution";

@@ -26,8 +26,8 @@ class ConfigurationChecker {
   virtual const Eigen::VectorXd& upper() const = 0;
   /// Within the limits and free of collision.
   virtual bool StateValid(const Eigen::VectorXd& q) const = 0;
-  /// Every state on the segment a -> b (a and b valid) is valid, at the
-  /// checker's resolution.
+  /// Every state inside the segment a -> b is valid, at the checker's
+  /// resolution. The ends are not checked: callers check them with StateValid.
   virtual bool MotionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const = 0;
   /// Why q is invalid ("joint 3 at 3.1 rad is beyond its limit 2.9", a
   /// collision's pair), or empty when it is valid.

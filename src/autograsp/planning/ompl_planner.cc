@@ -45,7 +45,9 @@ class CheckerMotionValidator : public ob::MotionValidator {
       : ob::MotionValidator(si), checker_(c) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const int n = checker_.dof();
-    if (!checker_.StateValid(ToVector(s2, n))) {
+    // Both ends: OMPL's shortcutting joins interpolated states, which need
+    // not be valid at the checker's padding.
+    if (!checker_.StateValid(ToVector(s1, n)) || !checker_.StateValid(ToVector(s2, n))) {
       ++invalid_;
       return false;
     }

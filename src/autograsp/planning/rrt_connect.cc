@@ -85,7 +85,8 @@ Extend ExtendToward(const ConfigurationChecker& checker, Tree* tree, const Eigen
   const double dist = d.norm();
   const bool reach = dist <= range;
   const Eigen::VectorXd to = reach ? x : Eigen::VectorXd(from + d * (range / dist));
-  if (!reach && !checker.StateValid(to)) return Extend::kTrapped;
+  // MotionValid checks a segment's inside only: the new node itself too.
+  if (!checker.StateValid(to)) return Extend::kTrapped;
   if (!checker.MotionValid(from, to)) return Extend::kTrapped;
   *added = tree->Add(to, near);
   return reach ? Extend::kReached : Extend::kAdvanced;
@@ -121,7 +122,10 @@ int ShortcutPath(const ConfigurationChecker& checker, std::vector<Eigen::VectorX
         (1 - t0) * ((*w)[s0 + 1] - (*w)[s0]).norm() + t1 * ((*w)[s1 + 1] - (*w)[s1]).norm();
     for (int k = s0 + 1; k < s1; ++k) along += ((*w)[k + 1] - (*w)[k]).norm();
     if ((p1 - p0).norm() >= along - 1e-9) continue;
-    if (!checker.MotionValid(p0, p1)) continue;
+    // Points inside checked segments need not be valid themselves at the
+    // checker's padding: check them as new waypoints.
+    if (!checker.StateValid(p0) || !checker.StateValid(p1) || !checker.MotionValid(p0, p1))
+      continue;
     std::vector<Eigen::VectorXd> out(w->begin(), w->begin() + s0 + 1);
     out.push_back(p0);
     out.push_back(p1);

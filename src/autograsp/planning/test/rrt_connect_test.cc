@@ -66,6 +66,7 @@ TEST(RrtConnectTest, FindsTheMazesNarrowPassage) {
     EXPECT_TRUE(w.back().isApprox(goal));
     bool through_gap = false;
     for (size_t i = 1; i < w.size(); ++i) {
+      EXPECT_TRUE(maze.StateValid(w[i]));
       EXPECT_TRUE(maze.MotionValid(w[i - 1], w[i]));
       if ((w[i - 1][0] - 0.5) * (w[i][0] - 0.5) <= 0) {
         const double t = (0.5 - w[i - 1][0]) / (w[i][0] - w[i - 1][0]);
@@ -177,8 +178,13 @@ TEST(ArmConfigurationCheckerTest, PandaPlansAroundAWallAndEverySegmentHoldsAtOne
     o.seed = seed;
     auto plan = PlanRrtConnect(coarse, start, goal, o);
     ASSERT_TRUE(plan.ok()) << plan.status().ToString();
-    for (size_t i = 1; i < plan->waypoints.size(); ++i)
-      EXPECT_TRUE(fine.MotionValid(plan->waypoints[i - 1], plan->waypoints[i])) << "seed " << seed;
+    for (size_t i = 0; i < plan->waypoints.size(); ++i) {
+      EXPECT_TRUE(fine.StateValid(plan->waypoints[i])) << "seed " << seed << " waypoint " << i;
+      if (i > 0) {
+        EXPECT_TRUE(fine.MotionValid(plan->waypoints[i - 1], plan->waypoints[i]))
+            << "seed " << seed;
+      }
+    }
   }
   Eigen::VectorXd into_wall = start;
   into_wall[0] = 0;
