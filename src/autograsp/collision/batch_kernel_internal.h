@@ -1,18 +1,20 @@
 #pragma once
 /// The batch collision kernel, written once with GCC vector extensions (one
 /// configuration per float lane) and compiled twice: with AVX2 + FMA, eight
-/// lanes (batch_kernel_avx2.cc), and for the x86-64 baseline, four lanes in
-/// SSE registers (batch_kernel_baseline.cc). The including file defines
-/// AG_BATCH_NS (the namespace), AG_BATCH_ENTRY (the entry point's name) and
-/// AG_BATCH_LANES (4 or 8).
+/// lanes (batch_kernel_avx2.cc, which includes this under a target pragma
+/// after every header it needs, so that only the kernel's own functions get
+/// the AVX2 target), and for the x86-64 baseline, four lanes in SSE registers
+/// (batch_kernel_baseline.cc). The including file defines AG_BATCH_NS (the
+/// namespace), AG_BATCH_ENTRY (the entry point's name) and AG_BATCH_LANES (4
+/// or 8).
 #include <immintrin.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "autograsp/collision/packed_scene_internal.h"
-#include "autograsp/collision/shapes.h"
 
 namespace autograsp::collision {
 namespace AG_BATCH_NS {
@@ -78,23 +80,23 @@ inline vi SphereMeets(const PackedObstacle& o, vf x, vf y, vf z, float r) {
   const vf px = Splat(o.R_OB[0]) * dx + Splat(o.R_OB[1]) * dy + Splat(o.R_OB[2]) * dz;
   const vf py = Splat(o.R_OB[3]) * dx + Splat(o.R_OB[4]) * dy + Splat(o.R_OB[5]) * dz;
   const vf pz = Splat(o.R_OB[6]) * dx + Splat(o.R_OB[7]) * dy + Splat(o.R_OB[8]) * dz;
-  switch (static_cast<ShapeKind>(o.kind)) {
-    case ShapeKind::kBox: {
+  switch (o.kind) {
+    case kPackedBox: {
       const vf qx = Max0(Abs(px) - Splat(o.half[0]));
       const vf qy = Max0(Abs(py) - Splat(o.half[1]));
       const vf qz = Max0(Abs(pz) - Splat(o.half[2]));
       return qx * qx + qy * qy + qz * qz < Splat(r * r);
     }
-    case ShapeKind::kCylinder: {
+    case kPackedCylinder: {
       const vf dr = Max0(Sqrt(px * px + py * py) - Splat(o.half[0]));
       const vf dh = Max0(Abs(pz) - Splat(o.half[1]));
       return dr * dr + dh * dh < Splat(r * r);
     }
-    case ShapeKind::kSphere: {
+    case kPackedSphere: {
       const float R = o.half[0] + r;
       return px * px + py * py + pz * pz < Splat(R * R);
     }
-    case ShapeKind::kCapsule: {
+    case kPackedCapsule: {
       const vf h = Splat(o.half[1]);
       const vf zc = pz > h ? h : (pz < -h ? -h : pz);
       const vf ez = pz - zc;
@@ -111,17 +113,30 @@ inline void Run(const PackedScene& S, const double* q, int n, uint8_t* out) {
   const int nspheres = S.sphere_begin.back();
   // Scratch kept per thread: planners call with a handful of states at a time.
   const int ngroups = S.group_begin.back();
-  thread_local std::vector<vf> wx, wy, wz, lx, ly, lz, qv, gx, gy, gz;
-  gx.resize(ngroups);
-  gy.resize(ngroups);
-  gz.resize(ngroups);
-  wx.resize(nspheres);
-  wy.resize(nspheres);
-  wz.resize(nspheres);
-  lx.resize(nlinks);
-  ly.resize(nlinks);
-  lz.resize(nlinks);
-  qv.resize(dof);
+  // Scratch kept per thread (planners call with a handful of states at a
+  // time), in one float buffer aligned here by hand: a std::vector of the
+  // vector type would be allocated by code compiled for the baseline target,
+  // which does not align it for AVX.
+  thread_local std::vector<float> scratch;
+  const size_t vectors = 3 * static_cast<size_t>(nspheres + nlinks + ngroups) + dof;
+  scratch.resize((vectors + 1) * kLanes);
+  const uintptr_t raw = reinterpret_cast<uintptr_t>(scratch.data());
+  vf* next = reinterpret_cast<vf*>((raw + sizeof(vf) - 1) & ~(uintptr_t{sizeof(vf)} - 1));
+  auto take = [&next](size_t count) {
+    vf* out = next;
+    next += count;
+    return out;
+  };
+  vf* wx = take(nspheres);
+  vf* wy = take(nspheres);
+  vf* wz = take(nspheres);
+  vf* lx = take(nlinks);
+  vf* ly = take(nlinks);
+  vf* lz = take(nlinks);
+  vf* gx = take(ngroups);
+  vf* gy = take(ngroups);
+  vf* gz = take(ngroups);
+  vf* qv = take(dof);
   // Link 0 (fixed in B): its spheres and bounds as splats, made when a self
   // pair first needs them in this call.
   bool root_ready = false;

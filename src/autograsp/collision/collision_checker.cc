@@ -72,6 +72,10 @@ Result<CollisionChecker> CollisionChecker::Create(const RobotCollisionModel& mod
     P->br.push_back(static_cast<float>(L.bound.radius_m + 1e-4));
   }
   P->group_sphere.push_back(static_cast<int>(P->sx.size()));
+  static_assert(static_cast<int>(ShapeKind::kBox) == kPackedBox &&
+                static_cast<int>(ShapeKind::kCylinder) == kPackedCylinder &&
+                static_cast<int>(ShapeKind::kSphere) == kPackedSphere &&
+                static_cast<int>(ShapeKind::kCapsule) == kPackedCapsule);
   for (const Obstacle& o : c.obstacles_) {
     PackedObstacle po;
     po.kind = static_cast<int>(o.shape.kind);

@@ -1,13 +1,23 @@
 #pragma once
 /// The float, structure-of-arrays form of a CollisionChecker's model and
-/// obstacles that the batch kernels read (batch_kernel_internal.h).
+/// obstacles that the batch kernels read (batch_kernel_internal.h). No Eigen
+/// here: the AVX2 kernel's translation unit must not instantiate Eigen's (or
+/// any shared) inline code for its own target.
 #include <cstdint>
 #include <vector>
 
 namespace autograsp::collision {
 
+/// Obstacle kinds, in ShapeKind's order (collision_checker.cc checks it).
+enum PackedKind : int {
+  kPackedBox = 0,
+  kPackedCylinder = 1,
+  kPackedSphere = 2,
+  kPackedCapsule = 3
+};
+
 struct PackedObstacle {
-  int kind = 0;        ///< ShapeKind as int
+  int kind = 0;        ///< a PackedKind
   float R_OB[9] = {};  ///< rotation from B to O, row-major (p_O = R_OB (p_B - c))
   float c_B[3] = {};   ///< centre in B, m
   float half[3] = {};  ///< box: half sides; cylinder: radius, half height; capsule: radius,

@@ -2,7 +2,6 @@
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -89,6 +88,13 @@ Result<JointPlan> PlanWithOmpl(const ConfigurationChecker& checker, const Eigen:
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(options.seed));
   });
   const int n = checker.dof();
+  if (options.planner == OmplPlannerKind::kBkpiece && n < 3) {
+    // Its default projection below three dimensions (the identity) resizes a
+    // fixed-size Eigen::Ref in OMPL 1.5.2 and aborts. A projection made here
+    // instead would put OMPL's Eigen objects into this program's own code,
+    // where an ASan build frees them with another allocator.
+    return InvalidInput("PlanWithOmpl: BKPIECE1 needs 3 or more joints with OMPL 1.5.2");
+  }
   for (const auto& [name, q] : {std::pair{"start", &q_start}, std::pair{"goal", &q_goal}}) {
     if (q->size() != n)
       return InvalidInput(std::string("PlanWithOmpl: the ") + name + " has the wrong size");
@@ -117,13 +123,7 @@ Result<JointPlan> PlanWithOmpl(const ConfigurationChecker& checker, const Eigen:
   } else {
     auto p = std::make_shared<og::BKPIECE1>(si);
     p->setRange(options.range_rad);
-    // OMPL 1.5.2's default projection for two dimensions (the identity)
-    // resizes a fixed-size Eigen::Ref and aborts; a random linear projection
-    // (its default above two dimensions) works for any.
-    auto projection =
-        std::make_shared<ob::RealVectorRandomLinearProjectionEvaluator>(space, std::min(n, 3));
-    projection->setup();
-    p->setProjectionEvaluator(projection);
+
     planner = p;
   }
   ss.setPlanner(planner);

@@ -194,25 +194,63 @@ TEST(ArmConfigurationCheckerTest, PandaPlansAroundAWallAndEverySegmentHoldsAtOne
       << bad.status().message();
 }
 
+/// The maze with a free third joint (BKPIECE1 needs three with OMPL 1.5.2).
+class Maze3Checker : public ConfigurationChecker {
+ public:
+  explicit Maze3Checker(bool gap)
+      : maze_(gap), lo_(Eigen::Vector3d(0, 0, 0)), hi_(Eigen::Vector3d(1, 1, 1)) {}
+  int dof() const override { return 3; }
+  const Eigen::VectorXd& lower() const override { return lo_; }
+  const Eigen::VectorXd& upper() const override { return hi_; }
+  bool StateValid(const Eigen::VectorXd& q) const override {
+    return q[2] >= 0 && q[2] <= 1 && maze_.StateValid(q.head<2>());
+  }
+  int SegmentStates(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const override {
+    return static_cast<int>(std::ceil((b - a).norm() / 0.001));
+  }
+  bool MotionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const override {
+    const int steps = SegmentStates(a, b) + 1;
+    for (int i = 1; i < steps; ++i) {
+      if (!StateValid(a + (b - a) * (static_cast<double>(i) / steps))) return false;
+    }
+    return true;
+  }
+  std::string DescribeInvalid(const Eigen::VectorXd& q) const override {
+    return StateValid(q) ? "" : "in the wall";
+  }
+
+ private:
+  MazeChecker maze_;
+  Eigen::VectorXd lo_, hi_;
+};
+
 TEST(OmplPlannerTest, OmplRrtConnectAndBkpieceFindTheMazesPassageThroughOurChecker) {
-  const MazeChecker maze(true);
+  const Maze3Checker maze(true);
+  const Eigen::Vector3d start(0.1, 0.1, 0.5), goal(0.9, 0.1, 0.5);
   for (OmplPlannerKind kind : {OmplPlannerKind::kRrtConnect, OmplPlannerKind::kBkpiece}) {
     OmplOptions o;
     o.planner = kind;
     o.range_rad = 0.1;
     o.time_budget_s = 2;
-    auto plan = PlanWithOmpl(maze, Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.1), o);
+    auto plan = PlanWithOmpl(maze, start, goal, o);
     ASSERT_TRUE(plan.ok()) << plan.status().ToString();
-    for (size_t i = 1; i < plan->waypoints.size(); ++i)
+    for (size_t i = 1; i < plan->waypoints.size(); ++i) {
+      EXPECT_TRUE(maze.StateValid(plan->waypoints[i]));
       EXPECT_TRUE(maze.MotionValid(plan->waypoints[i - 1], plan->waypoints[i]));
-    EXPECT_TRUE(plan->waypoints.back().isApprox(Eigen::Vector2d(0.9, 0.1)));
+    }
+    EXPECT_TRUE(plan->waypoints.back().isApprox(goal));
   }
-  const MazeChecker closed(false);
+  const Maze3Checker closed(false);
   OmplOptions o;
   o.time_budget_s = 0.05;
-  auto none = PlanWithOmpl(closed, Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.1), o);
+  auto none = PlanWithOmpl(closed, start, goal, o);
   ASSERT_FALSE(none.ok());
   EXPECT_EQ(none.status().code(), StatusCode::kTimeout);  // never the approximate solution
+  o.planner = OmplPlannerKind::kBkpiece;
+  auto two =
+      PlanWithOmpl(MazeChecker(true), Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.1), o);
+  ASSERT_FALSE(two.ok());
+  EXPECT_EQ(two.status().code(), StatusCode::kInvalidInput);
 }
 
 /// FCL's checker on the exact primitives agrees with the sphere model where
