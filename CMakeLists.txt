@@ -28,6 +28,12 @@ if(AUTOGRASP_SANITIZE)
   # (false positives inside Eigen's assignment); the other builds keep it.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan, Eigen switches to its own offset-pointer aligned allocator.
+  # OMPL (built without ASan) allocates and frees Eigen storage with malloc
+  # and free, and Eigen's template code is shared between it and this
+  # program, so both must use one scheme: malloc's. ASan's malloc returns
+  # 16-byte aligned memory, which Eigen asserts in these Debug builds.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 if(AUTOGRASP_BUILD_FUZZ)
