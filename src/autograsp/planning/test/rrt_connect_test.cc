@@ -16,12 +16,13 @@ namespace autograsp::planning {
 namespace {
 
 /// A point in the unit square with a wall at x in [0.48, 0.52] whose only
-/// opening (when `gap`) is y in [0.70, 0.72]: a narrow passage 2 % of the width.
+/// opening (when `gap`) is y in [0.70, 0.72]: a narrow passage 2 % of the
+/// width. With `dims` > 2 the further joints are free (in [0, 1]).
 class MazeChecker : public ConfigurationChecker {
  public:
-  explicit MazeChecker(bool gap)
-      : gap_(gap), lo_(Eigen::Vector2d(0, 0)), hi_(Eigen::Vector2d(1, 1)) {}
-  int dof() const override { return 2; }
+  explicit MazeChecker(bool gap, int dims = 2)
+      : gap_(gap), lo_(Eigen::VectorXd::Zero(dims)), hi_(Eigen::VectorXd::Ones(dims)) {}
+  int dof() const override { return static_cast<int>(lo_.size()); }
   const Eigen::VectorXd& lower() const override { return lo_; }
   const Eigen::VectorXd& upper() const override { return hi_; }
   bool InWall(const Eigen::VectorXd& q) const {
@@ -31,7 +32,7 @@ class MazeChecker : public ConfigurationChecker {
   }
   bool StateValid(const Eigen::VectorXd& q) const override {
     ++states_checked_;
-    return q[0] >= 0 && q[0] <= 1 && q[1] >= 0 && q[1] <= 1 && !InWall(q);
+    return (q.array() >= 0).all() && (q.array() <= 1).all() && !InWall(q);
   }
   int SegmentStates(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const override {
     return static_cast<int>(std::ceil((b - a).norm() / 0.001));
@@ -194,38 +195,8 @@ TEST(ArmConfigurationCheckerTest, PandaPlansAroundAWallAndEverySegmentHoldsAtOne
       << bad.status().message();
 }
 
-/// The maze with a free third joint (BKPIECE1 needs three with OMPL 1.5.2).
-class Maze3Checker : public ConfigurationChecker {
- public:
-  explicit Maze3Checker(bool gap)
-      : maze_(gap), lo_(Eigen::Vector3d(0, 0, 0)), hi_(Eigen::Vector3d(1, 1, 1)) {}
-  int dof() const override { return 3; }
-  const Eigen::VectorXd& lower() const override { return lo_; }
-  const Eigen::VectorXd& upper() const override { return hi_; }
-  bool StateValid(const Eigen::VectorXd& q) const override {
-    return q[2] >= 0 && q[2] <= 1 && maze_.StateValid(q.head<2>());
-  }
-  int SegmentStates(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const override {
-    return static_cast<int>(std::ceil((b - a).norm() / 0.001));
-  }
-  bool MotionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const override {
-    const int steps = SegmentStates(a, b) + 1;
-    for (int i = 1; i < steps; ++i) {
-      if (!StateValid(a + (b - a) * (static_cast<double>(i) / steps))) return false;
-    }
-    return true;
-  }
-  std::string DescribeInvalid(const Eigen::VectorXd& q) const override {
-    return StateValid(q) ? "" : "in the wall";
-  }
-
- private:
-  MazeChecker maze_;
-  Eigen::VectorXd lo_, hi_;
-};
-
 TEST(OmplPlannerTest, OmplRrtConnectAndBkpieceFindTheMazesPassageThroughOurChecker) {
-  const Maze3Checker maze(true);
+  const MazeChecker maze(true, 3);  // BKPIECE1 needs three joints with OMPL 1.5.2
   const Eigen::Vector3d start(0.1, 0.1, 0.5), goal(0.9, 0.1, 0.5);
   for (OmplPlannerKind kind : {OmplPlannerKind::kRrtConnect, OmplPlannerKind::kBkpiece}) {
     OmplOptions o;
@@ -240,7 +211,7 @@ TEST(OmplPlannerTest, OmplRrtConnectAndBkpieceFindTheMazesPassageThroughOurCheck
     }
     EXPECT_TRUE(plan->waypoints.back().isApprox(goal));
   }
-  const Maze3Checker closed(false);
+  const MazeChecker closed(false, 3);
   OmplOptions o;
   o.time_budget_s = 0.05;
   auto none = PlanWithOmpl(closed, start, goal, o);
