@@ -128,33 +128,36 @@ Result<RobotCollisionModel> RobotCollisionModel::Create(const RobotModel& model,
         lg, 17 + gi,
         model.source_path() + ":" + std::to_string(g.source_line) + ": geom '" + g.name + "'"));
   }
-  for (CollisionLink& L : m.links_) L.bound = Bound(L.spheres);
 
-  // Self pairs.
-  std::set<std::pair<std::string, std::string>> allowed;
   for (const auto& [a, b] : options.allowed_body_pairs) {
     for (const std::string& name : {a, b}) {
       if (model.FindBody(name) < 0)
         return InvalidInput("CollisionModelOptions: allowed_body_pairs names an unknown body '" +
                             name + "'");
     }
+  }
+  m.ComputeSelfPairs();
+  return m;
+}
+
+void RobotCollisionModel::ComputeSelfPairs() {
+  std::set<std::pair<std::string, std::string>> allowed;
+  for (const auto& [a, b] : options_.allowed_body_pairs) {
     allowed.insert({a, b});
     allowed.insert({b, a});
   }
+  self_pairs_.clear();
+  const int n = dof();
   for (int a = 0; a <= n; ++a) {
-    for (int b = a + options.min_link_separation; b <= n; ++b) {
+    for (int b = a + options_.min_link_separation; b <= n; ++b) {
+      if (links_[a].spheres.empty() || links_[b].spheres.empty()) continue;
       bool skip = false;
-      for (const std::string& x : m.links_[a].bodies) {
-        for (const std::string& y : m.links_[b].bodies) skip = skip || allowed.count({x, y}) > 0;
+      for (const std::string& x : links_[a].bodies) {
+        for (const std::string& y : links_[b].bodies) skip = skip || allowed.count({x, y}) > 0;
       }
-      if (skip) {
-        m.skipped_pairs_.push_back({a, b});
-      } else if (!m.links_[a].spheres.empty() && !m.links_[b].spheres.empty()) {
-        m.self_pairs_.push_back({a, b});
-      }
+      if (!skip) self_pairs_.push_back({a, b});
     }
   }
-  return m;
 }
 
 Status RobotCollisionModel::AddGeom(const LinkGeom& lg, uint64_t seed, const std::string& what) {
@@ -184,12 +187,9 @@ Status RobotCollisionModel::AddGeom(const LinkGeom& lg, uint64_t seed, const std
 
 Result<RobotCollisionModel> RobotCollisionModel::Attach(const std::string& name, const Shape& shape,
                                                         const Pose& X_G_O) const {
-  const Status s = shape.Check();
-  if (!s.ok()) return InvalidInput("RobotCollisionModel::Attach('" + name + "'): " + s.message());
-  if (!IsFinite(X_G_O) ||
-      !(X_G_O.linear().transpose() * X_G_O.linear()).isApprox(Mat3::Identity(), 1e-6))
-    return InvalidInput("RobotCollisionModel::Attach('" + name +
-                        "'): the pose in the tool frame is not finite or not rigid");
+  // The item's checks are an obstacle's: a valid shape at a finite rigid pose.
+  const Status s = Obstacle{name, shape, X_G_O}.Check();
+  if (!s.ok()) return InvalidInput("RobotCollisionModel::Attach: " + s.message());
   RobotCollisionModel m = *this;
   // The tool frame on the last link: X_J_G = X_B_J(q)^-1 X_B_G(q) at any q.
   const Eigen::VectorXd q = arm_.MidRange();
@@ -202,16 +202,7 @@ Result<RobotCollisionModel> RobotCollisionModel::Attach(const std::string& name,
   lg.shape = shape;
   lg.X_LG = X_J_G * X_G_O;
   AG_RETURN_IF_ERROR(m.AddGeom(lg, 91, "attached '" + name + "'"));
-  // The last link may have had no spheres (and so no self pairs) before.
-  for (int a = 0; a + options_.min_link_separation <= dof(); ++a) {
-    const std::pair<int, int> pair{a, dof()};
-    if (m.links_[a].spheres.empty()) continue;
-    if (std::find(m.self_pairs_.begin(), m.self_pairs_.end(), pair) != m.self_pairs_.end())
-      continue;
-    if (std::find(m.skipped_pairs_.begin(), m.skipped_pairs_.end(), pair) != m.skipped_pairs_.end())
-      continue;
-    m.self_pairs_.push_back(pair);
-  }
+  m.ComputeSelfPairs();  // the last link may have had no spheres (and no pairs) before
   return m;
 }
 

@@ -115,8 +115,11 @@ class RobotCollisionModel {
   /// Covers a geom, checks the cover and adds it to its link; `what` names it in errors.
   Status AddGeom(const LinkGeom& geom, uint64_t seed, const std::string& what);
 
+  /// self_pairs_ from the links and options_ (links at least
+  /// min_link_separation apart, both with spheres, no allowed body pair).
+  void ComputeSelfPairs();
+
   std::vector<std::pair<int, int>> self_pairs_;
-  std::vector<std::pair<int, int>> skipped_pairs_;  ///< allowed by the options
   double max_overshoot_m_ = 0;
 };
 

@@ -20,7 +20,6 @@ Result<SuiteReport> RunIkEval(const robot::RobotPackage& package, const IkEvalOp
   Result<robot::ArmKinematics> arm =
       robot::ArmKinematics::Create(package.model, chain.base, d.tool_frame);
   if (!arm.ok()) return arm.status();
-  const int n = arm->num_joints();
   SuiteReport report;
   report.suite = "ik";
   report.seed = options.seed;
@@ -33,13 +32,7 @@ Result<SuiteReport> RunIkEval(const robot::RobotPackage& package, const IkEvalOp
     t.trial = i;
     t.seed = options.seed * 1000003ULL + static_cast<uint64_t>(i);
     Rng rng(t.seed);
-    Eigen::VectorXd q(n);
-    for (int j = 0; j < n; ++j) {
-      const double lo = std::isfinite(arm->lower_limits()[j]) ? arm->lower_limits()[j] : -M_PI;
-      const double hi = std::isfinite(arm->upper_limits()[j]) ? arm->upper_limits()[j] : M_PI;
-      q[j] = rng.Uniform(lo, hi);
-    }
-    const Pose target = arm->ForwardKinematics(q);
+    const Pose target = arm->ForwardKinematics(robot::RandomConfiguration(*arm, &rng));
     robot::IkOptions ik = options.ik;
     ik.seed = rng.NextSeed();
     const auto t0 = std::chrono::steady_clock::now();

@@ -282,10 +282,7 @@ Result<std::vector<planning::PlanningProblem>> GeneratePlanningProblems(
           robot::IkOptions ik;
           ik.seed = rng.NextSeed();
           ik.restarts = 10;
-          Eigen::VectorXd seed(dof);
-          for (int j = 0; j < dof; ++j)
-            seed[j] = rng.Uniform(arm.lower_limits()[j], arm.upper_limits()[j]);
-          auto q = robot::SolveIk(arm, target, seed, ik);
+          auto q = robot::SolveIk(arm, target, robot::RandomConfiguration(arm, &rng), ik);
           if (!q.ok() || !valid->StateValid(q->q)) continue;
           planning::PlanningProblem p;
           p.family = families[f];

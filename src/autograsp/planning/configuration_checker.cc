@@ -50,12 +50,32 @@ Result<ArmConfigurationChecker> ArmConfigurationChecker::Create(
   return c;
 }
 
-bool ArmConfigurationChecker::StateValid(const Eigen::VectorXd& q) const {
-  ++states_checked_;
-  if (!q.allFinite()) return false;
+bool ArmConfigurationChecker::WithinLimits(const Eigen::VectorXd& q) const {
+  if (q.size() != dof() || !q.allFinite()) return false;
   for (int j = 0; j < dof(); ++j) {
     if (q[j] < lower_[j] || q[j] > upper_[j]) return false;
   }
+  return true;
+}
+
+std::string ArmConfigurationChecker::LimitProblem(const Eigen::VectorXd& q) const {
+  if (q.size() != dof()) return "the configuration has the wrong size";
+  if (!q.allFinite()) return "the configuration is not finite";
+  const auto& names = checker_->model().arm().joint_names();
+  for (int j = 0; j < dof(); ++j) {
+    if (q[j] < lower_[j] || q[j] > upper_[j]) {
+      std::ostringstream os;
+      os << "joint '" << names[j] << "' at " << q[j] << " rad is outside its limits [" << lower_[j]
+         << ", " << upper_[j] << "]";
+      return os.str();
+    }
+  }
+  return "";
+}
+
+bool ArmConfigurationChecker::StateValid(const Eigen::VectorXd& q) const {
+  ++states_checked_;
+  if (!WithinLimits(q)) return false;
   uint8_t hit = 0;
   checker_->InCollisionBatch(q.data(), 1, &hit);
   return hit == 0;
@@ -101,17 +121,8 @@ bool ArmConfigurationChecker::MotionValid(const Eigen::VectorXd& a,
 }
 
 std::string ArmConfigurationChecker::DescribeInvalid(const Eigen::VectorXd& q) const {
-  if (q.size() != dof()) return "the configuration has the wrong size";
-  if (!q.allFinite()) return "the configuration is not finite";
-  const auto& names = checker_->model().arm().joint_names();
-  for (int j = 0; j < dof(); ++j) {
-    if (q[j] < lower_[j] || q[j] > upper_[j]) {
-      std::ostringstream os;
-      os << "joint '" << names[j] << "' at " << q[j] << " rad is outside its limits [" << lower_[j]
-         << ", " << upper_[j] << "]";
-      return os.str();
-    }
-  }
+  const std::string limits = LimitProblem(q);
+  if (!limits.empty()) return limits;
   uint8_t hit = 0;
   checker_->InCollisionBatch(q.data(), 1, &hit);
   if (!hit) return "";
@@ -135,11 +146,7 @@ Result<FclConfigurationChecker> FclConfigurationChecker::Create(
 
 bool FclConfigurationChecker::StateValid(const Eigen::VectorXd& q) const {
   ++states_checked_;
-  if (!q.allFinite()) return false;
-  for (int j = 0; j < dof(); ++j) {
-    if (q[j] < lower()[j] || q[j] > upper()[j]) return false;
-  }
-  return !fcl_->InCollision(q);
+  return arm_.WithinLimits(q) && !fcl_->InCollision(q);
 }
 
 bool FclConfigurationChecker::MotionValid(const Eigen::VectorXd& a,
@@ -154,16 +161,23 @@ bool FclConfigurationChecker::MotionValid(const Eigen::VectorXd& a,
 }
 
 std::string FclConfigurationChecker::DescribeInvalid(const Eigen::VectorXd& q) const {
-  if (q.size() != dof()) return "the configuration has the wrong size";
-  if (!q.allFinite()) return "the configuration is not finite";
-  for (int j = 0; j < dof(); ++j) {
-    if (q[j] < lower()[j] || q[j] > upper()[j]) {
-      std::ostringstream os;
-      os << "joint " << j + 1 << " at " << q[j] << " rad is outside its limits";
-      return os.str();
-    }
-  }
+  const std::string limits = arm_.LimitProblem(q);
+  if (!limits.empty()) return limits;
   return fcl_->InCollision(q) ? "in collision (FCL)" : "";
+}
+
+Status CheckStartAndGoal(const ConfigurationChecker& checker, const Eigen::VectorXd& q_start,
+                         const Eigen::VectorXd& q_goal, const std::string& planner) {
+  for (const auto& [name, q] : {std::pair{"start", &q_start}, std::pair{"goal", &q_goal}}) {
+    if (q->size() != checker.dof()) {
+      return InvalidInput(planner + ": the " + name + " has " + std::to_string(q->size()) +
+                          " joints, the checker " + std::to_string(checker.dof()));
+    }
+    if (!checker.StateValid(*q))
+      return InvalidInput(planner + ": the " + name +
+                          " is invalid: " + checker.DescribeInvalid(*q));
+  }
+  return Status::Ok();
 }
 
 }  // namespace autograsp::planning

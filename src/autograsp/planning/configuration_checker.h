@@ -67,6 +67,10 @@ class ArmConfigurationChecker : public ConfigurationChecker {
   bool MotionValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const override;
   std::string DescribeInvalid(const Eigen::VectorXd& q) const override;
   int SegmentStates(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const override;
+  /// q has dof() finite entries within the joint limits.
+  bool WithinLimits(const Eigen::VectorXd& q) const;
+  /// Why q fails WithinLimits (naming the joint), or empty.
+  std::string LimitProblem(const Eigen::VectorXd& q) const;
   /// Reach bound of joint j: no robot sphere point is farther than this from
   /// its axis, m (1 for a slide joint: its motion moves points 1 m per m).
   const Eigen::VectorXd& reach_m() const { return reach_m_; }
@@ -103,6 +107,11 @@ class FclConfigurationChecker : public ConfigurationChecker {
   ArmConfigurationChecker arm_;  // limits and segment resolution
   std::shared_ptr<collision::FclReference> fcl_;
 };
+
+/// A planner's first step: the start and goal have checker.dof() joints and
+/// are valid. kInvalidInput "<planner>: the start is invalid: <why>" otherwise.
+Status CheckStartAndGoal(const ConfigurationChecker& checker, const Eigen::VectorXd& q_start,
+                         const Eigen::VectorXd& q_goal, const std::string& planner);
 
 /// The order in which MotionValid checks a segment's interior states:
 /// `intervals` - 1 indices, coarse to fine (odd multiples of the largest

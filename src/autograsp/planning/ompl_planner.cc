@@ -95,13 +95,7 @@ Result<JointPlan> PlanWithOmpl(const ConfigurationChecker& checker, const Eigen:
     // where an ASan build frees them with another allocator.
     return InvalidInput("PlanWithOmpl: BKPIECE1 needs 3 or more joints with OMPL 1.5.2");
   }
-  for (const auto& [name, q] : {std::pair{"start", &q_start}, std::pair{"goal", &q_goal}}) {
-    if (q->size() != n)
-      return InvalidInput(std::string("PlanWithOmpl: the ") + name + " has the wrong size");
-    if (!checker.StateValid(*q))
-      return InvalidInput(std::string("PlanWithOmpl: the ") + name +
-                          " is invalid: " + checker.DescribeInvalid(*q));
-  }
+  AG_RETURN_IF_ERROR(CheckStartAndGoal(checker, q_start, q_goal, "PlanWithOmpl"));
   auto space = std::make_shared<ob::RealVectorStateSpace>(n);
   ob::RealVectorBounds bounds(n);
   for (int j = 0; j < n; ++j) {

@@ -141,15 +141,7 @@ Result<JointPlan> PlanRrtConnect(const ConfigurationChecker& checker,
                                  const RrtConnectOptions& options) {
   AG_RETURN_IF_ERROR(options.Check());
   const int n = checker.dof();
-  for (const auto& [name, q] : {std::pair{"start", &q_start}, std::pair{"goal", &q_goal}}) {
-    if (q->size() != n) {
-      return InvalidInput(std::string("PlanRrtConnect: the ") + name + " has " +
-                          std::to_string(q->size()) + " joints, the checker " + std::to_string(n));
-    }
-    if (!checker.StateValid(*q))
-      return InvalidInput(std::string("PlanRrtConnect: the ") + name +
-                          " is invalid: " + checker.DescribeInvalid(*q));
-  }
+  AG_RETURN_IF_ERROR(CheckStartAndGoal(checker, q_start, q_goal, "PlanRrtConnect"));
   const Clock::time_point t0 = Clock::now();
   JointPlan plan;
   Rng rng(options.seed);

@@ -164,6 +164,16 @@ Status IkOptions::Check() const {
   return Status::Ok();
 }
 
+Eigen::VectorXd RandomConfiguration(const ArmKinematics& arm, Rng* rng) {
+  const Eigen::VectorXd& lo = arm.lower_limits();
+  const Eigen::VectorXd& hi = arm.upper_limits();
+  Eigen::VectorXd q(arm.num_joints());
+  for (int i = 0; i < q.size(); ++i) {
+    q[i] = rng->Uniform(std::isfinite(lo[i]) ? lo[i] : -M_PI, std::isfinite(hi[i]) ? hi[i] : M_PI);
+  }
+  return q;
+}
+
 Result<IkSolution> SolveIk(const ArmKinematics& arm, const Pose& X_root_target,
                            const Eigen::VectorXd& q_seed, const IkOptions& options) {
   AG_RETURN_IF_ERROR(options.Check());
@@ -209,16 +219,8 @@ Result<IkSolution> SolveIk(const ArmKinematics& arm, const Pose& X_root_target,
   int restarts_used = 0;
   if (!std::isfinite(best_dist)) {
     Rng rng(options.seed);
-    const Eigen::VectorXd& lo = arm.lower_limits();
-    const Eigen::VectorXd& hi = arm.upper_limits();
-    Eigen::VectorXd q0(n);
     for (int r = 0; r < options.restarts; ++r) {
-      for (int i = 0; i < n; ++i) {
-        const double a = std::isfinite(lo[i]) ? lo[i] : -M_PI;
-        const double b = std::isfinite(hi[i]) ? hi[i] : M_PI;
-        q0[i] = rng.Uniform(a, b);
-      }
-      consider(solver.Run(q0));
+      consider(solver.Run(RandomConfiguration(arm, &rng)));
       ++restarts_used;
     }
   }

@@ -11,6 +11,10 @@
 #include "autograsp/math/pose.h"
 #include "autograsp/robot/arm_kinematics.h"
 
+namespace autograsp {
+class Rng;
+}  // namespace autograsp
+
 namespace autograsp::robot {
 
 /// Options of SolveIk.
@@ -45,6 +49,10 @@ struct IkSolution {
 /// Errors: kInvalidInput for bad options or a non-finite / non-rigid target or a
 /// non-finite seed; kNoSolution (with the best residual in the message) when no
 /// attempt converges. A seed of the wrong size throws UsageError.
+/// A configuration drawn uniformly within the joint limits, joint by joint
+/// ([-pi, pi] for an unlimited joint): SolveIk's restarts.
+Eigen::VectorXd RandomConfiguration(const ArmKinematics& arm, Rng* rng);
+
 Result<IkSolution> SolveIk(const ArmKinematics& arm, const Pose& X_root_target,
                            const Eigen::VectorXd& q_seed, const IkOptions& options = IkOptions());
 
