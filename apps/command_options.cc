@@ -37,8 +37,7 @@ int WriteReportAndExitStatus(const std::string& dir, const eval::SuiteReport& re
   const Status w = eval::WriteSuiteReport(dir, report);
   if (!w.ok()) return Fail(w);
   std::printf("%s\n", eval::SummaryJson(report).c_str());
-  std::printf("wrote %s/summary.json, summary.png and %s/trials.jsonl\n", dir.c_str(),
-              dir.c_str());
+  std::printf("wrote %s/summary.json, summary.png and %s/trials.jsonl\n", dir.c_str(), dir.c_str());
   return TrialsExitStatus(report.trials, what);
 }
 
@@ -55,7 +54,7 @@ void AddRobotOptions(CLI::App* cmd, RobotOptions* options) {
       "robot package under models/robots/ (default: the one models/scenes/pick_place.json names)");
   cmd->add_option("--scene", options->scene,
                   "scene description file, or the name of one of the robot package's "
-                  "pick-and-place scenes: default, wide (default: default)");
+                  "pick-and-place scenes: default, wide, clutter (panda_like) (default: default)");
 }
 
 Status ApplyRobotDefaults(const std::string& root, RobotOptions* options,
@@ -147,6 +146,11 @@ void AddWorldOptions(CLI::App* cmd, WorldOptions* options) {
                   "probability that a streamed sensor sample is lost (the previous one stays "
                   "the latest)")
       ->check(CLI::Range(0.0, 0.99));
+  cmd->add_option("--motion", options->motion,
+                  "how the item is carried: spline (paper 002's lift-over spline over one "
+                  "obstacle, tasks/pick_place.xml) or planner (a collision-free joint path among "
+                  "every perceived object, tasks/pick_place_planner.xml)")
+      ->check(CLI::IsMember({"spline", "planner"}));
 }
 
 void WorldOptions::ApplyTo(eval::PickPlaceTrialOptions* trial) const {
@@ -159,6 +163,7 @@ void WorldOptions::ApplyTo(eval::PickPlaceTrialOptions* trial) const {
   trial->streams = {one, one, one, one};
   trial->orientation_estimator = orientation;
   trial->orientation_weights = orientation_weights;
+  if (motion == "planner") trial->task = "tasks/pick_place_planner.xml";
 }
 
 }  // namespace autograsp::apps

@@ -78,12 +78,15 @@ struct WorldOptions {
   double drop = 0;
   double sensor_lag_ms = 0;  ///< every streamed sensor's delivery lag, ms
   double sensor_drop = 0;    ///< probability a streamed sample is lost
+  /// "spline" (tasks/pick_place.xml) or "planner" (tasks/pick_place_planner.xml).
+  std::string motion = "spline";
   /// Sets the trial's world conditions (noise, lighting, lost frames, sensor
-  /// lag and losses) and its orientation estimator from these options.
+  /// lag and losses), its orientation estimator and its task file (--motion)
+  /// from these options.
   void ApplyTo(eval::PickPlaceTrialOptions* trial) const;
 };
 /// --orientation, --orientation-weights, --noise, --lighting, --drop-frames,
-/// --sensor-lag-ms, --sensor-drop.
+/// --sensor-lag-ms, --sensor-drop, --motion.
 void AddWorldOptions(CLI::App* cmd, WorldOptions* options);
 
 /// The options of a pick-place suite shared by `eval pick-place` and `sweep

@@ -77,6 +77,19 @@ Result<PickPlaceRobotDefaults> PickPlaceDefaultsForRobot(const std::string& root
   return out;
 }
 
+namespace {
+
+/// The first of `names` that `pred` holds for, or nullptr.
+template <class Pred>
+const std::string* FirstWhere(const std::vector<std::string>& names, Pred pred) {
+  for (const std::string& n : names) {
+    if (pred(n)) return &n;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 Result<PickPlaceRoles> ReadPickPlaceRoles(const task::TaskTree& tree) {
   PickPlaceRoles roles;
   struct Source {
@@ -85,12 +98,15 @@ Result<PickPlaceRoles> ReadPickPlaceRoles(const task::TaskTree& tree) {
     std::string* role;
   };
   const Source sources[] = {
-      {"ComputeGrasp", "item", &roles.item},  {"CarryOver", "item", &roles.item},
-      {"Place", "item", &roles.item},         {"CarryOver", "obstacle", &roles.obstacle},
-      {"CarryOver", "target", &roles.target}, {"ComputeGrasp", "place_on", &roles.target},
-      {"Place", "target", &roles.target}};
+      {"ComputeGrasp", "item", &roles.item},    {"CarryOver", "item", &roles.item},
+      {"Place", "item", &roles.item},           {"CarryOver", "obstacle", &roles.obstacle},
+      {"CarryOver", "target", &roles.target},   {"ComputeGrasp", "place_on", &roles.target},
+      {"Place", "target", &roles.target},       {"CarryPlanned", "item", &roles.item},
+      {"CarryPlanned", "target", &roles.target}};
   Status bad;
+  bool planned_carry = false;
   const std::function<void(const task::TaskNode&)> visit = [&](const task::TaskNode& n) {
+    if (n.tag == "CarryPlanned") planned_carry = true;
     for (const Source& src : sources) {
       if (n.tag != src.tag) continue;
       auto it = n.attributes.find(src.port);
@@ -109,9 +125,10 @@ Result<PickPlaceRoles> ReadPickPlaceRoles(const task::TaskTree& tree) {
   for (const auto& [role, value] : {std::pair{"item (ComputeGrasp item)", &roles.item},
                                     std::pair{"obstacle (CarryOver obstacle)", &roles.obstacle},
                                     std::pair{"target (Place target)", &roles.target}}) {
-    if (value->empty()) {
+    if (value->empty() && !(value == &roles.obstacle && planned_carry)) {
       return InvalidInput(tree.source + ": no " + std::string(role) +
-                          ": a pick-and-place task names its item, obstacle and target");
+                          ": a pick-and-place task names its item, obstacle and target "
+                          "(or carries with CarryPlanned, which avoids every other object)");
     }
   }
   return roles;
@@ -166,6 +183,9 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   settings.robot_package = sim.scene().robot_package;
   settings.calibration_file = calibration_file;
   settings.keep_diagnostics = o.keep_diagnostics;
+  if (!sim.scene().robot_object_library.empty()) {
+    settings.object_library = sim.scene().robot_object_library;
+  }
   settings.orientation_estimator = o.orientation_estimator;
   settings.orientation_weights = o.orientation_weights;
   // The models of objects whose size the scene drew (sizes, never poses).
@@ -207,16 +227,31 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   const Pose& X_WB = truth.X_WB;
   // The roles the task file names; the scene must hold those objects.
   const sim::ObjectTruth* item = truth.FindObject(roles->item);
-  const sim::ObjectTruth* obstacle = truth.FindObject(roles->obstacle);
   const sim::ObjectTruth* target = truth.FindObject(roles->target);
   for (const auto& [role, name, found] :
-       {std::tuple{"item", &roles->item, item}, std::tuple{"obstacle", &roles->obstacle, obstacle},
-        std::tuple{"target", &roles->target, target}}) {
+       {std::tuple{"item", &roles->item, item}, std::tuple{"target", &roles->target, target}}) {
     if (!found) {
       return InvalidInput("task " + tree->source + ": the " + std::string(role) + " '" + *name +
                           "' is not an object of scene " + so.scene_path);
     }
   }
+  // The obstacles: the one the task names, or (a CarryPlanned task) every
+  // other object of the scene.
+  std::vector<std::string> obstacles;
+  if (!roles->obstacle.empty()) {
+    if (!truth.FindObject(roles->obstacle)) {
+      return InvalidInput("task " + tree->source + ": the obstacle '" + roles->obstacle +
+                          "' is not an object of scene " + so.scene_path);
+    }
+    obstacles.push_back(roles->obstacle);
+  } else {
+    for (const sim::ObjectTruth& o : truth.objects) {
+      if (o.name != roles->item && o.name != roles->target) obstacles.push_back(o.name);
+    }
+  }
+  const auto is_obstacle = [&](const std::string& name) {
+    return std::find(obstacles.begin(), obstacles.end(), name) != obstacles.end();
+  };
   // Perception: each item's estimate against its true centre. The item is
   // scored against where it stood when perceived (it has moved since).
   const std::vector<sim::PlanarPose>& placed = sim.placements();
@@ -268,7 +303,7 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   }
   std::string unintended;
   for (const std::string& touched : truth.contacts.robot_touched) {
-    if (touched != roles->item && touched != roles->target && touched != roles->obstacle) {
+    if (touched != roles->item && touched != roles->target && !is_obstacle(touched)) {
       unintended = touched;
       break;
     }
@@ -285,14 +320,18 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
     reason = "scoring: the robot touched the table";
   } else if (!unintended.empty()) {
     reason = "scoring: the robot touched " + unintended + ", which the task does not handle";
-  } else if (truth.contacts.ObjectsTouched(roles->item, roles->obstacle)) {
-    reason = "scoring: the item " + roles->item + " touched the obstacle " + roles->obstacle;
-  } else if (truth.contacts.RobotTouched(roles->obstacle)) {
-    reason = "scoring: the robot touched the obstacle " + roles->obstacle;
+  } else if (const std::string* hit = FirstWhere(obstacles, [&](const std::string& name) {
+               return truth.contacts.ObjectsTouched(roles->item, name);
+             })) {
+    reason = "scoring: the item " + roles->item + " touched the obstacle " + *hit;
+  } else if (const std::string* touched = FirstWhere(obstacles, [&](const std::string& name) {
+               return truth.contacts.RobotTouched(name);
+             })) {
+    reason = "scoring: the robot touched the obstacle " + *touched;
     // Which link, when, and in which action (a detail after the class).
     const auto& c = truth.contacts;
     for (size_t k = 0; k < c.robot_touched.size(); ++k) {
-      if (c.robot_touched[k] != roles->obstacle || k >= c.robot_touched_at_s.size()) continue;
+      if (c.robot_touched[k] != *touched || k >= c.robot_touched_at_s.size()) continue;
       std::string action;
       for (const auto& r : result.outcome.records) {
         if (r.start_time_s <= c.robot_touched_at_s[k] && c.robot_touched_at_s[k] <= r.end_time_s) {

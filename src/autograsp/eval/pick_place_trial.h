@@ -62,14 +62,18 @@ struct PickPlaceTrialResult {
 /// The objects a pick-and-place task works with, as its task file names them
 /// (names of the robot's object library and of the scene's objects).
 struct PickPlaceRoles {
-  std::string item;      ///< picked up: ComputeGrasp, CarryOver and Place port `item`
-  std::string obstacle;  ///< carried over: CarryOver port `obstacle`
-  std::string target;    ///< set down on: CarryOver and Place port `target`
+  std::string item;  ///< picked up: ComputeGrasp, CarryOver, CarryPlanned and Place port `item`
+  /// Carried over: CarryOver port `obstacle`. Empty for a task that carries
+  /// with CarryPlanned (which avoids whatever perception located): then
+  /// every scene object other than item and target is an obstacle.
+  std::string obstacle;
+  std::string target;  ///< set down on: CarryOver, CarryPlanned and Place port `target`
 };
 
 /// The roles of a parsed pick-and-place task file, from its actions' ports.
-/// Errors (kInvalidInput, naming the file and line): a role no action names,
-/// or two actions naming different objects for one role.
+/// Errors (kInvalidInput, naming the file and line): a role no action names
+/// (the obstacle may go unnamed in a task with a CarryPlanned), or two
+/// actions naming different objects for one role.
 Result<PickPlaceRoles> ReadPickPlaceRoles(const task::TaskTree& tree);
 
 /// Progress callback: one line per finished action.

@@ -148,6 +148,9 @@ SceneConfig Parse(const json& root, const std::string& json_path) {
   if (top.Has("object_library")) {
     c.object_library = (dir / top.String("object_library")).lexically_normal().string();
   }
+  if (top.Has("robot_object_library")) {
+    c.robot_object_library = (dir / top.String("robot_object_library")).lexically_normal().string();
+  }
   c.robot_package = (dir / top.String("robot")).lexically_normal().string();
   if (top.Has("world_cameras")) c.world_cameras = top.Strings("world_cameras");
 

@@ -132,6 +132,11 @@ struct SceneConfig {
   /// The object library the built objects come from (resolved against
   /// json_path's directory); empty when every object is in the MJCF.
   std::string object_library;
+  /// What the robot is told about the scene's objects (names, colour classes,
+  /// extents: the models a benchmark hands out, never poses), resolved against
+  /// json_path's directory; empty: the task's default library
+  /// (task::TaskSettings::object_library).
+  std::string robot_object_library;
   /// The index in `objects` of the object named `name`, or -1.
   int ObjectIndex(const std::string& name) const;
   /// The object named `name`, or nullptr.

@@ -21,6 +21,7 @@
 #include "autograsp/robot/robot_package.h"
 #include "autograsp/task/camera_capture.h"
 #include "autograsp/task/motion.h"
+#include "autograsp/task/planned_motion.h"
 #include "autograsp/task/task_context.h"
 
 namespace autograsp::task {
@@ -582,6 +583,60 @@ class CarryOver : public Action {
       max_duration_s_, hand_radius_m_;
 };
 
+// ---------------------------------------------------------------- CarryPlanned
+/// Carries the held item to `place_height_m` (its bottom above the target's
+/// top) over the target's centre along a collision-free joint path
+/// (planned_motion.h) that avoids every other perceived object and the table,
+/// instead of the paper's spline over one obstacle. The tool keeps its
+/// orientation at the goal (ComputeGrasp's place_on checked that IK reaches
+/// it); Place then lowers the item straight down.
+class CarryPlanned : public Action {
+ public:
+  CarryPlanned(std::string item, std::string target, double place_height_m,
+               PlannedMotionOptions options)
+      : item_(std::move(item)),
+        target_(std::move(target)),
+        place_height_m_(place_height_m),
+        options_(options) {}
+  Status Run(TaskContext& ctx) override {
+    if (!ctx.grasp) return Failed("no grasp planned");
+    Result<world::PerceivedItem> object = Item(ctx, item_);
+    Result<world::PerceivedItem> pad = Item(ctx, target_);
+    if (!object.ok()) return object.status();
+    if (!pad.ok()) return pad.status();
+    ThreadCpuTimer timer;
+    // From the configuration the controller holds (where Lift planned to end).
+    const Pose X_BG = ctx.arm().ForwardKinematics(
+        ctx.q_target.size() ? ctx.q_target : ctx.robot().ReadArmState().q);
+    const Vec3 p_BO = X_BG * ctx.grasp->p_GO_G;
+    const Vec3 p_BO_goal(
+        pad->p_B.x(), pad->p_B.y(),
+        pad->p_B.z() + pad->spec.height_m() / 2 + object->spec.height_m() / 2 + place_height_m_);
+    Pose goal = X_BG;
+    goal.translation() += p_BO_goal - p_BO;
+    // The item in G: centred at p_GO_G, its major axis along G's x (ComputeGrasp).
+    HeldBox held{item_, object->spec.size_m, Translation(ctx.grasp->p_GO_G)};
+    Result<PlannedMotion> motion =
+        PlanCollisionFreeMotion(ctx, "carry_planned", goal, {item_}, &held, options_);
+    ctx.timings_ms["plan_motion"].push_back(timer.ElapsedMs());
+    if (!motion.ok()) return motion.status();
+    ctx.diagnostics.events.push_back(motion->summary);
+    if (ctx.settings().keep_diagnostics) {
+      for (double t = 0; t <= motion->trajectory.end_time_s(); t += 0.05) {
+        ctx.diagnostics.planned_path_B.push_back(
+            ctx.arm().ForwardKinematics(motion->trajectory.Sample(t).q).translation());
+      }
+    }
+    return ExecuteTrajectory(ctx, motion->trajectory, "carry_planned", {},
+                             HoldingWatchdog(ctx, "carry_planned"));
+  }
+
+ private:
+  std::string item_, target_;
+  double place_height_m_;
+  PlannedMotionOptions options_;
+};
+
 // ---------------------------------------------------------------- Place
 /// Lowers the object straight down until its bottom is `gap_m` above the
 /// pad's top.
@@ -722,6 +777,27 @@ void RegisterPickPlaceActions(ActionRegistry& reg) {
     AG_ROLE(target, p, "target", "the object to set it down on");
     return ActionPtr(
         new CarryOver(item, obstacle, target, k1, k2, d, c, budget, jump, max_d, hand_r));
+  });
+  reg.Register("CarryPlanned", [](PortReader& p) -> Result<ActionPtr> {
+    PlannedMotionOptions o;
+    AG_PORT(h, p, "place_height_m", 0.05, 0.0, 0.5);
+    AG_PORT(pad, p, "robot_padding_m", o.robot_padding_m, 0.0, 0.1);
+    AG_PORT(margin, p, "obstacle_margin_m", o.obstacle_margin_m, 0.0, 0.1);
+    AG_PORT(held, p, "held_item_margin_m", o.held_item_margin_m, 0.0, 0.1);
+    AG_PORT(v, p, "velocity_scale", o.velocity_scale, 0.01, 1.0);
+    AG_PORT(a, p, "acceleration_scale", o.acceleration_scale, 0.01, 1.0);
+    AG_PORT(budget, p, "time_budget_s", o.time_budget_s, 0.01, 30);
+    AG_PORT(seed, p, "seed", 1, 0, 1e9);
+    AG_ROLE(item, p, "item", "the object held");
+    AG_ROLE(target, p, "target", "the object to set it down on");
+    o.robot_padding_m = pad;
+    o.obstacle_margin_m = margin;
+    o.held_item_margin_m = held;
+    o.velocity_scale = v;
+    o.acceleration_scale = a;
+    o.time_budget_s = budget;
+    o.seed = static_cast<uint64_t>(seed);
+    return ActionPtr(new CarryPlanned(item, target, h, o));
   });
   reg.Register("Place", [](PortReader& p) -> Result<ActionPtr> {
     AG_PORT(gap, p, "gap_m", 0.002, -0.01, 0.05);

@@ -204,6 +204,8 @@ Result<ColorBlob> BlobFromPlanes(const cv::Mat planes[3], const cv::Mat& rgb,
 HsvRange DefaultRedRange() { return {170, 8, 120, 40}; }
 HsvRange DefaultGreenRange() { return {45, 80, 120, 40}; }
 HsvRange DefaultBlueRange() { return {105, 130, 120, 40}; }
+HsvRange DefaultYellowRange() { return {20, 38, 120, 40}; }
+HsvRange DefaultMagentaRange() { return {140, 162, 120, 40}; }
 
 Status ColorBlobOptions::Check() const {
   std::ostringstream os;

@@ -31,6 +31,11 @@ HsvRange DefaultRedRange();
 HsvRange DefaultGreenRange();
 /// Saturated blue (rgba 0 0 1): hue 105..130, S >= 120, V >= 40.
 HsvRange DefaultBlueRange();
+/// Saturated yellow (rgba 1 1 0, hue 30): hue 20..38, S >= 120, V >= 40.
+HsvRange DefaultYellowRange();
+/// Saturated magenta (rgba 1 0 1, hue 150): hue 140..162, S >= 120, V >= 40
+/// (clear of red's 170..8).
+HsvRange DefaultMagentaRange();
 
 /// Options of FindLargestColorBlob.
 struct ColorBlobOptions {

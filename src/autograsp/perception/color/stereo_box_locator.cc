@@ -12,7 +12,10 @@ Result<HsvRange> DefaultRangeForColor(const std::string& color) {
   if (color == "red") return DefaultRedRange();
   if (color == "green") return DefaultGreenRange();
   if (color == "blue") return DefaultBlueRange();
-  return InvalidInput("no HSV range for colour '" + color + "' (known: red, green, blue)");
+  if (color == "yellow") return DefaultYellowRange();
+  if (color == "magenta") return DefaultMagentaRange();
+  return InvalidInput("no HSV range for colour '" + color +
+                      "' (known: red, green, blue, yellow, magenta)");
 }
 
 std::optional<Vec3> RayOnTablePlane(const StereoCalibration& calib, const Eigen::Vector2d& px1,

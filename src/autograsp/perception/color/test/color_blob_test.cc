@@ -8,6 +8,7 @@
 #include "autograsp/math/pose.h"
 #include "autograsp/perception/camera/test/synthetic_images.h"
 #include "autograsp/perception/color/orientation_estimator.h"
+#include "autograsp/perception/color/stereo_box_locator.h"
 
 namespace autograsp::perception {
 namespace {
@@ -189,6 +190,35 @@ TEST(ColorBlobTest, MultiColourMatchesSingleColour) {
   bad.width = 11;
   for (const auto& r : FindLargestColorBlobs(bad, opts))
     EXPECT_EQ(r.status().code(), StatusCode::kInvalidInput);
+}
+
+TEST(ColorBlobTest, EachDefaultRangeTakesOnlyItsOwnColour) {
+  // Five saturated squares, as MuJoCo renders the items' pure colours
+  // (shaded); every default range finds its own square and no other.
+  const std::vector<std::pair<HsvRange, cv::Scalar>> colours{
+      {DefaultRedRange(), kRed},
+      {DefaultGreenRange(), kGreen},
+      {DefaultBlueRange(), kBlue},
+      {DefaultYellowRange(), cv::Scalar(190, 185, 20)},    // hue ~29
+      {DefaultMagentaRange(), cv::Scalar(180, 15, 190)}};  // hue ~151
+  robot::CameraImage im = Gray(640, 480);
+  std::vector<Eigen::Vector2d> centres;
+  for (size_t i = 0; i < colours.size(); ++i) {
+    centres.emplace_back(70.4 + 120 * i, 240.3);
+    FillRotatedRect(&im, centres.back(), 60, 60, 0, colours[i].second);
+  }
+  AddNoise(&im, 6, 13);
+  for (size_t i = 0; i < colours.size(); ++i) {
+    const Result<ColorBlob> blob = FindLargestColorBlob(im, Opts(colours[i].first));
+    ASSERT_TRUE(blob.ok()) << "colour " << i << ": " << blob.status().ToString();
+    EXPECT_LT((blob->centroid_px - centres[i]).norm(), 0.15) << "colour " << i;
+    // Only its own square: one square's area.
+    EXPECT_NEAR(blob->area_px, 3600, 0.03 * 3600) << "colour " << i;
+  }
+  for (const std::string name : {"yellow", "magenta"}) {
+    EXPECT_TRUE(DefaultRangeForColor(name).ok()) << name;
+  }
+  EXPECT_EQ(DefaultRangeForColor("cyan").status().code(), StatusCode::kInvalidInput);
 }
 
 TEST(ColorBlobTest, BinaryMomentsAreGridQuantized) {
