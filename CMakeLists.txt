@@ -60,6 +60,8 @@ find_package(Torch REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# NLopt (Debian libnlopt-dev): the SQP half of the IK race (robot/inverse_kinematics.cc).
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 if(AUTOGRASP_BUILD_TESTS)
   enable_testing()

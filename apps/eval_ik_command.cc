@@ -24,6 +24,21 @@ Command AddEvalIkCommand(CLI::App& eval) {
   cmd->add_option("--seed", s->options.seed, "seed of the targets");
   cmd->add_option("--restarts", s->options.ik.restarts,
                   "random restarts after the home seed fails");
+  cmd->add_option_function<std::string>(
+      "--solver",
+      [s](const std::string& name) {
+        Result<robot::IkSolverKind> k = robot::ParseIkSolver(name);
+        if (!k.ok()) throw CLI::ValidationError(k.status().message());
+        s->options.ik.solver = *k;
+        s->options.redundancy_options.ik.solver = *k;
+      },
+      "local solver: dls (damped least squares), sqp (NLopt SLSQP) or race (both, "
+      "alternating; default)");
+  cmd->add_flag("--redundancy", s->options.redundancy,
+                "resolve the redundancy by sampling the third joint (200 values) and scoring "
+                "each solution (seed distance, joint-limit distance, manipulability)");
+  cmd->add_option("--redundancy-samples", s->options.redundancy_options.samples,
+                  "values of the redundant joint with --redundancy");
   cmd->add_option("--out", s->out, "output directory")->required();
   command.run = [s](const std::string& root) {
     Result<robot::RobotPackage> package =

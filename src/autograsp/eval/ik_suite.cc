@@ -9,6 +9,7 @@ namespace autograsp::eval {
 
 Status IkEvalOptions::Check() const {
   if (samples < 1) return InvalidInput("eval ik: samples must be >= 1");
+  AG_RETURN_IF_ERROR(redundancy_options.Check());
   return ik.Check();
 }
 
@@ -21,12 +22,12 @@ Result<SuiteReport> RunIkEval(const robot::RobotPackage& package, const IkEvalOp
       robot::ArmKinematics::Create(package.model, chain.base, d.tool_frame);
   if (!arm.ok()) return arm.status();
   SuiteReport report;
-  report.suite = "ik";
+  report.suite = options.redundancy ? "ik-redundancy" : "ik";
   report.seed = options.seed;
-  report.metric_units = {{"position_error_mm", "mm"},
-                         {"rotation_error_mrad", "mrad"},
-                         {"iterations", "count"},
-                         {"restarts", "count"}};
+  report.metric_units = {{"position_error_mm", "mm"}, {"rotation_error_mrad", "mrad"},
+                         {"iterations", "count"},     {"restarts", "count"},
+                         {"sqp", "fraction"},         {"samples_solved", "count"},
+                         {"limit_term", "fraction"},  {"manipulability", "m^3"}};
   for (int i = 0; i < options.samples; ++i) {
     TrialRecord t;
     t.trial = i;
@@ -35,8 +36,18 @@ Result<SuiteReport> RunIkEval(const robot::RobotPackage& package, const IkEvalOp
     const Pose target = arm->ForwardKinematics(robot::RandomConfiguration(*arm, &rng));
     robot::IkOptions ik = options.ik;
     ik.seed = rng.NextSeed();
+    robot::RedundancyOptions ro = options.redundancy_options;
+    ro.ik.seed = ik.seed;
     const auto t0 = std::chrono::steady_clock::now();
-    Result<robot::IkSolution> s = robot::SolveIk(*arm, target, chain.home_q, ik);
+    Result<robot::IkSolution> s = NoSolution("not run");
+    Result<robot::RedundantIkSolution> rs = NoSolution("not run");
+    if (options.redundancy) {
+      rs = robot::SolveIkRedundant(*arm, target, chain.home_q, ro);
+      s = rs.ok() ? Result<robot::IkSolution>(rs->solution)
+                  : Result<robot::IkSolution>(rs.status());
+    } else {
+      s = robot::SolveIk(*arm, target, chain.home_q, ik);
+    }
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     t.timings_ms["solve"] = {ms};
@@ -47,6 +58,10 @@ Result<SuiteReport> RunIkEval(const robot::RobotPackage& package, const IkEvalOp
       t.metrics["rotation_error_mrad"] = {1e3 * s->rotation_error_rad};
       t.metrics["iterations"] = {static_cast<double>(s->iterations)};
       t.metrics["restarts"] = {static_cast<double>(s->restarts_used)};
+      t.metrics["sqp"] = {s->solver == robot::IkSolverKind::kSqp ? 1.0 : 0.0};
+      t.metrics["limit_term"] = {robot::JointLimitTerm(*arm, s->q)};
+      t.metrics["manipulability"] = {robot::PositionManipulability(*arm, s->q)};
+      if (rs.ok()) t.metrics["samples_solved"] = {static_cast<double>(rs->solved)};
     } else {
       t.failure_reason =
           std::string("ik: ") + StatusCodeName(s.status().code()) + ": " + s.status().message();

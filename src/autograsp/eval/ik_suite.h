@@ -5,13 +5,18 @@
 /// the target, and solves from the chain's home configuration. Written in the
 /// eval schema of docs/design.md: one trial per sample, success = SolveIk
 /// converged (within its tolerances and the joint limits); metrics
-/// position_error_mm, rotation_error_mrad, iterations, restarts; timing solve
-/// (wall time of one call on one thread, ms).
+/// position_error_mm, rotation_error_mrad, iterations, restarts, sqp (1 when
+/// the SQP attempt gave the answer), limit_term and manipulability of the
+/// solution (ik_redundancy.h's cost terms); timing solve (wall time of one
+/// call on one thread, ms). With `redundancy` each target is solved by
+/// SolveIkRedundant instead (the redundant joint sampled, no clearance
+/// function), adding samples_solved; the suite is then "ik-redundancy".
 #include <cstdint>
 #include <functional>
 
 #include "autograsp/common/status.h"
 #include "autograsp/eval/report.h"
+#include "autograsp/robot/ik_redundancy.h"
 #include "autograsp/robot/inverse_kinematics.h"
 #include "autograsp/robot/robot_package.h"
 
@@ -21,6 +26,9 @@ struct IkEvalOptions {
   int samples = 10000;  ///< >= 1
   uint64_t seed = 1;
   robot::IkOptions ik;  ///< the solver's options (its seed is drawn per sample)
+  bool redundancy = false;
+  robot::RedundancyOptions
+      redundancy_options;  ///< with `redundancy` (its ik.seed drawn per sample)
   Status Check() const;
 };
 

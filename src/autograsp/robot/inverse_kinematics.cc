@@ -1,6 +1,9 @@
 #include "autograsp/robot/inverse_kinematics.h"
 
+#include <nlopt.h>
+
 #include <Eigen/Cholesky>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -41,6 +44,7 @@ struct Attempt {
   TaskError err;
   int iterations = 0;
   bool converged = false;
+  IkSolverKind solver = IkSolverKind::kDls;
 };
 
 class Solver {
@@ -79,6 +83,7 @@ class Solver {
       Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt;
       Jacobian6X Jf = J;
       Jf.bottomRows<3>() *= o_.rotation_weight;
+      if (o_.locked_joint >= 0) Jf.col(o_.locked_joint).setZero();
       for (int pass = 0; pass <= n_; ++pass) {
         A = Jf * Jf.transpose();
         A.diagonal().array() += lambda;
@@ -118,6 +123,70 @@ class Solver {
         window = 0;
       }
     }
+  }
+
+  /// SLSQP (NLopt) on f(q) = |e(q)|^2 / 2 with the joint limits as bounds
+  /// (a locked joint's bounds both at its value), gradient -J_w^T e (J_w:
+  /// the Jacobian with its rotation rows weighted, the log map's derivative
+  /// taken as the identity, as TRAC-IK's SQP does), stopping once |e| is
+  /// within the smaller tolerance. Returns the best point NLopt evaluated.
+  Attempt RunSqp(const Eigen::VectorXd& q_start) const {
+    struct Data {
+      const Solver* self;
+      Attempt best;
+      int evaluations = 0;
+    } data{this, {}, 0};
+    data.best.solver = IkSolverKind::kSqp;
+    data.best.q = arm_.Clamp(q_start);
+    data.best.err.merit = std::numeric_limits<double>::infinity();
+    nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n_));
+    Eigen::VectorXd lo = arm_.lower_limits(), hi = arm_.upper_limits();
+    for (int i = 0; i < n_; ++i) {
+      if (!std::isfinite(lo[i])) lo[i] = -HUGE_VAL;
+      if (!std::isfinite(hi[i])) hi[i] = HUGE_VAL;
+    }
+    if (o_.locked_joint >= 0) {
+      lo[o_.locked_joint] = hi[o_.locked_joint] = data.best.q[o_.locked_joint];
+    }
+    nlopt_set_lower_bounds(opt, lo.data());
+    nlopt_set_upper_bounds(opt, hi.data());
+    const auto objective = [](unsigned n, const double* x, double* grad, void* user) -> double {
+      Data& d = *static_cast<Data*>(user);
+      const Eigen::Map<const Eigen::VectorXd> q(x, n);
+      Pose X;
+      Jacobian6X J;
+      d.self->arm_.ForwardKinematicsAndJacobian(q, &X, &J);
+      const TaskError t = ErrorAt(X, d.self->X_target_, d.self->o_.rotation_weight);
+      if (grad != nullptr) {
+        J.bottomRows<3>() *= d.self->o_.rotation_weight;
+        Eigen::Map<Eigen::VectorXd>(grad, n) = -J.transpose() * t.e;
+      }
+      ++d.evaluations;
+      if (t.merit < d.best.err.merit) {
+        d.best.q = q;
+        d.best.err = t;
+      }
+      return 0.5 * t.merit;
+    };
+    nlopt_set_min_objective(opt, objective, &data);
+    const double tol =
+        std::min(o_.position_tolerance_m, o_.rotation_weight * o_.rotation_tolerance_rad);
+    nlopt_set_stopval(opt, 0.5 * tol * tol);
+    nlopt_set_maxeval(opt, o_.max_iterations);
+    nlopt_set_xtol_abs1(opt, 1e-12);
+    Eigen::VectorXd x = data.best.q;
+    double f = 0;
+    nlopt_optimize(opt, x.data(), &f);  // any end: the best point evaluated is the answer
+    nlopt_destroy(opt);
+    Attempt a = std::move(data.best);
+    a.q = arm_.Clamp(a.q);  // bounds hold; clamping only removes rounding
+    a.iterations = data.evaluations;
+    a.converged = std::isfinite(a.err.merit) && Converged(a.err);
+    return a;
+  }
+
+  Attempt RunWith(IkSolverKind kind, const Eigen::VectorXd& q_start) const {
+    return kind == IkSolverKind::kSqp ? RunSqp(q_start) : Run(q_start);
   }
 
  private:
@@ -161,7 +230,30 @@ Status IkOptions::Check() const {
   }
   if (!(null_space_gain >= 0 && null_space_gain <= 1))
     return bad("null_space_gain must be in [0, 1]");
+  if (!(time_budget_s >= 0) || !std::isfinite(time_budget_s)) {
+    return bad("time_budget_s must be finite and >= 0 (s; 0: no limit)");
+  }
+  if (locked_joint < -1) return bad("locked_joint must be -1 (none) or a joint index");
   return Status::Ok();
+}
+
+const char* IkSolverName(IkSolverKind kind) {
+  switch (kind) {
+    case IkSolverKind::kDls:
+      return "dls";
+    case IkSolverKind::kSqp:
+      return "sqp";
+    case IkSolverKind::kRace:
+      return "race";
+  }
+  return "?";
+}
+
+Result<IkSolverKind> ParseIkSolver(const std::string& name) {
+  for (IkSolverKind k : {IkSolverKind::kDls, IkSolverKind::kSqp, IkSolverKind::kRace}) {
+    if (name == IkSolverName(k)) return k;
+  }
+  return InvalidInput("IK solver '" + name + "': expected dls, sqp or race");
 }
 
 Eigen::VectorXd RandomConfiguration(const ArmKinematics& arm, Rng* rng) {
@@ -190,6 +282,10 @@ Result<IkSolution> SolveIk(const ArmKinematics& arm, const Pose& X_root_target,
     return InvalidInput("SolveIk: target rotation is not a proper rotation matrix");
   }
   if (!q_seed.allFinite()) return InvalidInput("SolveIk: seed has non-finite entries");
+  if (options.locked_joint >= n) {
+    return InvalidInput("SolveIk: locked_joint " + std::to_string(options.locked_joint) +
+                        " is not a joint of the " + std::to_string(n) + "-joint chain");
+  }
 
   const Eigen::VectorXd q_ref = arm.Clamp(q_seed);
   const Solver solver(arm, X_root_target, q_ref, options);
@@ -198,8 +294,10 @@ Result<IkSolution> SolveIk(const ArmKinematics& arm, const Pose& X_root_target,
   double best_residual_merit = std::numeric_limits<double>::infinity();
   TaskError best_residual;
   int total_iterations = 0;
+  int attempts = 0;
 
   auto consider = [&](const Attempt& a) {
+    ++attempts;
     total_iterations += a.iterations;
     if (a.err.merit < best_residual_merit) {
       best_residual_merit = a.err.merit;
@@ -212,15 +310,34 @@ Result<IkSolution> SolveIk(const ArmKinematics& arm, const Pose& X_root_target,
       best.q = a.q;
       best.position_error_m = a.err.position_m;
       best.rotation_error_rad = a.err.rotation_rad;
+      best.solver = a.solver;
     }
   };
 
-  consider(solver.Run(q_seed));
+  const IkSolverKind first =
+      options.solver == IkSolverKind::kSqp ? IkSolverKind::kSqp : IkSolverKind::kDls;
+  consider(solver.RunWith(first, q_seed));
+  if (!std::isfinite(best_dist) && options.solver == IkSolverKind::kRace) {
+    consider(solver.RunWith(IkSolverKind::kSqp, q_seed));
+  }
   int restarts_used = 0;
   if (!std::isfinite(best_dist)) {
     Rng rng(options.seed);
+    const auto t0 = std::chrono::steady_clock::now();
     for (int r = 0; r < options.restarts; ++r) {
-      consider(solver.Run(RandomConfiguration(arm, &rng)));
+      if (options.time_budget_s > 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
+              options.time_budget_s) {
+        break;
+      }
+      Eigen::VectorXd q0 = RandomConfiguration(arm, &rng);
+      if (options.locked_joint >= 0) q0[options.locked_joint] = q_ref[options.locked_joint];
+      // The race alternates, SQP first (DLS has just had the seed).
+      IkSolverKind kind = first;
+      if (options.solver == IkSolverKind::kRace) {
+        kind = r % 2 == 0 ? IkSolverKind::kSqp : IkSolverKind::kDls;
+      }
+      consider(solver.RunWith(kind, q0));
       ++restarts_used;
     }
   }
@@ -228,7 +345,7 @@ Result<IkSolution> SolveIk(const ArmKinematics& arm, const Pose& X_root_target,
     std::ostringstream os;
     os << "SolveIk(" << arm.root_name() << " -> " << arm.tip_name() << "): no solution within "
        << options.position_tolerance_m << " m / " << options.rotation_tolerance_rad << " rad after "
-       << 1 + restarts_used << " attempts (" << total_iterations << " iterations); best residual "
+       << attempts << " attempts (" << total_iterations << " iterations); best residual "
        << best_residual.position_m << " m, " << best_residual.rotation_rad << " rad";
     return NoSolution(os.str());
   }

@@ -7,12 +7,12 @@
 #include "autograsp/collision/collision_checker.h"
 #include "autograsp/collision/robot_collision_model.h"
 #include "autograsp/common/format.h"
-#include "autograsp/common/rng.h"
 #include "autograsp/common/timer.h"
 #include "autograsp/planning/configuration_checker.h"
 #include "autograsp/planning/rrt_connect.h"
 #include "autograsp/planning/waypoint_trajectory.h"
 #include "autograsp/robot/arm_kinematics.h"
+#include "autograsp/robot/ik_redundancy.h"
 #include "autograsp/robot/inverse_kinematics.h"
 #include "autograsp/robot/robot_package.h"
 #include "autograsp/task/task_context.h"
@@ -75,8 +75,8 @@ Status PlannedMotionOptions::Check() const {
     bad = "acceleration_scale must be in (0, 1]";
   else if (!FinitePositive(time_budget_s))
     bad = "time_budget_s must be finite and > 0 s";
-  else if (ik_attempts < 0)
-    bad = "ik_attempts must be >= 0";
+  else if (redundancy_samples < 2)
+    bad = "redundancy_samples must be >= 2";
   else if (!FinitePositive(sample_period_s))
     bad = "sample_period_s must be finite and > 0 s";
   if (bad) return InvalidInput(std::string("PlannedMotionOptions: ") + bad);
@@ -127,41 +127,39 @@ Result<PlannedMotion> PlanCollisionFreeMotion(TaskContext& ctx, const std::strin
     return Failed(name + ": the start configuration is not clear under the planning model (" +
                   configs->DescribeInvalid(q_start) + ")");
   }
-  // The goal: IK from the start first (the nearest solution, as a straight
-  // move would reach); if that one is in collision, from random seeds,
-  // keeping the clear solution nearest the start.
-  robot::IkOptions ik;
-  ik.seed = o.seed;
+  // The goal: a 7-DOF arm's redundancy resolved by sampling its third joint
+  // (robot/ik_redundancy.h; the clearance under the planning model scored,
+  // configurations in collision rejected); a shorter chain's IK from the start.
   Eigen::VectorXd q_goal;
-  Result<robot::IkSolution> first = robot::SolveIk(ctx.arm(), X_BG_goal, q_start, ik);
-  if (first.ok() && configs->StateValid(first->q)) q_goal = first->q;
-  std::string goal_note = "IK from the start";
-  if (q_goal.size() == 0) {
-    Rng rng(o.seed);
-    robot::IkOptions one = ik;
-    one.restarts = 0;
-    double best = std::numeric_limits<double>::infinity();
-    int clear = 0;
-    for (int k = 0; k < o.ik_attempts; ++k) {
-      Result<robot::IkSolution> sol =
-          robot::SolveIk(ctx.arm(), X_BG_goal, robot::RandomConfiguration(ctx.arm(), &rng), one);
-      if (!sol.ok() || !configs->StateValid(sol->q)) continue;
-      ++clear;
-      const double d = (sol->q - q_start).norm();
-      if (d < best) {
-        best = d;
-        q_goal = sol->q;
-      }
-    }
-    if (q_goal.size() == 0) {
+  std::string goal_note;
+  const robot::ClearanceFn clearance = [&](const Eigen::VectorXd& q) {
+    return configs->StateValid(q) ? checker->Clearance(q) : -1.0;
+  };
+  if (ctx.arm().num_joints() >= 7) {
+    robot::RedundancyOptions ro;
+    ro.samples = o.redundancy_samples;
+    ro.ik.seed = o.seed;
+    Result<robot::RedundantIkSolution> goal =
+        robot::SolveIkRedundant(ctx.arm(), X_BG_goal, q_start, ro, clearance);
+    if (!goal.ok()) {
       return NoSolution(name + ": no configuration reaches the goal clear of collision (" +
-                        (first.ok() ? "IK from the start: " + configs->DescribeInvalid(first->q)
-                                    : "IK from the start: " + first.status().message()) +
-                        "; none of " + std::to_string(o.ik_attempts) +
-                        " random IK seeds gave one)");
+                        goal.status().message() + ")");
     }
-    goal_note = "IK from random seeds (" + std::to_string(clear) + " of " +
-                std::to_string(o.ik_attempts) + " clear)";
+    q_goal = goal->solution.q;
+    goal_note = "redundancy resolution (" + std::to_string(goal->solved) + " of " +
+                std::to_string(ro.samples) + " samples solved, " + std::to_string(goal->rejected) +
+                " in collision; clearance " + FormatFixed(goal->clearance_m * 1000, 0) + " mm)";
+  } else {
+    robot::IkOptions ik;
+    ik.seed = o.seed;
+    Result<robot::IkSolution> sol = robot::SolveIk(ctx.arm(), X_BG_goal, q_start, ik);
+    if (!sol.ok()) return NoSolution(name + ": " + sol.status().message());
+    if (!(clearance(sol->q) >= 0)) {
+      return NoSolution(name + ": no configuration reaches the goal clear of collision (IK: " +
+                        configs->DescribeInvalid(sol->q) + ")");
+    }
+    q_goal = sol->q;
+    goal_note = "IK from the start";
   }
   planning::RrtConnectOptions rrt;
   rrt.time_budget_s = o.time_budget_s;

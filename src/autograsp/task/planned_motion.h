@@ -4,7 +4,9 @@
 /// obstacles perception located (ctx.world: each item but those left out as
 /// an upright cylinder around its box, whose yaw may be unknown, and the
 /// table as a slab under the calibrated table plane), a held item carried
-/// with the hand (RobotCollisionModel::Attach), a collision-free IK goal,
+/// with the hand (RobotCollisionModel::Attach), a collision-free goal (the
+/// arm's redundancy resolved by sampling, scored by seed distance, joint-limit
+/// distance, manipulability and clearance: robot/ik_redundancy.h),
 /// RRT-Connect between (planning::PlanRrtConnect) and the quintic waypoint
 /// timing under the package's joint velocity and acceleration limits
 /// (planning::WaypointTrajectory). Nothing here reads the simulator.
@@ -39,9 +41,9 @@ struct PlannedMotionOptions {
   double velocity_scale = 0.5;
   double acceleration_scale = 0.5;
   double time_budget_s = 1.0;  ///< RRT-Connect's search budget (wall clock), s, > 0
-  /// IK attempts from random seeds when the attempt from the start
-  /// configuration gives none clear of collision, >= 0.
-  int ik_attempts = 40;
+  /// Values of a 7-DOF arm's redundant joint tried for the goal, >= 2
+  /// (robot/ik_redundancy.h; paper 003: 200).
+  int redundancy_samples = 200;
   uint64_t seed = 1;               ///< the planner's and IK restarts' seed
   double sample_period_s = 0.005;  ///< spacing of the executed trajectory's samples, s, > 0
   Status Check() const;

@@ -108,7 +108,72 @@ TEST(InverseKinematicsTest, UnreachableTargetIsNoSolution) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.status().code(), StatusCode::kNoSolution);
   EXPECT_NE(s.status().message().find("best residual"), std::string::npos) << s.status().message();
-  EXPECT_NE(s.status().message().find("6 attempts"), std::string::npos) << s.status().message();
+  // The race: DLS and SQP from the seed, then the 5 restarts.
+  EXPECT_NE(s.status().message().find("7 attempts"), std::string::npos) << s.status().message();
+  o.solver = IkSolverKind::kDls;
+  const Result<IkSolution> dls = SolveIk(arm, far, arm.MidRange(), o);
+  EXPECT_NE(dls.status().message().find("6 attempts"), std::string::npos) << dls.status().message();
+}
+
+TEST(InverseKinematicsTest, SqpAloneRoundTripsWithinTheLimits) {
+  const ArmKinematics& arm = RightArm();
+  Rng rng(4048);
+  const int n = 100;
+  int ok = 0;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::VectorXd q_true = RandomQ(arm, rng);
+    const Pose X_target = arm.ForwardKinematics(q_true);
+    Eigen::VectorXd seed = q_true;
+    for (int i = 0; i < 7; ++i) seed[i] += rng.Normal(0.1);
+    IkOptions o;
+    o.solver = IkSolverKind::kSqp;
+    o.seed = 300 + k;
+    const Result<IkSolution> s = SolveIk(arm, X_target, seed, o);
+    if (!s.ok()) continue;
+    ++ok;
+    EXPECT_EQ(s->solver, IkSolverKind::kSqp);
+    ExpectReaches(arm, *s, X_target);
+  }
+  EXPECT_GE(ok, 97);
+}
+
+TEST(InverseKinematicsTest, ALockedJointKeepsTheSeedsValueInBothSolvers) {
+  // Targets reached by some q_true; the seed is q_true perturbed except the
+  // locked joint, which sits at q_true's value: a 6-joint problem with a
+  // solution, and the locked joint must come back untouched.
+  const ArmKinematics& arm = RightArm();
+  Rng rng(91);
+  for (IkSolverKind kind : {IkSolverKind::kDls, IkSolverKind::kSqp}) {
+    int ok = 0;
+    for (int k = 0; k < 40; ++k) {
+      const Eigen::VectorXd q_true = RandomQ(arm, rng);
+      Eigen::VectorXd seed = q_true;
+      for (int i = 0; i < 7; ++i) seed[i] += i == 2 ? 0.0 : rng.Normal(0.05);
+      IkOptions o;
+      o.solver = kind;
+      o.locked_joint = 2;
+      o.restarts = 5;
+      const Result<IkSolution> s = SolveIk(arm, arm.ForwardKinematics(q_true), seed, o);
+      if (!s.ok()) continue;
+      ++ok;
+      EXPECT_EQ(s->q[2], arm.Clamp(seed)[2]) << IkSolverName(kind);
+      ExpectReaches(arm, *s, arm.ForwardKinematics(q_true));
+    }
+    EXPECT_GE(ok, 36) << IkSolverName(kind);
+  }
+  IkOptions bad;
+  bad.locked_joint = 7;
+  EXPECT_EQ(SolveIk(arm, Pose::Identity(), Eigen::VectorXd::Zero(7), bad).status().code(),
+            StatusCode::kInvalidInput);
+}
+
+TEST(InverseKinematicsTest, SolverNamesRoundTrip) {
+  for (IkSolverKind k : {IkSolverKind::kDls, IkSolverKind::kSqp, IkSolverKind::kRace}) {
+    Result<IkSolverKind> parsed = ParseIkSolver(IkSolverName(k));
+    ASSERT_TRUE(parsed.ok());
+    EXPECT_EQ(*parsed, k);
+  }
+  EXPECT_EQ(ParseIkSolver("trac").status().code(), StatusCode::kInvalidInput);
 }
 
 TEST(InverseKinematicsTest, BadInputs) {
