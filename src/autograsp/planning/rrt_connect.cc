@@ -18,6 +18,8 @@ Status RrtConnectOptions::Check() const {
   if (max_nodes < 2) return InvalidInput("RrtConnectOptions: max_nodes must be >= 2");
   if (shortcut_attempts < 0)
     return InvalidInput("RrtConnectOptions: shortcut_attempts must be >= 0");
+  if (!(shortcut_min_gain >= 0 && shortcut_min_gain < 1))
+    return InvalidInput("RrtConnectOptions: shortcut_min_gain must be in [0, 1)");
   return Status::Ok();
 }
 
@@ -95,7 +97,7 @@ Extend ExtendToward(const ConfigurationChecker& checker, Tree* tree, const Eigen
 }  // namespace
 
 int ShortcutPath(const ConfigurationChecker& checker, std::vector<Eigen::VectorXd>* w, int attempts,
-                 uint64_t seed) {
+                 uint64_t seed, double min_gain) {
   int taken = 0;
   // Greedy: from each waypoint, jump to the farthest one it sees directly.
   for (size_t i = 0; i + 2 < w->size(); ++i) {
@@ -121,7 +123,8 @@ int ShortcutPath(const ConfigurationChecker& checker, std::vector<Eigen::VectorX
     double along =
         (1 - t0) * ((*w)[s0 + 1] - (*w)[s0]).norm() + t1 * ((*w)[s1 + 1] - (*w)[s1]).norm();
     for (int k = s0 + 1; k < s1; ++k) along += ((*w)[k + 1] - (*w)[k]).norm();
-    if ((p1 - p0).norm() >= along - 1e-9) continue;
+    // Worth a check only if it saves min_gain of the path's length.
+    if ((p1 - p0).norm() >= along - min_gain * PathLength(*w)) continue;
     // Points inside checked segments need not be valid themselves at the
     // checker's padding: check them as new waypoints.
     if (!checker.StateValid(p0) || !checker.StateValid(p1) || !checker.MotionValid(p0, p1))
@@ -194,7 +197,8 @@ Result<JointPlan> PlanRrtConnect(const ConfigurationChecker& checker,
   plan.search_s = Seconds(t0, t1);
   plan.nodes = trees[0].size() + trees[1].size();
   plan.waypoints_before_shortcut = static_cast<int>(path.size());
-  ShortcutPath(checker, &path, options.shortcut_attempts, options.seed + 1);
+  ShortcutPath(checker, &path, options.shortcut_attempts, options.seed + 1,
+               options.shortcut_min_gain);
   plan.shortcut_s = Seconds(t1, Clock::now());
   plan.length_rad = PathLength(path);
   plan.waypoints = std::move(path);

@@ -26,6 +26,10 @@ struct RrtConnectOptions {
   /// Random partial shortcut attempts on the path found (after the greedy
   /// pass), >= 0.
   int shortcut_attempts = 20;
+  /// A partial shortcut is checked only if it would shorten the path by at
+  /// least this fraction of its length, [0, 1): smaller gains are not worth
+  /// the segment check (most of the shortcutting time went to them).
+  double shortcut_min_gain = 0.02;
   uint64_t seed = 1;
   Status Check() const;
 };
@@ -54,9 +58,9 @@ double PathLength(const std::vector<Eigen::VectorXd>& waypoints);
 /// Shortcutting: first greedily (each waypoint joined to the farthest later
 /// one it reaches by a valid segment, dropping those between), then
 /// `attempts` random partial shortcuts (a point inside one segment joined to a
-/// point inside a later one, kept when valid and shorter). Returns the number
-/// of shortcuts taken.
+/// point inside a later one, kept when valid and shorter by at least
+/// `min_gain` of the path's length). Returns the number of shortcuts taken.
 int ShortcutPath(const ConfigurationChecker& checker, std::vector<Eigen::VectorXd>* waypoints,
-                 int attempts, uint64_t seed);
+                 int attempts, uint64_t seed, double min_gain = 0);
 
 }  // namespace autograsp::planning

@@ -109,6 +109,28 @@ TEST(RrtConnectTest, ShortcuttingStraightensAFreeZigzag) {
   EXPECT_LT(PathLength(w), before);
 }
 
+TEST(RrtConnectTest, PartialShortcutsBelowTheMinimumGainAreNotTaken) {
+  // A detour through the wall's opening (x 0.48-0.52 at y 0.70-0.72) with
+  // slack on both sides: the greedy pass keeps the corners near the opening,
+  // random partial shortcuts then shorten the approach to them. With a
+  // minimum gain no single shortcut can reach, the result is the greedy one.
+  const MazeChecker maze(true);
+  std::vector<Eigen::VectorXd> detour;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+           {0.1, 0.1}, {0.1, 0.9}, {0.3, 0.71}, {0.5, 0.71}, {0.7, 0.71}, {0.9, 0.9}, {0.9, 0.1}}) {
+    detour.push_back(Eigen::Vector2d(x, y));
+  }
+  std::vector<Eigen::VectorXd> greedy = detour, strict = detour, loose = detour;
+  ShortcutPath(maze, &greedy, 0, 5);
+  ShortcutPath(maze, &strict, 200, 5, 0.99);
+  ShortcutPath(maze, &loose, 200, 5, 0.0);
+  ASSERT_EQ(strict.size(), greedy.size());
+  for (size_t i = 0; i < greedy.size(); ++i) EXPECT_EQ(strict[i], greedy[i]);
+  EXPECT_LT(PathLength(loose), PathLength(greedy) - 0.01);
+  for (size_t i = 0; i + 1 < loose.size(); ++i)
+    EXPECT_TRUE(maze.MotionValid(loose[i], loose[i + 1]));
+}
+
 const robot::RobotModel& Panda() {
   static const robot::RobotModel m =
       robot::RobotModel::LoadMjcf(std::string(AUTOGRASP_SOURCE_DIR) +
