@@ -77,31 +77,30 @@ Status PlannedMotionOptions::Check() const {
     bad = "time_budget_s must be finite and > 0 s";
   else if (redundancy_samples < 2)
     bad = "redundancy_samples must be >= 2";
+  else if (margin_scales.empty())
+    bad = "margin_scales must not be empty";
   else if (!FinitePositive(sample_period_s))
     bad = "sample_period_s must be finite and > 0 s";
+  for (double scale : margin_scales) {
+    if (!(scale >= 0 && scale <= 1)) bad = "every margin_scales entry must be in [0, 1]";
+  }
   if (bad) return InvalidInput(std::string("PlannedMotionOptions: ") + bad);
   return Status::Ok();
 }
 
-Result<PlannedMotion> PlanCollisionFreeMotion(TaskContext& ctx, const std::string& name,
-                                              const Pose& X_BG_goal,
-                                              const std::vector<std::string>& leave_out,
-                                              const HeldBox* held, const PlannedMotionOptions& o) {
-  if (Status s = o.Check(); !s.ok()) return InvalidInput(name + ": " + s.message());
-  if (!IsFinite(X_BG_goal)) return InvalidInput(name + ": goal pose is not finite");
-  const WallTimer timer;
-  const robot::ChainDescription& chain = ctx.robot_package().description.manipulator_chain();
-  planning::TimingLimits limits;
-  limits.max_velocity = o.velocity_scale * chain.max_velocity_rad_s;
-  limits.max_acceleration = o.acceleration_scale * chain.max_acceleration_rad_s2;
-  if (Status s = limits.Check(ctx.arm().num_joints()); !s.ok()) {
-    return InvalidInput(name + ": the robot package " + ctx.settings().robot_package +
-                        " gives no usable joint limits for timing (robot.json chain fields "
-                        "max_velocity_rad_s and max_acceleration_rad_s2): " +
-                        s.message());
-  }
+namespace {
+
+/// One attempt of PlanCollisionFreeMotion at the margins of `o`.
+Result<PlannedMotion> PlanAtMargins(TaskContext& ctx, const std::string& name,
+                                    const Pose& X_BG_goal,
+                                    const std::vector<std::string>& leave_out, const HeldBox* held,
+                                    const PlannedMotionOptions& o,
+                                    const planning::TimingLimits& limits) {
   collision::CollisionModelOptions model_options;
-  model_options.padding_m = o.robot_padding_m;
+  // Never below half the segment resolution: a segment clear at its checked
+  // states is then clear between them (docs/planning.md).
+  model_options.padding_m =
+      std::max(o.robot_padding_m, 0.5 * planning::ArmCheckOptions().max_step_m);
   Result<collision::RobotCollisionModel> model =
       collision::ManipulatorCollisionModel(ctx.robot_package(), model_options);
   if (!model.ok()) return model.status();
@@ -187,14 +186,54 @@ Result<PlannedMotion> PlanCollisionFreeMotion(TaskContext& ctx, const std::strin
   PlannedMotion out{std::move(traj).value(), 0, 0, 0, ""};
   out.waypoints = static_cast<int>(plan->waypoints.size());
   out.length_rad = plan->length_rad;
-  out.plan_ms = timer.ElapsedMs();
   out.summary = name + ": " + std::to_string(out.waypoints) + " waypoints, " +
                 FormatFixed(out.length_rad, 2) + " rad, " + FormatFixed(timed->duration_s(), 2) +
                 " s at " + FormatFixed(100 * o.velocity_scale, 0) +
-                " % of the joint speed limits; goal by " + goal_note + "; planned in " +
-                FormatFixed(out.plan_ms, 1) + " ms among " +
+                " % of the joint speed limits; goal by " + goal_note + "; among " +
                 std::to_string(checker->obstacles().size()) + " obstacles";
   return out;
+}
+
+}  // namespace
+
+Result<PlannedMotion> PlanCollisionFreeMotion(TaskContext& ctx, const std::string& name,
+                                              const Pose& X_BG_goal,
+                                              const std::vector<std::string>& leave_out,
+                                              const HeldBox* held, const PlannedMotionOptions& o) {
+  if (Status s = o.Check(); !s.ok()) return InvalidInput(name + ": " + s.message());
+  if (!IsFinite(X_BG_goal)) return InvalidInput(name + ": goal pose is not finite");
+  const WallTimer timer;
+  const robot::ChainDescription& chain = ctx.robot_package().description.manipulator_chain();
+  planning::TimingLimits limits;
+  limits.max_velocity = o.velocity_scale * chain.max_velocity_rad_s;
+  limits.max_acceleration = o.acceleration_scale * chain.max_acceleration_rad_s2;
+  if (Status s = limits.Check(ctx.arm().num_joints()); !s.ok()) {
+    return InvalidInput(name + ": the robot package " + ctx.settings().robot_package +
+                        " gives no usable joint limits for timing (robot.json chain fields "
+                        "max_velocity_rad_s and max_acceleration_rad_s2): " +
+                        s.message());
+  }
+  // The margins in full, then scaled down: an arm that lifted an item beside
+  // a block can start inside the full margins (the true block is farther).
+  std::string tried;
+  Status last;
+  for (double scale : o.margin_scales) {
+    PlannedMotionOptions at = o;
+    at.robot_padding_m *= scale;
+    at.obstacle_margin_m *= scale;
+    at.held_item_margin_m *= scale;
+    Result<PlannedMotion> r = PlanAtMargins(ctx, name, X_BG_goal, leave_out, held, at, limits);
+    if (r.ok()) {
+      r->plan_ms = timer.ElapsedMs();
+      r->summary += "; margins x" + FormatFixed(scale, 2) + tried + "; planned in " +
+                    FormatFixed(r->plan_ms, 1) + " ms";
+      return r;
+    }
+    if (r.status().code() == StatusCode::kInvalidInput) return r.status();
+    last = r.status();
+    tried += " (at x" + FormatFixed(scale, 2) + ": " + r.status().message() + ")";
+  }
+  return Status(last.code(), name + ": no plan at any margin scale:" + tried);
 }
 
 }  // namespace autograsp::task

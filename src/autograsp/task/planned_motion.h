@@ -32,6 +32,11 @@ struct PlannedMotionOptions {
   double obstacle_margin_m = 0.01;
   /// Added to every side of a held item's box, m, >= 0.
   double held_item_margin_m = 0.01;
+  /// The three margins above are tried scaled by each of these in turn, until
+  /// one gives a plan; each in [0, 1], the robot's padding never below half
+  /// the segment resolution. An arm that lifted an item next to a block can
+  /// start inside the full margins, which the true block is beyond.
+  std::vector<double> margin_scales{1.0, 0.5, 0.0};
   /// Thickness of the table slab below the table plane, m, > 0; it extends
   /// table_half_extent_m around the point of the plane under B's origin.
   double table_thickness_m = 0.05;
@@ -68,12 +73,14 @@ struct PlannedMotion {
 /// Plans a collision-free motion of the arm from the joint target the
 /// controller holds (the measured joint angles before any motion) to a
 /// configuration with the tool frame at X_BG_goal, avoiding every perceived
-/// item not named in `leave_out`, carrying `held` when given. Errors:
-/// kInvalidInput for bad options, a non-finite goal, or a package without
-/// velocity and acceleration limits; kFailed when the start is in collision
-/// under the model (the message says what meets what); kNoSolution when no
-/// collision-free IK goal is found, kTimeout when the search runs out (as
-/// planning::PlanRrtConnect). `name` prefixes every message.
+/// item not named in `leave_out`, carrying `held` when given, at the first
+/// of options.margin_scales that plans. Errors (after every scale, each
+/// one's reason in the message): kInvalidInput for bad options, a
+/// non-finite goal, or a package without velocity and acceleration limits;
+/// kFailed when the start is in collision under the model (the message says
+/// what meets what); kNoSolution when no collision-free goal configuration
+/// is found, kTimeout when the search runs out (as planning::PlanRrtConnect).
+/// `name` prefixes every message.
 Result<PlannedMotion> PlanCollisionFreeMotion(TaskContext& ctx, const std::string& name,
                                               const Pose& X_BG_goal,
                                               const std::vector<std::string>& leave_out,

@@ -8,6 +8,7 @@
 
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/report.h"
+#include "autograsp/eval/test/trial_events.h"
 #include "autograsp/task/task_tree.h"
 
 namespace autograsp::eval {
@@ -26,12 +27,7 @@ PickPlaceTrialOptions ClutterOptions() {
   return o;
 }
 
-bool HasEvent(const PickPlaceTrialResult& r, const std::string& part) {
-  for (const std::string& e : r.diagnostics.events) {
-    if (e.find(part) != std::string::npos) return true;
-  }
-  return false;
-}
+using testing::HasEvent;
 
 TEST(PickPlacePlannerTest, TheTaskNamesItemAndTargetAndLeavesTheObstaclesToTheScene) {
   auto tree = task::ParseTaskFile(kRoot + "/tasks/pick_place_planner.xml");
@@ -57,6 +53,17 @@ TEST(PickPlacePlannerTest, AClutterTrialCarriesTheItemAroundEveryBlock) {
   bool carried = false;
   for (const auto& rec : r->outcome.records) carried |= rec.name == "CarryPlanned";
   EXPECT_TRUE(carried);
+}
+
+// Seed 40008 lifts the item with the wrist within the full margins of the
+// yellow block: the planner says so and plans at half the margins.
+TEST(PickPlacePlannerTest, AStartInsideTheMarginsIsPlannedAtSmallerMargins) {
+  auto r = RunPickPlaceTrial(0, 40008, ClutterOptions());
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_TRUE(r->record.success) << r->record.failure_reason;
+  EXPECT_TRUE(HasEvent(*r,
+                       "margins x0.50 (at x1.00: carry_planned: the start configuration is "
+                       "not clear under the planning model"));
 }
 
 // A carry onto the top of the tall blue block, touching it: no configuration

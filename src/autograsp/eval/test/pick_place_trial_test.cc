@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "autograsp/eval/pick_place_suite.h"
+#include "autograsp/eval/test/trial_events.h"
 #include "autograsp/perception/camera/calibration.h"
 #include "autograsp/sim/scene_config.h"
 #include "autograsp/sim/sim_world.h"
@@ -60,12 +61,7 @@ nlohmann::json Deterministic(const TrialRecord& r) {
   return j;
 }
 
-bool HasEvent(const PickPlaceTrialResult& r, const std::string& part) {
-  for (const std::string& e : r.diagnostics.events) {
-    if (e.find(part) != std::string::npos) return true;
-  }
-  return false;
-}
+using testing::HasEvent;
 
 TEST(PickPlaceTrialTest, OrientationCnnByDefaultAndMomentsFallbackWithAReason) {
   PickPlaceTrialOptions o = Options();
