@@ -19,6 +19,11 @@ class Action {
   virtual ~Action() = default;
   /// Runs to an end condition. Blocking: advances the robot as it goes.
   virtual Status Run(TaskContext& ctx) = 0;
+  /// Called for every action of the tree before its first tick (the context
+  /// initialized, nothing moved yet): a robot the action cannot work with
+  /// (e.g. a package without the limits it needs) fails the task here, before
+  /// it picks anything up, instead of midway.
+  virtual Status CheckBeforeStart(const TaskContext& /*ctx*/) const { return Status::Ok(); }
 };
 
 /// Builds an action from its ports; reads every port it knows, so that the

@@ -72,6 +72,7 @@ class BlockingActionNode : public SyncActionNode {
  public:
   BlockingActionNode(NodeConfig config, std::unique_ptr<Action> action)
       : SyncActionNode(std::move(config)), action_(std::move(action)) {}
+  const Action& action() const { return *action_; }
 
  protected:
   /// Runs the action on the environment's TaskContext.

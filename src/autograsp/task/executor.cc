@@ -113,6 +113,20 @@ TaskOutcome ExecutableTree::Run(TaskContext& ctx, const ActionObserver& observer
   env.now_s = [&ctx] { return ctx.robot().time_s(); };
   env.robot_busy_ms = [&ctx] { return ctx.robot().busy_ms(); };
   env.task = &ctx;
+  // Every action's check of the robot before anything moves.
+  for (const TreeNode* n : tree_->Nodes()) {
+    const auto* leaf = dynamic_cast<const BlockingActionNode*>(n);
+    if (leaf == nullptr) continue;
+    Status ready = leaf->action().CheckBeforeStart(ctx);
+    if (!ready.ok()) {
+      env.task = nullptr;
+      TaskOutcome refused;
+      refused.status =
+          Status(ready.code(), n->name() + " (checked before the start): " + ready.message());
+      refused.failed_action = n->name();
+      return refused;
+    }
+  }
   TaskOutcome outcome = RunBehaviorTree(
       *tree_, [&ctx] { return HoldCycle(ctx); }, observer);
   env.task = nullptr;

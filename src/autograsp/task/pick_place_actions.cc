@@ -630,6 +630,12 @@ class CarryPlanned : public Action {
     return ExecuteTrajectory(ctx, motion->trajectory, "carry_planned", {},
                              HoldingWatchdog(ctx, "carry_planned"));
   }
+  /// The timing needs the package's velocity and acceleration limits: a
+  /// robot without them is refused before it picks the item up.
+  Status CheckBeforeStart(const TaskContext& ctx) const override {
+    if (Status s = options_.Check(); !s.ok()) return s;
+    return PlannedMotionLimits(ctx, options_).status();
+  }
 
  private:
   std::string item_, target_;

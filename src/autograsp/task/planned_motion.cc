@@ -57,6 +57,21 @@ Result<std::vector<collision::Obstacle>> PerceivedObstacles(
 
 }  // namespace
 
+Result<planning::TimingLimits> PlannedMotionLimits(const TaskContext& ctx,
+                                                   const PlannedMotionOptions& o) {
+  const robot::ChainDescription& chain = ctx.robot_package().description.manipulator_chain();
+  planning::TimingLimits limits;
+  limits.max_velocity = o.velocity_scale * chain.max_velocity_rad_s;
+  limits.max_acceleration = o.acceleration_scale * chain.max_acceleration_rad_s2;
+  if (Status s = limits.Check(ctx.arm().num_joints()); !s.ok()) {
+    return InvalidInput("the robot package " + ctx.settings().robot_package +
+                        " gives no usable joint limits for timing (robot.json chain fields "
+                        "max_velocity_rad_s and max_acceleration_rad_s2): " +
+                        s.message());
+  }
+  return limits;
+}
+
 Status PlannedMotionOptions::Check() const {
   const char* bad = nullptr;
   if (!FiniteNonNegative(robot_padding_m))
@@ -203,16 +218,9 @@ Result<PlannedMotion> PlanCollisionFreeMotion(TaskContext& ctx, const std::strin
   if (Status s = o.Check(); !s.ok()) return InvalidInput(name + ": " + s.message());
   if (!IsFinite(X_BG_goal)) return InvalidInput(name + ": goal pose is not finite");
   const WallTimer timer;
-  const robot::ChainDescription& chain = ctx.robot_package().description.manipulator_chain();
-  planning::TimingLimits limits;
-  limits.max_velocity = o.velocity_scale * chain.max_velocity_rad_s;
-  limits.max_acceleration = o.acceleration_scale * chain.max_acceleration_rad_s2;
-  if (Status s = limits.Check(ctx.arm().num_joints()); !s.ok()) {
-    return InvalidInput(name + ": the robot package " + ctx.settings().robot_package +
-                        " gives no usable joint limits for timing (robot.json chain fields "
-                        "max_velocity_rad_s and max_acceleration_rad_s2): " +
-                        s.message());
-  }
+  Result<planning::TimingLimits> timing = PlannedMotionLimits(ctx, o);
+  if (!timing.ok()) return InvalidInput(name + ": " + timing.status().message());
+  const planning::TimingLimits& limits = *timing;
   // The margins in full, then scaled down: an arm that lifted an item beside
   // a block can start inside the full margins (the true block is farther).
   std::string tried;

@@ -17,6 +17,7 @@
 #include "autograsp/common/status.h"
 #include "autograsp/math/pose.h"
 #include "autograsp/planning/joint_trajectory.h"
+#include "autograsp/planning/waypoint_trajectory.h"
 
 namespace autograsp::task {
 
@@ -69,6 +70,11 @@ struct PlannedMotion {
   double plan_ms = 0;                    ///< IK, search and shortcutting, wall ms
   std::string summary;                   ///< one line for diagnostics.events
 };
+
+/// The package's joint limits scaled for timing by `options`; kInvalidInput
+/// naming the robot.json fields when it gives none (or the wrong number).
+Result<planning::TimingLimits> PlannedMotionLimits(const TaskContext& ctx,
+                                                   const PlannedMotionOptions& options);
 
 /// Plans a collision-free motion of the arm from the joint target the
 /// controller holds (the measured joint angles before any motion) to a

@@ -66,6 +66,24 @@ TEST(PickPlacePlannerTest, AStartInsideTheMarginsIsPlannedAtSmallerMargins) {
                        "not clear under the planning model"));
 }
 
+// The Baxter-like package gives no acceleration limits, which the planned
+// carry's timing needs: the task is refused before the arm moves (not after
+// it has picked the item up).
+TEST(PickPlacePlannerTest, ARobotWithoutAccelerationLimitsIsRefusedBeforeItMoves) {
+  PickPlaceTrialOptions o;
+  o.root_dir = kRoot;
+  o.task = "tasks/pick_place_planner.xml";
+  o.instance_errors.enabled = false;
+  auto r = RunPickPlaceTrial(0, 7, o);  // the default scene: baxter_like
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_FALSE(r->record.success);
+  EXPECT_EQ(FailureClass(r->record.failure_reason), "CarryPlanned: invalid_input")
+      << r->record.failure_reason;
+  EXPECT_NE(r->record.failure_reason.find("max_acceleration_rad_s2"), std::string::npos);
+  EXPECT_NE(r->record.failure_reason.find("checked before the start"), std::string::npos);
+  EXPECT_TRUE(r->outcome.records.empty()) << "an action ran";
+}
+
 // A carry onto the top of the tall blue block, touching it: no configuration
 // puts the padded item there clear of the block, so the planner refuses
 // before anything moves, and says why.
