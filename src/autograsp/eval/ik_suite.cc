@@ -39,15 +39,15 @@ Result<SuiteReport> RunIkEval(const robot::RobotPackage& package, const IkEvalOp
     robot::RedundancyOptions ro = options.redundancy_options;
     ro.ik.seed = ik.seed;
     const auto t0 = std::chrono::steady_clock::now();
-    Result<robot::IkSolution> s = NoSolution("not run");
-    Result<robot::RedundantIkSolution> rs = NoSolution("not run");
-    if (options.redundancy) {
-      rs = robot::SolveIkRedundant(*arm, target, chain.home_q, ro);
-      s = rs.ok() ? Result<robot::IkSolution>(rs->solution)
-                  : Result<robot::IkSolution>(rs.status());
-    } else {
-      s = robot::SolveIk(*arm, target, chain.home_q, ik);
-    }
+    int samples_solved = -1;  // with `redundancy`
+    const Result<robot::IkSolution> s = [&]() -> Result<robot::IkSolution> {
+      if (!options.redundancy) return robot::SolveIk(*arm, target, chain.home_q, ik);
+      Result<robot::RedundantIkSolution> r =
+          robot::SolveIkRedundant(*arm, target, chain.home_q, ro);
+      if (!r.ok()) return r.status();
+      samples_solved = r->solved;
+      return r->solution;
+    }();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     t.timings_ms["solve"] = {ms};
@@ -61,7 +61,7 @@ Result<SuiteReport> RunIkEval(const robot::RobotPackage& package, const IkEvalOp
       t.metrics["sqp"] = {s->solver == robot::IkSolverKind::kSqp ? 1.0 : 0.0};
       t.metrics["limit_term"] = {robot::JointLimitTerm(*arm, s->q)};
       t.metrics["manipulability"] = {robot::PositionManipulability(*arm, s->q)};
-      if (rs.ok()) t.metrics["samples_solved"] = {static_cast<double>(rs->solved)};
+      if (samples_solved >= 0) t.metrics["samples_solved"] = {static_cast<double>(samples_solved)};
     } else {
       t.failure_reason =
           std::string("ik: ") + StatusCodeName(s.status().code()) + ": " + s.status().message();

@@ -117,7 +117,6 @@ Result<JointPlan> PlanWithOmpl(const ConfigurationChecker& checker, const Eigen:
   } else {
     auto p = std::make_shared<og::BKPIECE1>(si);
     p->setRange(options.range_rad);
-
     planner = p;
   }
   ss.setPlanner(planner);

@@ -170,10 +170,6 @@ Result<RedundantIkSolution> SolveIkRedundant(const ArmKinematics& arm, const Pos
   const Pose X = arm.ForwardKinematics(c.q);
   out.solution.position_error_m = (X.translation() - X_root_target.translation()).norm();
   out.solution.rotation_error_rad = RotationAngle(X.linear(), X_root_target.linear());
-  out.cost = c.cost;
-  out.limit_term = c.limit_term;
-  out.manipulability = c.manipulability;
-  out.clearance_m = c.clearance_m;
   return out;
 }
 

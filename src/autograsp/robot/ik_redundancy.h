@@ -71,17 +71,15 @@ struct RedundancyCandidate {
 
 /// The chosen solution and what the search saw.
 struct RedundantIkSolution {
-  IkSolution solution;        ///< the lowest-cost solution (errors recomputed for its q)
-  double cost = 0;            ///< its cost
-  double limit_term = 0;      ///< its mean squared normalized offset from mid-range
-  double manipulability = 0;  ///< its m(q), m^3
-  double clearance_m = 0;     ///< its clearance (0 without a clearance function), m
-  int solved = 0;             ///< samples IK solved (the anchor not counted)
-  int rejected = 0;           ///< solutions rejected as in collision (the anchor's included)
+  IkSolution solution;  ///< the lowest-cost solution (errors recomputed for its q)
+  int solved = 0;       ///< samples IK solved (the anchor not counted)
+  int rejected = 0;     ///< solutions rejected as in collision (the anchor's included)
   /// Every solution clear of collision: the anchor first (if clear), then the
   /// samples in order of their joint value; `chosen` indexes the winner.
   std::vector<RedundancyCandidate> candidates;
   int chosen = 0;
+  /// The winner's scores (its cost, terms, manipulability and clearance).
+  const RedundancyCandidate& best() const { return candidates[chosen]; }
 };
 
 /// The cost's joint-limit term of q: mean over limited joints of

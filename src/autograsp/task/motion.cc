@@ -37,11 +37,12 @@ Pose MeasuredGripPose(TaskContext& ctx) {
   return ctx.arm().ForwardKinematics(ctx.robot().ReadArmState().q);
 }
 
+Eigen::VectorXd HeldJointTarget(TaskContext& ctx) {
+  return ctx.q_target.size() ? ctx.q_target : Eigen::VectorXd(ctx.robot().ReadArmState().q);
+}
+
 Result<planning::JointTrajectory> PlanPath(TaskContext& ctx, const planning::CartesianPath& path) {
-  // Plan from the joint target the controller holds (where the arm is meant
-  // to be), so that consecutive motions join without a step.
-  const Eigen::VectorXd q_start =
-      ctx.q_target.size() ? ctx.q_target : Eigen::VectorXd(ctx.robot().ReadArmState().q);
+  const Eigen::VectorXd q_start = HeldJointTarget(ctx);
   planning::SampleOptions options;
   // The robot's own joint speed limits, when its package gives them.
   options.max_joint_velocities_radps =
@@ -59,8 +60,7 @@ Result<planning::JointTrajectory> PlanPath(TaskContext& ctx, const planning::Car
 Result<planning::JointTrajectory> PlanLine(TaskContext& ctx, const std::string& name,
                                            const Pose& X_BG_goal, const MotionLimits& limits) {
   if (!IsFinite(X_BG_goal)) return InvalidInput(name + ": goal pose is not finite");
-  const Eigen::VectorXd q_start =
-      ctx.q_target.size() ? ctx.q_target : Eigen::VectorXd(ctx.robot().ReadArmState().q);
+  const Eigen::VectorXd q_start = HeldJointTarget(ctx);
   const Pose X_BG_start = ctx.arm().ForwardKinematics(q_start);
   const double duration =
       planning::MinJerkDuration(X_BG_start, X_BG_goal, limits.max_speed_mps,
@@ -73,8 +73,7 @@ Result<planning::JointTrajectory> PlanLine(TaskContext& ctx, const std::string& 
 Status MoveTransit(TaskContext& ctx, const std::string& name, const Pose& X_BG_goal,
                    const MotionLimits& limits) {
   if (!IsFinite(X_BG_goal)) return InvalidInput(name + ": goal pose is not finite");
-  const Eigen::VectorXd q_start =
-      ctx.q_target.size() ? ctx.q_target : Eigen::VectorXd(ctx.robot().ReadArmState().q);
+  const Eigen::VectorXd q_start = HeldJointTarget(ctx);
   std::vector<planning::TransitObstacle> obstacles;
   for (const auto& [item_name, item] : ctx.world.items) {
     obstacles.push_back(

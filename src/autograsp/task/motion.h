@@ -4,6 +4,7 @@
 /// gripper holds its command, and hold still until a condition. Each ends on
 /// its end conditions: target reached (tracking error within tolerance),
 /// timeout, or a watchdog failure (e.g. the object slipped).
+#include <Eigen/Core>
 #include <functional>
 #include <optional>
 #include <string>
@@ -38,6 +39,11 @@ using Watchdog = std::function<Status()>;
 
 /// G's pose in B at the measured joint angles.
 Pose MeasuredGripPose(TaskContext& ctx);
+
+/// Where the arm is meant to be: the joint target the controller holds, or
+/// the measured joint angles before the first motion. Motions are planned
+/// from it, so that consecutive ones join without a step.
+Eigen::VectorXd HeldJointTarget(TaskContext& ctx);
 
 /// Samples `path` (poses of G in B) into joint space from the measured joint
 /// angles, checking joint limits and steps before anything moves; a segment

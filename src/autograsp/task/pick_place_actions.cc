@@ -606,8 +606,7 @@ class CarryPlanned : public Action {
     if (!pad.ok()) return pad.status();
     ThreadCpuTimer timer;
     // From the configuration the controller holds (where Lift planned to end).
-    const Pose X_BG = ctx.arm().ForwardKinematics(
-        ctx.q_target.size() ? ctx.q_target : ctx.robot().ReadArmState().q);
+    const Pose X_BG = ctx.arm().ForwardKinematics(HeldJointTarget(ctx));
     const Vec3 p_BO = X_BG * ctx.grasp->p_GO_G;
     const Vec3 p_BO_goal(
         pad->p_B.x(), pad->p_B.y(),

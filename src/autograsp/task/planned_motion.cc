@@ -15,6 +15,7 @@
 #include "autograsp/robot/ik_redundancy.h"
 #include "autograsp/robot/inverse_kinematics.h"
 #include "autograsp/robot/robot_package.h"
+#include "autograsp/task/motion.h"
 #include "autograsp/task/task_context.h"
 
 namespace autograsp::task {
@@ -135,8 +136,7 @@ Result<PlannedMotion> PlanAtMargins(TaskContext& ctx, const std::string& name,
       planning::ArmConfigurationChecker::Create(*checker);
   if (!configs.ok()) return configs.status();
 
-  const Eigen::VectorXd q_start =
-      ctx.q_target.size() ? ctx.q_target : Eigen::VectorXd(ctx.robot().ReadArmState().q);
+  const Eigen::VectorXd q_start = HeldJointTarget(ctx);
   if (!configs->StateValid(q_start)) {
     return Failed(name + ": the start configuration is not clear under the planning model (" +
                   configs->DescribeInvalid(q_start) + ")");
@@ -162,7 +162,8 @@ Result<PlannedMotion> PlanAtMargins(TaskContext& ctx, const std::string& name,
     q_goal = goal->solution.q;
     goal_note = "redundancy resolution (" + std::to_string(goal->solved) + " of " +
                 std::to_string(ro.samples) + " samples solved, " + std::to_string(goal->rejected) +
-                " in collision; clearance " + FormatFixed(goal->clearance_m * 1000, 0) + " mm)";
+                " in collision; clearance " + FormatFixed(goal->best().clearance_m * 1000, 0) +
+                " mm)";
   } else {
     robot::IkOptions ik;
     ik.seed = o.seed;

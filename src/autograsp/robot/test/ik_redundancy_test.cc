@@ -117,7 +117,7 @@ TEST(IkRedundancyTest, SolutionsInCollisionAreNeverChosen) {
   ASSERT_TRUE(r.ok()) << r.status().ToString();
   EXPECT_LE(r->solution.q[2], -0.2);
   EXPECT_GT(r->rejected, 0);
-  EXPECT_GE(r->clearance_m, 0);
+  EXPECT_GE(r->best().clearance_m, 0);
   // All of them in collision: no solution, with the counts.
   Result<RedundantIkSolution> none =
       SolveIkRedundant(arm, X, q_true, {}, [](const Eigen::VectorXd&) { return -1.0; });
@@ -143,7 +143,7 @@ TEST(IkRedundancyTest, TheLimitTermMovesTheChoiceTowardMidRange) {
     Result<RedundantIkSolution> a = SolveIkRedundant(arm, X, q_true, seed_only);
     Result<RedundantIkSolution> b = SolveIkRedundant(arm, X, q_true, limits_only);
     ASSERT_TRUE(a.ok() && b.ok());
-    EXPECT_LE(b->limit_term, a->limit_term + 1e-12) << "trial " << k;
+    EXPECT_LE(b->best().limit_term, a->best().limit_term + 1e-12) << "trial " << k;
   }
 }
 
