@@ -62,6 +62,9 @@ pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # NLopt (Debian libnlopt-dev): the SQP half of the IK race (robot/inverse_kinematics.cc).
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+# tinygltf 2.7 (Debian libtinygltf-dev, header-only here): the replays' glTF
+# scenes (sim/replay_gltf.cc implements it).
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 if(AUTOGRASP_BUILD_TESTS)
   enable_testing()

@@ -20,7 +20,7 @@ build: configure
 
 # One seeded pick-and-place with pictures and the trial's JSON in out/demo.
 run: build
-	$(BUILD_DIR)/bin/autograsp run pick-place --seed $(SEED) --record out/demo
+	$(BUILD_DIR)/bin/autograsp run pick-place --seed $(SEED) --record out/demo --video
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 900

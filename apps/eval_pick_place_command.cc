@@ -2,6 +2,8 @@
 // trials; writes summary.json and trials.jsonl; exit status 3 if a trial failed.
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "apps/command_options.h"
 #include "apps/commands.h"
@@ -14,6 +16,9 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
   struct Settings {
     PickPlaceSuiteArgs suite;
     eval::Shard shard;
+    std::string record_dir;
+    std::vector<int> record_trials;
+    bool video = false;
   };
   auto s = std::make_shared<Settings>();
   Command command;
@@ -21,11 +26,20 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
   CLI::App* cmd = command.app;
   s->suite.AddTo(cmd, "suite seed (trial i uses seed + 1 + i)");
   AddShardOption(cmd, &s->shard);
+  cmd->add_option("--record", s->record_dir,
+                  "record every failed trial (pictures, trial.json, trial.glb) into DIR/trial_<i>");
+  cmd->add_option("--record-trials", s->record_trials,
+                  "with --record: also record these trials (indices, e.g. 0,5)")
+      ->delimiter(',');
+  cmd->add_flag("--video", s->video, "with --record: also trial.mp4 of each recorded trial");
   command.run = [s](const std::string& root) {
     UseOneThreadForTimings();
     eval::PickPlaceSuiteOptions so;
     if (const Status d = s->suite.ToSuiteOptions(root, &so); !d.ok()) return Fail(d);
     so.shard = s->shard;
+    so.record_dir = s->record_dir;
+    so.record_trials = s->record_trials;
+    so.record.video = s->video;
     const int trials = s->shard.Size(so.trials);
     int done = 0, ok = 0;
     auto progress = MakeProgress("trials", trials);
@@ -43,6 +57,7 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
     std::printf("%s\n", eval::SummaryJson(*r).c_str());
     std::printf("wrote %s/summary.json, summary.png and %s/trials.jsonl\n", so.out_dir.c_str(),
                 so.out_dir.c_str());
+    if (!so.record_dir.empty()) std::printf("recordings in %s\n", so.record_dir.c_str());
     return ok == done ? 0 : 3;
   };
   return command;

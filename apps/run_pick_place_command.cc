@@ -18,6 +18,7 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
   struct Settings {
     uint64_t seed = 7;
     std::string record_dir;
+    bool video = false;
     std::string calibration;
     CLI::Option* calibration_option = nullptr;
     RobotOptions robot;
@@ -29,7 +30,9 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
   command.app = run.add_subcommand("pick-place", "paper 002 pick-and-place");
   CLI::App* cmd = command.app;
   cmd->add_option("--seed", s->seed, "trial seed (item placement, noise)");
-  cmd->add_option("--record", s->record_dir, "save pictures and the trial's JSON here");
+  cmd->add_option("--record", s->record_dir,
+                  "save pictures, the trial's JSON and its replay (trial.glb) here");
+  cmd->add_flag("--video", s->video, "with --record: also trial.mp4 (H.264, 30 fps, free view)");
   s->calibration_option = cmd->add_option(
       "--calibration", s->calibration,
       "calibration file to use instead of calibrating at start-up (the default with "
@@ -66,6 +69,8 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
     }
     s->world.ApplyTo(&to);
     to.keep_diagnostics = !record_dir.empty();
+    if (!record_dir.empty()) to.replay_rate_hz = 30;
+    if (s->video && record_dir.empty()) return Fail(InvalidInput("--video needs --record DIR"));
     auto progress = [](const task::ActionRecord& a) {
       std::printf("  %-16s %-8s compute %8.2f ms  sim %6.2f-%6.2f s  %s\n", a.name.c_str(),
                   a.status.ok() ? "ok" : "FAILED", a.compute_ms, a.start_time_s, a.end_time_s,
@@ -91,7 +96,9 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
                 rec.success ? "" : ": ", rec.failure_reason.c_str(), rec.sim_time_s,
                 rec.wall_time_s);
     if (!record_dir.empty()) {
-      auto files = eval::RecordTrial(record_dir, *r);
+      eval::RecordOptions ro;
+      ro.video = s->video;
+      auto files = eval::RecordTrial(record_dir, *r, ro);
       if (!files.ok()) return Fail(files.status());
       std::printf("recorded:\n%s", files->c_str());
     }

@@ -1,5 +1,6 @@
 #include "autograsp/eval/pick_place_suite.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "autograsp/common/files.h"
@@ -13,14 +14,24 @@ Status PickPlaceSuiteOptions::Check() const {
   if (out_dir.empty()) return InvalidInput("--out must name a directory");
   AG_RETURN_IF_ERROR(trial.Check());
   AG_RETURN_IF_ERROR(shard.Check("--shard"));
+  for (int t : record_trials) {
+    if (t < 0 || t >= trials) {
+      return InvalidInput("--record-trials: trial " + std::to_string(t) + " is not in [0, " +
+                          std::to_string(trials) + ")");
+    }
+  }
+  if (!record_trials.empty() && record_dir.empty()) {
+    return InvalidInput("--record-trials needs --record DIR");
+  }
+  if (record.video && record_dir.empty()) return InvalidInput("--video needs --record DIR");
+  if (record.video) AG_RETURN_IF_ERROR(record.video_options.Check());
   return calibration.Check();
 }
 
-Result<CalibrationSessionResult> CalibrateAndSave(const std::string& scene_path, uint64_t seed,
-                                                  const CalibrationSessionOptions& options,
-                                                  const std::string& out_path,
-                                                  double pixel_noise_sigma,
-                                                  const sim::InstanceErrorOptions& instance_errors) {
+Result<CalibrationSessionResult> CalibrateAndSave(
+    const std::string& scene_path, uint64_t seed, const CalibrationSessionOptions& options,
+    const std::string& out_path, double pixel_noise_sigma,
+    const sim::InstanceErrorOptions& instance_errors) {
   sim::SimOptions so;
   so.scene_path = scene_path;
   so.seed = seed;
@@ -66,6 +77,13 @@ Result<SuiteReport> RunPickPlaceSuite(const PickPlaceSuiteOptions& o,
   }
   report.shard = o.shard;
   report.suite_trials = o.trials;
+  if (!o.record_dir.empty()) {
+    // Whether a trial fails is known only afterwards: keep every trial's
+    // pictures and replay, write those asked for.
+    to.keep_diagnostics = true;
+    to.replay_rate_hz = 30;
+  }
+  Status recorded = Status::Ok();
   for (int i = 0; i < o.trials; ++i) {
     if (!o.shard.Contains(i)) continue;
     if (o.trial.instance_errors.enabled) {
@@ -74,9 +92,20 @@ Result<SuiteReport> RunPickPlaceSuite(const PickPlaceSuiteOptions& o,
     Result<PickPlaceTrialResult> r = RunPickPlaceTrial(i, o.seed + 1 + i, to);
     if (!r.ok()) return r.status();
     report.trials.push_back(r->record);
+    const bool listed =
+        std::find(o.record_trials.begin(), o.record_trials.end(), i) != o.record_trials.end();
+    if (!o.record_dir.empty() && recorded.ok() && (listed || !r->record.success)) {
+      // A failed recording ends the recording, not the suite: the report
+      // is written and the error returned after it.
+      const std::string dir =
+          (std::filesystem::path(o.record_dir) / ("trial_" + std::to_string(i))).string();
+      Result<std::string> files = RecordTrial(dir, *r, o.record);
+      if (!files.ok()) recorded = files.status();
+    }
     if (progress) progress(r->record);
   }
   AG_RETURN_IF_ERROR(WriteSuiteReport(o.out_dir, report));
+  AG_RETURN_IF_ERROR(recorded);
   return report;
 }
 

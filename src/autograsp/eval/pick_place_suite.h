@@ -7,11 +7,13 @@
 /// serves every trial (the ideal robot's nominal mounts are exact).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "autograsp/common/status.h"
 #include "autograsp/eval/calibration_session.h"
 #include "autograsp/eval/pick_place_trial.h"
 #include "autograsp/eval/report.h"
+#include "autograsp/eval/trial_recorder.h"
 #include "autograsp/sim/sim_options.h"
 
 namespace autograsp::eval {
@@ -19,11 +21,16 @@ namespace autograsp::eval {
 struct PickPlaceSuiteOptions {
   int trials = 20;
   uint64_t seed = 1;
-  std::string out_dir;                   ///< summary.json, trials.jsonl, calibration.yml
-  PickPlaceTrialOptions trial;           ///< its calibration_file is set by the suite
+  std::string out_dir;          ///< summary.json, trials.jsonl, calibration.yml
+  PickPlaceTrialOptions trial;  ///< its calibration_file is set by the suite
   CalibrationSessionOptions calibration;
   /// The trials of this process (shard.h); every trial keeps its unsharded seed.
   Shard shard;
+  /// If set, every failed trial and each trial of record_trials (indices) is
+  /// recorded (trial_recorder.h, with its replay) into record_dir/trial_<i>/.
+  std::string record_dir;
+  std::vector<int> record_trials;
+  RecordOptions record;
   Status Check() const;
 };
 

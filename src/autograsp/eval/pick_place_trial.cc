@@ -25,6 +25,9 @@ Status PickPlaceTrialOptions::Check() const {
   }
   if (!(max_tilt_deg > 0 && max_tilt_deg < 90))
     return InvalidInput("max_tilt_deg must be in (0, 90)");
+  if (!(replay_rate_hz >= 0 && replay_rate_hz <= 1000)) {
+    return InvalidInput("replay_rate_hz must be in [0, 1000] Hz (0: no replay)");
+  }
   return faults.Check();
 }
 
@@ -209,7 +212,9 @@ Result<PickPlaceTrialResult> RunPickPlaceTrial(int trial, uint64_t seed,
   if (!roles.ok()) return roles.status();
 
   PickPlaceTrialResult result;
+  if (o.replay_rate_hz > 0) sim.StartReplay(o.replay_rate_hz);
   result.outcome = exe->Run(ctx, progress);
+  result.replay = sim.TakeReplay();
 
   // ---- Scoring from ground truth (eval only). ----
   const sim::GroundTruth truth = sim.ReadGroundTruth();

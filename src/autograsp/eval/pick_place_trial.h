@@ -12,6 +12,7 @@
 #include "autograsp/eval/calibration_session.h"
 #include "autograsp/eval/report.h"
 #include "autograsp/sim/sim_options.h"
+#include "autograsp/sim/trial_replay.h"
 #include "autograsp/task/executor.h"
 #include "autograsp/task/task_context.h"
 #include "autograsp/task/task_tree.h"
@@ -44,6 +45,9 @@ struct PickPlaceTrialOptions {
   /// calibration world has none.
   sim::FaultOptions faults;
   bool keep_diagnostics = false;  ///< keep images and paths (for --record)
+  /// > 0: keep a replay of the task's run at this rate (result.replay; for
+  /// --record's trial.glb and trial.mp4), Hz; 0: none.
+  double replay_rate_hz = 0;
   /// TaskSettings::orientation_estimator: "cnn" (default, falls back to
   /// moments if the weights do not load) or "moments".
   std::string orientation_estimator = "cnn";
@@ -57,6 +61,8 @@ struct PickPlaceTrialResult {
   TrialRecord record;
   task::TaskOutcome outcome;
   task::Diagnostics diagnostics;
+  /// The simulated world during the task (PickPlaceTrialOptions::replay_rate_hz), or null.
+  std::shared_ptr<const sim::TrialReplay> replay;
 };
 
 /// The objects a pick-and-place task works with, as its task file names them

@@ -22,10 +22,12 @@ void Draw(cv::Mat& bgr, const std::vector<task::ImageDetection>& dets) {
   for (const auto& d : dets) {
     std::vector<cv::Point> c;
     for (const auto& [u, v] : d.contour) c.emplace_back(u, v);
-    if (!c.empty()) cv::polylines(bgr, std::vector<std::vector<cv::Point>>{c}, true, {0, 255, 255}, 1);
+    if (!c.empty())
+      cv::polylines(bgr, std::vector<std::vector<cv::Point>>{c}, true, {0, 255, 255}, 1);
     const cv::Point p(static_cast<int>(std::lround(d.u)), static_cast<int>(std::lround(d.v)));
     cv::drawMarker(bgr, p, {255, 255, 255}, cv::MARKER_CROSS, 12, 2);
-    cv::putText(bgr, d.item, p + cv::Point(8, -8), cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1);
+    cv::putText(bgr, d.item, p + cv::Point(8, -8), cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255},
+                1);
   }
 }
 
@@ -95,9 +97,36 @@ cv::Mat PlotPaths(const std::vector<Vec3>& planned, const std::vector<Vec3>& exe
   return img;
 }
 
+nlohmann::ordered_json Vec3Json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+/// What the robot believed: the items as perceived (robot base frame B, m,
+/// rad) and the grasp frame's planned and executed paths (B, m).
+nlohmann::ordered_json BeliefJson(const task::Diagnostics& d) {
+  nlohmann::ordered_json items = nlohmann::ordered_json::array();
+  for (const world::PerceivedItem& it : d.perceived) {
+    nlohmann::ordered_json item = {{"name", it.spec.name},
+                                   {"color", it.spec.color},
+                                   {"size_m", Vec3Json(it.spec.size_m)},
+                                   {"p_B_m", Vec3Json(it.p_B)},
+                                   {"stamp_s", it.stamp_s}};
+    if (it.yaw_B) item["yaw_B_rad"] = *it.yaw_B;
+    items.push_back(item);
+  }
+  nlohmann::ordered_json planned = nlohmann::ordered_json::array(),
+                         executed = nlohmann::ordered_json::array();
+  for (const Vec3& p : d.planned_path_B) planned.push_back(Vec3Json(p));
+  for (const Vec3& p : d.executed_path_B) executed.push_back(Vec3Json(p));
+  return {{"frame", "robot base B (= world W in the shipped scenes)"},
+          {"perceived_items", items},
+          {"planned_grasp_path_B_m", planned},
+          {"executed_grasp_path_B_m", executed}};
+}
+
 }  // namespace
 
-Result<std::string> RecordTrial(const std::string& dir, const PickPlaceTrialResult& r) {
+Result<std::string> RecordTrial(const std::string& dir, const PickPlaceTrialResult& r,
+                                const RecordOptions& options) {
+  if (options.video) AG_RETURN_IF_ERROR(options.video_options.Check());
   AG_RETURN_IF_ERROR(CreateDirectories(dir, "record directory"));
   std::string written;
   const task::Diagnostics& d = r.diagnostics;
@@ -142,9 +171,25 @@ Result<std::string> RecordTrial(const std::string& dir, const PickPlaceTrialResu
   }
   j["node_transitions"] = transitions;
   j["events"] = d.events;
+  j["believed"] = BeliefJson(d);
   const std::string json_path = dir + "/trial.json";
   AG_RETURN_IF_ERROR(WriteFileAtomic(json_path, j.dump(2) + "\n"));
   written += json_path + "\n";
+  if (r.replay) {
+    const std::string glb = dir + "/trial.glb";
+    auto stats = r.replay->WriteGltf(glb);
+    if (!stats.ok()) return stats.status();
+    written += glb + "\n";
+    if (options.video) {
+      std::vector<sim::ReplayStage> stages;
+      for (const auto& a : r.outcome.records) {
+        stages.push_back({a.name, a.start_time_s, a.end_time_s});
+      }
+      const std::string mp4 = dir + "/trial.mp4";
+      AG_RETURN_IF_ERROR(r.replay->WriteVideo(mp4, options.video_options, stages));
+      written += mp4 + "\n";
+    }
+  }
   return written;
 }
 

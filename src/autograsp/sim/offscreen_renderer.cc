@@ -82,4 +82,23 @@ Status OffscreenRenderer::Render(const mjModel* m, mjData* d, int camera_id, uns
   return Status::Ok();
 }
 
+Status OffscreenRenderer::RenderView(const mjModel* m, mjData* d, const mjvCamera& camera,
+                                     const std::string& title, const std::string& text,
+                                     unsigned char* rgb) {
+  if (!MakeCurrent()) return SensorFailure("renderer: OSMesaMakeCurrent failed");
+  GlState& g = *gl_;
+  mjr_setBuffer(mjFB_OFFSCREEN, &g.con);
+  mjvCamera cam = camera;
+  mjv_updateScene(m, d, &g.opt, nullptr, &cam, mjCAT_ALL, &g.scn);
+  const mjrRect viewport = {0, 0, width_, height_};
+  mjr_render(viewport, &g.scn, &g.con);
+  if (!title.empty() || !text.empty()) {
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, title.c_str(), text.c_str(), &g.con);
+  }
+  mjr_readPixels(rgb, nullptr, viewport, &g.con);
+  const int err = mjr_getError();
+  if (err != 0) return SensorFailure("renderer: OpenGL error " + std::to_string(err));
+  return Status::Ok();
+}
+
 }  // namespace autograsp::sim::internal

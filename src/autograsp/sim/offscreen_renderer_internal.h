@@ -4,6 +4,7 @@
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "autograsp/common/status.h"
@@ -26,6 +27,12 @@ class OffscreenRenderer {
   /// (width*height*3) and, if depth is non-null, depth (width*height, OpenGL
   /// window depth in [0, 1]). Rows come bottom-up, as OpenGL reads them.
   Status Render(const mjModel* m, mjData* d, int camera_id, unsigned char* rgb, float* depth);
+  /// Renders the view of `camera` (any mjvCamera: free, fixed) of the current
+  /// mjData state into rgb (width*height*3), with `title` and `text` written
+  /// in the top left corner (MuJoCo's overlay font; empty: none). Rows come
+  /// bottom-up.
+  Status RenderView(const mjModel* m, mjData* d, const mjvCamera& camera, const std::string& title,
+                    const std::string& text, unsigned char* rgb);
 
  private:
   OffscreenRenderer() = default;

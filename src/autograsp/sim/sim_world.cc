@@ -176,7 +176,35 @@ Status SimWorld::Advance() {
   for (int k = 0; k < w.steps_per_period; ++k) AG_RETURN_IF_ERROR(w.Step());
   w.SampleStreams();
   if (w.options.faults.image_latency_s > 0) w.RecordPastState();
+  if (w.replay.period_s > 0 && w.d->time >= w.replay.next_s - 1e-9) {
+    w.replay.Keep(w.m, w.d);
+    // The next multiple of the period after now: a frame per period, at most
+    // one control period late, never drifting.
+    while (w.replay.next_s <= w.d->time + 1e-9) w.replay.next_s += w.replay.period_s;
+  }
   return Status::Ok();
+}
+
+void SimWorld::StartReplay(double rate_hz) {
+  if (!(rate_hz > 0 && rate_hz <= 1000)) {
+    throw UsageError("SimWorld::StartReplay: rate_hz must be in (0, 1000], got " +
+                     std::to_string(rate_hz));
+  }
+  Impl& w = *impl_;
+  w.replay = ReplayFrames{};
+  w.replay.period_s = 1.0 / rate_hz;
+  w.replay.Keep(w.m, w.d);
+  w.replay.next_s = w.d->time + w.replay.period_s;
+}
+
+std::unique_ptr<TrialReplay> SimWorld::TakeReplay() const {
+  const Impl& w = *impl_;
+  if (w.replay.period_s <= 0) return nullptr;
+  auto r = std::make_unique<TrialReplay::Impl>();
+  r->m = mj_copyModel(nullptr, w.m);
+  AG_CHECK(r->m != nullptr, "mj_copyModel failed");
+  r->frames = w.replay;
+  return std::make_unique<TrialReplay>(std::move(r));
 }
 
 const SceneConfig& SimWorld::scene() const { return impl_->scene; }

@@ -32,6 +32,7 @@
 #include "autograsp/sim/placement.h"
 #include "autograsp/sim/scene_config.h"
 #include "autograsp/sim/sim_options.h"
+#include "autograsp/sim/trial_replay.h"
 
 namespace autograsp::sim {
 
@@ -124,6 +125,14 @@ class SimWorld final : public robot::Robot {
   const SceneDraw& scene_draw() const;
   /// The scene description this world was built from.
   const SceneConfig& scene() const;
+  /// Starts keeping the world's state for a replay (sim/trial_replay.h): now,
+  /// then at every Advance() that reaches the next multiple of 1/rate_hz s
+  /// after now (so at most one control period late, never drifting). A
+  /// second call starts over. Throws UsageError for a rate outside (0, 1000] Hz.
+  void StartReplay(double rate_hz = 30);
+  /// The replay kept so far, with a copy of the model as it is now; nullptr
+  /// if StartReplay() was never called. EVAL ONLY.
+  std::unique_ptr<TrialReplay> TakeReplay() const;
   /// Render timings so far (diagnostics).
   RenderStats render_stats() const;
 

@@ -15,6 +15,7 @@
 #include "autograsp/sim/offscreen_renderer_internal.h"
 #include "autograsp/sim/sim_devices_internal.h"
 #include "autograsp/sim/sim_world.h"
+#include "autograsp/sim/trial_replay_internal.h"
 
 namespace autograsp::sim {
 
@@ -212,6 +213,8 @@ struct SimWorld::Impl {
   std::array<int, mjNWARNING> warning_seen{};  ///< warning counts already accounted for
   Status diverged;                             ///< ok until the physics diverged
   bool forward_dirty = true;                   ///< derived quantities lag qpos (after mj_step)
+
+  ReplayFrames replay;  ///< kept for SimWorld::TakeReplay (period_s 0: none)
 
   Rng noise_rng{0};
   Rng fault_rng{0};  ///< injected sensor faults (frame drops)

@@ -13,6 +13,7 @@
 
 #include "autograsp/eval/pick_place_suite.h"
 #include "autograsp/eval/test/trial_events.h"
+#include "autograsp/eval/trial_recorder.h"
 #include "autograsp/perception/camera/calibration.h"
 #include "autograsp/sim/scene_config.h"
 #include "autograsp/sim/sim_world.h"
@@ -139,6 +140,45 @@ TEST(PickPlaceTrialTest, OneSeededTrialSucceedsAndIsDeterministic) {
   auto b = RunPickPlaceTrial(0, 7, Options());
   ASSERT_TRUE(b.ok());
   EXPECT_EQ(Deterministic(a->record), Deterministic(b->record));
+}
+
+// --record: the pictures, trial.json with what the robot believed and the
+// tree's status changes, the replay as glTF and as video; keeping the replay
+// does not change the trial.
+TEST(PickPlaceTrialTest, ARecordedTrialHasItsReplayAndTheSameOutcome) {
+  PickPlaceTrialOptions o = Options();
+  o.keep_diagnostics = true;
+  o.replay_rate_hz = 30;
+  auto r = RunPickPlaceTrial(0, 7, o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  ASSERT_NE(r->replay, nullptr);
+  EXPECT_NEAR(r->replay->end_s(), r->record.sim_time_s, 1.0 / 30 + 1e-9);
+  auto plain = RunPickPlaceTrial(0, 7, Options());
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(plain->replay, nullptr);
+  EXPECT_EQ(Deterministic(r->record), Deterministic(plain->record));
+
+  const std::string dir = ::testing::TempDir() + "/recorded_trial";
+  RecordOptions ro;
+  ro.video = true;
+  ro.video_options.width = 320;
+  ro.video_options.height = 240;
+  auto files = RecordTrial(dir, *r, ro);
+  ASSERT_TRUE(files.ok()) << files.status().ToString();
+  for (const char* f : {"stereo_pair.png", "path.png", "trial.json", "trial.glb", "trial.mp4"}) {
+    EXPECT_NE(files->find(dir + "/" + f), std::string::npos) << f;
+    EXPECT_GT(std::filesystem::file_size(dir + "/" + f), 1000u) << f;
+  }
+  std::ifstream in(dir + "/trial.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_TRUE(j.contains("believed"));
+  EXPECT_EQ(j["believed"]["perceived_items"].size(), 3u);
+  EXPECT_FALSE(j["believed"]["planned_grasp_path_B_m"].empty());
+  EXPECT_FALSE(j["node_transitions"].empty());
+
+  // Bad video options: an error before anything is written.
+  ro.video_options.width = 3;
+  EXPECT_EQ(RecordTrial(dir, *r, ro).status().code(), StatusCode::kInvalidInput);
 }
 
 // The task file with the CarryOver's min_clearance_m replaced.
