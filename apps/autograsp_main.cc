@@ -4,9 +4,11 @@
 //   autograsp calibrate stereo --seed S [--robot NAME] [--scene FILE] [--out FILE]
 //   autograsp calibrate hand-eye --seed S [--robot NAME] [--scene FILE] [--out FILE]
 //   autograsp calibrate stereo-head [--seed S] [--views N] [--out FILE]
-//   autograsp run pick-place --seed S [--robot NAME] [--scene FILE] [--record DIR]
+//   autograsp run pick-place --seed S [--robot NAME] [--scene FILE] [--record DIR [--video]]
 //     [--calibration FILE]
 //   autograsp eval pick-place --trials N --seed S --out DIR [--robot NAME] [--scene FILE]
+//     [--record DIR [--record-trials I,J] [--video]]
+//   autograsp view DIR
 //   autograsp eval mug-convergence --seed S --out DIR [--trials-per-cell N]
 //   autograsp eval mug-detect --images N --seed S --out DIR [--save-images]
 //   autograsp eval mug-track --sequences N --seed S --out DIR [--frames F] [--speed MM]
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--root", root, "project directory (models/, tasks/, data/)");
   std::vector<apps::Command> commands;
   commands.push_back(apps::AddRobotsCommand(app));
+  commands.push_back(apps::AddViewCommand(app));
   commands.push_back(apps::AddPlanProblemsCommand(app));
   commands.push_back(apps::AddPlanBenchCommand(app));
 

@@ -21,6 +21,10 @@ struct Command {
 /// hands and sensors; exit status 1 if a package does not load.
 Command AddRobotsCommand(CLI::App& app);
 
+/// `autograsp view DIR`: the file:// URLs of the replay pages of a recording;
+/// exit status 1 if there is none.
+Command AddViewCommand(CLI::App& app);
+
 /// `autograsp plan-problems --out FILE [--robot NAME] [--per-family N] [--seed S]
 /// [--families A,B]`: motion-planning problems for the robot's arm.
 Command AddPlanProblemsCommand(CLI::App& app);
@@ -41,7 +45,7 @@ Command AddCalibrateHandEyeCommand(CLI::App& calibrate);
 /// mug scenes' camera head calibrated from rendered chessboards.
 Command AddCalibrateStereoHeadCommand(CLI::App& calibrate);
 
-/// `autograsp run pick-place --seed S [--robot NAME] [--scene FILE] [--record DIR]
+/// `autograsp run pick-place --seed S [--robot NAME] [--scene FILE] [--record DIR [--video]]
 /// [--calibration FILE]`: one trial; exit status 3 if it failed.
 Command AddRunPickPlaceCommand(CLI::App& run);
 

@@ -31,7 +31,7 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
   CLI::App* cmd = command.app;
   cmd->add_option("--seed", s->seed, "trial seed (item placement, noise)");
   cmd->add_option("--record", s->record_dir,
-                  "save pictures, the trial's JSON and its replay (trial.glb) here");
+                  "save pictures, the trial's JSON and its replay (trial.glb, replay.html) here");
   cmd->add_flag("--video", s->video, "with --record: also trial.mp4 (H.264, 30 fps, free view)");
   s->calibration_option = cmd->add_option(
       "--calibration", s->calibration,
@@ -101,6 +101,9 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
       auto files = eval::RecordTrial(record_dir, *r, ro);
       if (!files.ok()) return Fail(files.status());
       std::printf("recorded:\n%s", files->c_str());
+      std::printf("replay: open file://%s in a browser (or: autograsp view %s)\n",
+                  std::filesystem::absolute(record_dir + "/replay.html").lexically_normal().c_str(),
+                  record_dir.c_str());
     }
     return rec.success ? 0 : 3;
   };

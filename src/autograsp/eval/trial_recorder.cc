@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "autograsp/common/files.h"
+#include "autograsp/eval/replay_page.h"
 #include "autograsp/eval/report.h"
 
 namespace autograsp::eval {
@@ -172,6 +173,7 @@ Result<std::string> RecordTrial(const std::string& dir, const PickPlaceTrialResu
   j["node_transitions"] = transitions;
   j["events"] = d.events;
   j["believed"] = BeliefJson(d);
+  if (r.replay) j["replay_start_s"] = r.replay->start_s();
   const std::string json_path = dir + "/trial.json";
   AG_RETURN_IF_ERROR(WriteFileAtomic(json_path, j.dump(2) + "\n"));
   written += json_path + "\n";
@@ -180,6 +182,8 @@ Result<std::string> RecordTrial(const std::string& dir, const PickPlaceTrialResu
     auto stats = r.replay->WriteGltf(glb);
     if (!stats.ok()) return stats.status();
     written += glb + "\n";
+    AG_RETURN_IF_ERROR(WriteReplayPage(dir, j.dump(), {"stereo_pair.png", "hand_camera.png"}));
+    written += dir + "/replay.html\n";
     if (options.video) {
       std::vector<sim::ReplayStage> stages;
       for (const auto& a : r.outcome.records) {

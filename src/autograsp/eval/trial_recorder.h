@@ -4,8 +4,9 @@
 /// executed grasp-frame path (path.png: top and side views, metres in B), and
 /// the trial's record with every action, what the robot believed and the
 /// behavior tree's status changes (trial.json), and, when the trial kept a
-/// replay, the simulated world as an animated glTF 2.0 scene (trial.glb) and
-/// optionally as a video (trial.mp4).
+/// replay, the simulated world as an animated glTF 2.0 scene (trial.glb), the
+/// page that plays it (replay.html, eval/replay_page.h) and optionally a
+/// video (trial.mp4).
 #include <string>
 
 #include "autograsp/common/status.h"
