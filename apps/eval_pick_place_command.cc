@@ -19,6 +19,7 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
     std::string record_dir;
     std::vector<int> record_trials;
     bool video = false;
+    std::string video_camera;
   };
   auto s = std::make_shared<Settings>();
   Command command;
@@ -32,6 +33,8 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
                   "with --record: also record these trials (indices, e.g. 0,5)")
       ->delimiter(',');
   cmd->add_flag("--video", s->video, "with --record: also trial.mp4 of each recorded trial");
+  cmd->add_option("--video-camera", s->video_camera,
+                  "film with this camera of the model (its MJCF name) instead of the free view");
   command.run = [s](const std::string& root) {
     UseOneThreadForTimings();
     eval::PickPlaceSuiteOptions so;
@@ -40,6 +43,7 @@ Command AddEvalPickPlaceCommand(CLI::App& eval) {
     so.record_dir = s->record_dir;
     so.record_trials = s->record_trials;
     so.record.video = s->video;
+    so.record.video_options.camera = s->video_camera;
     const int trials = s->shard.Size(so.trials);
     int done = 0, ok = 0;
     auto progress = MakeProgress("trials", trials);

@@ -19,6 +19,7 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
     uint64_t seed = 7;
     std::string record_dir;
     bool video = false;
+    std::string video_camera;
     std::string calibration;
     CLI::Option* calibration_option = nullptr;
     RobotOptions robot;
@@ -33,6 +34,8 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
   cmd->add_option("--record", s->record_dir,
                   "save pictures, the trial's JSON and its replay (trial.glb, replay.html) here");
   cmd->add_flag("--video", s->video, "with --record: also trial.mp4 (H.264, 30 fps, free view)");
+  cmd->add_option("--video-camera", s->video_camera,
+                  "film with this camera of the model (its MJCF name) instead of the free view");
   s->calibration_option = cmd->add_option(
       "--calibration", s->calibration,
       "calibration file to use instead of calibrating at start-up (the default with "
@@ -98,6 +101,7 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
     if (!record_dir.empty()) {
       eval::RecordOptions ro;
       ro.video = s->video;
+      ro.video_options.camera = s->video_camera;
       auto files = eval::RecordTrial(record_dir, *r, ro);
       if (!files.ok()) return Fail(files.status());
       std::printf("recorded:\n%s", files->c_str());

@@ -2,10 +2,13 @@
 // on a data set of `autograsp dataset orientation`; writes its weights file.
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "apps/command_options.h"
 #include "apps/commands.h"
 #include "autograsp/common/files.h"
+#include "autograsp/common/format.h"
+#include "autograsp/common/progress.h"
 #include "autograsp/learning/orientation_cnn_training.h"
 #include "autograsp/perception/learned/orientation_cnn.h"
 
@@ -45,15 +48,21 @@ Command AddTrainOrientationCommand(CLI::App& train) {
     std::fprintf(stderr, "data: %zu train, %zu val, %zu test (%d skipped: no red blob)\n",
                  set->train.size(), set->val.size(), set->test.size(), set->skipped);
     const std::string out = ResolvePath(root, s->out);
-    const int epochs = s->epochs;
+    // Every epoch's line stays (the learning curve); the bar below it shows
+    // the rate and the time left on a terminal.
+    auto progress = MakeProgress("epochs", s->epochs);
     auto r =
         learning::TrainOrientationCnn(*set, o, out, [&](const learning::OrientationEpochReport& e) {
-          std::fprintf(stderr,
-                       "epoch %4d/%d  loss %10.4f  train ME %7.3f deg  val ME %7.3f deg  val p95 "
-                       "%7.3f deg  (%.1f s)\n",
-                       e.epoch, epochs, e.train_loss, e.train_mean_error_deg, e.val_mean_error_deg,
-                       e.val_p95_error_deg, e.seconds);
+          char line[200];
+          std::snprintf(line, sizeof line,
+                        "epoch %4d  loss %10.4f  train ME %7.3f deg  val ME %7.3f deg  val p95 "
+                        "%7.3f deg  (%.1f s)",
+                        e.epoch, e.train_loss, e.train_mean_error_deg, e.val_mean_error_deg,
+                        e.val_p95_error_deg, e.seconds);
+          progress->Note(line);
+          progress->Update(e.epoch, "val ME " + FormatFixed(e.val_mean_error_deg, 2) + " deg");
         });
+    progress->Finish();
     if (!r.ok()) return Fail(r.status());
     std::printf(
         "trained %s head: best epoch %d, train loss %.4f -> %.4f, test ME %.3f deg, p95 %.3f deg, "

@@ -28,6 +28,8 @@ void TrialReplay::Impl::SetFrame(mjData* d, int frame) const {
   std::copy_n(frames.mocap_quat.begin() + f * 4 * m->nmocap, 4 * m->nmocap, d->mocap_quat);
   d->time = frames.time_s[f];
   mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_camlight(m, d);  // the cameras' and lights' poses, for rendering
 }
 
 TrialReplay::TrialReplay(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}

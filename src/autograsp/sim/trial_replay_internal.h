@@ -25,7 +25,8 @@ struct TrialReplay::Impl {
   mjModel* m = nullptr;  ///< owned copy
   ReplayFrames frames;
   ~Impl();
-  /// Sets `d` to frame `frame` and computes the poses (mj_kinematics).
+  /// Sets `d` to frame `frame` and computes the poses of bodies, geoms,
+  /// cameras and lights (mj_kinematics, mj_comPos, mj_camlight).
   void SetFrame(mjData* d, int frame) const;
 };
 

@@ -14,6 +14,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "autograsp/common/check.h"
 #include "autograsp/sim/replay_mesh_internal.h"
@@ -281,6 +284,39 @@ TEST(TrialReplay, VideoHasAFramePerReplayFrame) {
   std::string line;
   std::getline(std::ifstream(count_file), line);
   EXPECT_EQ(line, "h264,320," + std::to_string(f.replay->frames()));
+}
+
+// Filmed with a camera of the model, the video's last frame is what that
+// camera saw of the world then (the sim's own capture, no noise): the same
+// picture up to the codec's loss.
+TEST(TrialReplay, VideoFromAModelCameraIsWhatTheCameraSaw) {
+  const FallingArm& f = Fallen();
+  const fs::path dir = TempDir("replay_video_camera");
+  const std::string file = (dir / "trial.mp4").string();
+  ReplayVideoOptions options;
+  options.camera = "head_camera";
+  options.crf = 12;
+  Status s = f.replay->WriteVideo(file, options, {});
+  ASSERT_TRUE(s.ok()) << s.ToString();
+  const std::string last = (dir / "last.png").string();
+  const std::string cmd = "ffmpeg -v error -y -sseof -0.2 -i " + file + " -update 1 " + last;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const cv::Mat video = cv::imread(last);  // BGR
+  ASSERT_FALSE(video.empty());
+  auto frame = f.world->camera("head_camera").Capture(false);
+  ASSERT_TRUE(frame.ok()) << frame.status().ToString();
+  ASSERT_EQ(video.cols, frame->width);
+  ASSERT_EQ(video.rows, frame->height);
+  cv::Mat rgb(frame->height, frame->width, CV_8UC3, frame->rgb.data());
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  // Away from the caption in the top-left corner.
+  const cv::Rect body(0, 60, video.cols, video.rows - 60);
+  cv::Mat diff;
+  cv::absdiff(video(body), bgr(body), diff);
+  EXPECT_LT(cv::mean(diff)[0] + cv::mean(diff)[1] + cv::mean(diff)[2], 3 * 6.0);
+  EXPECT_GT(cv::mean(bgr(body))[0] + cv::mean(bgr(body))[1] + cv::mean(bgr(body))[2], 3 * 40.0)
+      << "the camera sees something";
 }
 
 TEST(TrialReplay, VideoErrorsNameTheProblem) {
