@@ -5,7 +5,7 @@
 #include <string>
 
 #include "autograsp/common/check.h"
-#include "autograsp/planning/polynomial_internal.h"
+#include "autograsp/planning/polynomial.h"
 
 namespace autograsp::planning {
 

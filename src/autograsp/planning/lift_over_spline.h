@@ -61,7 +61,7 @@
 
 #include "autograsp/common/status.h"
 #include "autograsp/math/pose.h"
-#include "autograsp/planning/polynomial_internal.h"
+#include "autograsp/planning/polynomial.h"
 
 namespace autograsp::planning {
 

@@ -1,7 +1,9 @@
 #pragma once
-/// Private helper of planning/: a polynomial of degree <= 3 in a local time u
+/// Helper of planning/: a polynomial of degree <= 3 in a local time u
 /// (seconds since the start of its piece), and the quintic minimum-jerk time
-/// scaling shared by the Cartesian segments.
+/// scaling shared by the Cartesian segments. Installed because
+/// lift_over_spline.h holds Cubic pieces; namespace internal: not part of the
+/// stable API (docs/api.md).
 #include <algorithm>
 
 namespace autograsp::planning::internal {
