@@ -69,9 +69,14 @@ if(AUTOGRASP_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-# Source root for the model/task/data files, so tests and the CLI find them
-# from any working directory.
-add_compile_definitions(AUTOGRASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The source root, for the tests, benchmarks and fuzz harnesses only (their
+# targets add it): the libraries and the CLI find models/, tasks/ and data/
+# through autograsp::DataRoot() (common/data_root.h), so that an installed
+# package does not depend on the source tree.
+set(AUTOGRASP_SOURCE_DIR_DEFINITION AUTOGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# CMAKE_INSTALL_FULL_DATADIR: where the installed data will be (DataRoot()).
+include(GNUInstallDirs)
 
 include(cmake/AutograspModule.cmake)
 

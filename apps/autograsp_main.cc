@@ -22,14 +22,17 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "autograsp/common/data_root.h"
 
 namespace apps = autograsp::apps;
 
 int main(int argc, char** argv) {
   CLI::App app{"autograsp: autonomous vision-guided grasping (MuJoCo world, C++ stack)"};
   app.require_subcommand(1);
-  std::string root = AUTOGRASP_SOURCE_DIR;
-  app.add_option("--root", root, "project directory (models/, tasks/, data/)");
+  std::string root = autograsp::DataRoot();
+  app.add_option("--root", root,
+                 "data directory (models/, tasks/, data/); default: $AUTOGRASP_DATA_DIR, else the "
+                 "source tree, else the installed share/autograsp");
   std::vector<apps::Command> commands;
   commands.push_back(apps::AddRobotsCommand(app));
   commands.push_back(apps::AddPlanProblemsCommand(app));

@@ -1,3 +1,5 @@
+# The benchmarks read models/ and data/ from the source tree.
+add_compile_definitions(${AUTOGRASP_SOURCE_DIR_DEFINITION})
 find_package(benchmark REQUIRED)
 add_executable(autograsp-bench perceive_bench.cc planning_bench.cc cns_bench.cc mesh_bench.cc cns_search_bench.cc
                collision_bench.cc)

@@ -62,6 +62,7 @@ function(autograsp_module)
       add_executable(${target}_test ${tests})
       target_link_libraries(${target}_test PRIVATE ${target} ${M_PRIVATE_DEPS} ${M_TEST_DEPS}
                             GTest::gtest GTest::gtest_main)
+      target_compile_definitions(${target}_test PRIVATE ${AUTOGRASP_SOURCE_DIR_DEFINITION})
       gtest_discover_tests(${target}_test DISCOVERY_TIMEOUT 60
                            PROPERTIES LABELS ${M_NAME})
     endif()

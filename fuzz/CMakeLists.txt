@@ -3,6 +3,8 @@
 # Without AUTOGRASP_BUILD_FUZZ (the test builds, any compiler) each harness is
 # built as <name>_replay instead, and a test replays its corpus (fuzz/corpus/<name>:
 # seed inputs and past crashes).
+# Harnesses may read models/ from the source tree.
+add_compile_definitions(${AUTOGRASP_SOURCE_DIR_DEFINITION})
 function(autograsp_fuzzer name)
   if(AUTOGRASP_BUILD_FUZZ)
     add_executable(${name} ${name}.cc)

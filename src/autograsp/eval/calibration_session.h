@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "autograsp/common/data_root.h"
 #include "autograsp/common/status.h"
 #include "autograsp/perception/camera/calibration.h"
 #include "autograsp/task/camera_mount_calibration.h"
@@ -33,7 +34,7 @@ struct CalibrationSessionOptions {
   /// the mounts go into the calibration.
   bool calibrate_mounts = true;
   task::CameraMountCalibrationOptions mounts;
-  std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< resolves the robot stack's data files
+  std::string root_dir = DataRoot();  ///< resolves the robot stack's data files
   Status Check() const;
 };
 

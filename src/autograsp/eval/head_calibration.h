@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <string>
 
+#include "autograsp/common/data_root.h"
 #include "autograsp/common/status.h"
 #include "autograsp/perception/camera/calibration.h"
 #include "autograsp/perception/contour/cns_global_search.h"
@@ -18,7 +19,7 @@
 namespace autograsp::eval {
 
 struct HeadCalibrationOptions {
-  std::string root_dir = AUTOGRASP_SOURCE_DIR;          ///< relative paths start here
+  std::string root_dir = DataRoot();  ///< relative paths start here
   /// MJCF with the two cameras on `head_body` (a body without joints whose
   /// parent is the world) and a free body "chessboard" (chessboard_free_body.xml).
   std::string scene = "models/scenes/mug_clutter.xml";

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "autograsp/common/data_root.h"
 #include "autograsp/common/status.h"
 #include "autograsp/eval/report.h"
 #include "autograsp/perception/contour/cns_local_search.h"
@@ -34,7 +35,7 @@ namespace autograsp::eval {
 /// Choices for RunMugConvergence.
 struct MugConvergenceOptions {
   uint64_t seed = 1;                            ///< all random choices (true poses, perturbations)
-  std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< relative paths start here
+  std::string root_dir = DataRoot();            ///< relative paths start here
   std::string scene = "models/scenes/mug_stereo.xml";        ///< MJCF with body "mug"
   std::string mesh = "models/objects/mug.obj";               ///< the detector's model
   /// The head's stereo calibration (intrinsics, X_LR), made from rendered

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "autograsp/common/data_root.h"
 #include "autograsp/common/status.h"
 #include "autograsp/eval/report.h"
 #include "autograsp/perception/contour/cns_global_search.h"
@@ -40,7 +41,7 @@ Result<perception::CnsObjectModel> LoadDetectorModel(const std::string& root_dir
 struct MugDetectOptions {
   uint64_t seed = 1;                            ///< all random choices
   int images = 60;                              ///< stereo pairs, in [1, 100000]
-  std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< relative paths start here
+  std::string root_dir = DataRoot();            ///< relative paths start here
   std::string mesh = "models/objects/mug.obj";  ///< the detector's model
   std::string asymmetric_label = "handle";      ///< removed for the symmetric model
   /// The head's stereo calibration (intrinsics, X_LR), made from rendered

@@ -30,6 +30,7 @@
 #include <functional>
 #include <string>
 
+#include "autograsp/common/data_root.h"
 #include "autograsp/common/status.h"
 #include "autograsp/eval/report.h"
 #include "autograsp/perception/contour/cns_tracker.h"
@@ -47,7 +48,7 @@ struct MugTrackOptions {
   int period_frames = 40;                       ///< of the sliding motion, frames, >= 2
   double max_turn_deg_per_frame = 2;            ///< about the mug's axis, deg / frame, [0, 30]
   double on_target_distance_m = 0.01;           ///< m, > 0
-  std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< relative paths start here
+  std::string root_dir = DataRoot();            ///< relative paths start here
   std::string mesh = "models/objects/mug.obj";  ///< the tracker's model
   /// The head's stereo calibration (intrinsics, X_LR), made from rendered
   /// chessboards by `autograsp calibrate stereo-head` (head_calibration.h).

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "autograsp/common/data_root.h"
 #include "autograsp/common/status.h"
 #include "autograsp/eval/report.h"
 #include "autograsp/sim/scenarios/orientation_dataset.h"
@@ -23,7 +24,7 @@ namespace autograsp::eval {
 struct OrientationEvalOptions {
   int samples = 500;                            ///< images, >= 1
   uint64_t seed = 5000;                         ///< image seeds; use one no training set used
-  std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< resolves the weights paths
+  std::string root_dir = DataRoot();            ///< resolves the weights paths
   /// CNNs to run: (metric name prefix, weights file), e.g. ("cnn", "data/orientation_cnn.pt").
   std::vector<std::pair<std::string, std::string>> cnns = {{"cnn", "data/orientation_cnn.pt"}};
   sim::scenarios::OrientationSceneOptions scene;  ///< the image conditions (defaults: the data set's)

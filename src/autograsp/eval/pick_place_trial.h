@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "autograsp/common/data_root.h"
 #include "autograsp/common/status.h"
 #include "autograsp/eval/calibration_session.h"
 #include "autograsp/eval/report.h"
@@ -22,7 +23,7 @@ namespace autograsp::eval {
 inline constexpr const char* kDefaultPickPlaceScene = "models/scenes/pick_place.json";
 
 struct PickPlaceTrialOptions {
-  std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< resolves the paths below
+  std::string root_dir = DataRoot();  ///< resolves the paths below
   std::string scene = kDefaultPickPlaceScene;
   std::string task = "tasks/pick_place.xml";
   std::string calibration_file = "data/calibration/stereo.yml";

@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 
+#include "autograsp/common/data_root.h"
 #include "autograsp/common/status.h"
 #include "autograsp/math/pose.h"
 #include "autograsp/robot/sensor_types.h"
@@ -33,7 +34,7 @@ namespace autograsp::sim::scenarios {
 
 /// What a cluttered scene may contain, and the camera model.
 struct ClutterSceneOptions {
-  std::string root_dir = AUTOGRASP_SOURCE_DIR;          ///< relative paths start here
+  std::string root_dir = DataRoot();                    ///< relative paths start here
   std::string scene = "models/scenes/mug_clutter.xml";  ///< cameras "left"/"right", body "mug"
   double mug_probability = 0.8;                         ///< share of scenes with the mug, [0, 1]
   int min_distractors = 4, max_distractors = 10;        ///< per scene, 0 <= min <= max <= 14

@@ -23,6 +23,7 @@
 #include <memory>
 #include <string>
 
+#include "autograsp/common/data_root.h"
 #include "autograsp/common/status.h"
 #include "autograsp/math/pose.h"
 #include "autograsp/robot/sensor_types.h"
@@ -35,7 +36,7 @@ namespace autograsp::sim::scenarios {
 
 /// The conditions of the rendered orientation images.
 struct OrientationSceneOptions {
-  std::string root_dir = AUTOGRASP_SOURCE_DIR;  ///< resolves `scene`
+  std::string root_dir = DataRoot();  ///< resolves `scene`
   std::string scene = "models/scenes/orientation_dataset.xml";
   /// Camera in the scene; empty: the scene's only camera (an error if it has
   /// several). The shipped scene's camera has the hand camera's intrinsics.
