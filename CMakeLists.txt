@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(autograsp CXX)
+project(autograsp VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -75,8 +75,12 @@ endif()
 # package does not depend on the source tree.
 set(AUTOGRASP_SOURCE_DIR_DEFINITION AUTOGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# CMAKE_INSTALL_FULL_DATADIR: where the installed data will be (DataRoot()).
+# Install layout (`make install`, docs/api.md): headers in include/autograsp/,
+# the static libraries and their CMake package in lib/, the data in
+# share/autograsp/, the CLI in bin/.
 include(GNUInstallDirs)
+set(AUTOGRASP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/autograsp)
+set(AUTOGRASP_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/autograsp)
 
 include(cmake/AutograspModule.cmake)
 
@@ -93,6 +97,7 @@ add_subdirectory(src/autograsp/sim)
 add_subdirectory(src/autograsp/learning)
 add_subdirectory(src/autograsp/eval)
 add_subdirectory(apps)
+include(cmake/AutograspInstall.cmake)
 if(AUTOGRASP_BUILD_TESTS)
   include(cmake/HonestyCheck.cmake)
 endif()

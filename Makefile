@@ -3,17 +3,20 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 SEED ?= 7
+# `make install`: where (the data folder is compiled in, so the build is
+# configured with it); DESTDIR stages the install below another root.
+PREFIX ?= /usr/local
 # ccache keys on paths relative to the checkout, so a fresh clone elsewhere
 # reuses the compiles of an earlier one.
 export CCACHE_BASEDIR ?= $(CURDIR)
 
-.PHONY: deps configure build run test test-sanitize bench fuzz clean
+.PHONY: deps configure build run test test-sanitize install bench fuzz clean
 
 deps:
 	./scripts/install-deps
 
 configure: deps
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=$(PREFIX) $(CMAKE_FLAGS)
 
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
@@ -24,6 +27,11 @@ run: build
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 900
+
+# Headers, static libraries, the CMake package autograsp, the CLI and the data
+# files (models/, tasks/, data/) into PREFIX (docs/api.md).
+install: build
+	DESTDIR="$(DESTDIR)" cmake --install $(BUILD_DIR)
 
 # Every test again on an ASan + UBSan build (build-asan, -O1 with line tables:
 # a third of -O2 -g's compile time): any report fails the

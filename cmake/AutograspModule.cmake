@@ -18,17 +18,23 @@
 # A target that links sim, sim_scenarios or eval inherits src/ from it (apps/, bench/, fuzz/).
 # An autonomy module's test that needs sim/ must say so: autograsp::sim in its
 # TEST_DEPS, with the reason in a comment there (no test needs it today).
+#
+# Installed (cmake/AutograspInstall.cmake, docs/api.md): the library as
+# autograsp::<name> in the export set autograsp-targets, and the module's
+# headers (*.h directly in its folder, except *_internal.h) under
+# include/autograsp/<folder>/. The installed package has one include root for
+# every module: the honesty rule holds for this build tree only.
 set(AUTOGRASP_EDGE_MODULES sim sim_scenarios eval)
 set(AUTOGRASP_AUTONOMY_INCLUDE_DIR ${CMAKE_BINARY_DIR}/include_autonomy)
 
 function(autograsp_module)
   cmake_parse_arguments(M "" "NAME" "DEPS;PRIVATE_DEPS;TEST_DEPS;EXCLUDE_SOURCES" ${ARGN})
   set(target autograsp_${M_NAME})
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/src/autograsp ${CMAKE_CURRENT_SOURCE_DIR})
   if(M_NAME IN_LIST AUTOGRASP_EDGE_MODULES)
     set(include_root ${PROJECT_SOURCE_DIR}/src)
   else()
     set(include_root ${AUTOGRASP_AUTONOMY_INCLUDE_DIR})
-    file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/src/autograsp ${CMAKE_CURRENT_SOURCE_DIR})
     set(link ${include_root}/autograsp/${folder})
     get_filename_component(link_parent ${link} DIRECTORY)
     # In a build tree configured before a module folder became a folder of
@@ -48,14 +54,21 @@ function(autograsp_module)
     # A module with headers only so far.
     add_library(${target} INTERFACE)
     add_library(autograsp::${M_NAME} ALIAS ${target})
-    target_include_directories(${target} INTERFACE ${include_root})
+    target_include_directories(${target} INTERFACE $<BUILD_INTERFACE:${include_root}>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(${target} INTERFACE ${M_DEPS})
   else()
     add_library(${target} STATIC ${srcs})
     add_library(autograsp::${M_NAME} ALIAS ${target})
-    target_include_directories(${target} PUBLIC ${include_root})
+    target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${include_root}>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(${target} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
   endif()
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${M_NAME})
+  install(TARGETS ${target} EXPORT autograsp-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  list(FILTER headers EXCLUDE REGEX "_internal\\.h$")
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/autograsp/${folder})
   if(AUTOGRASP_BUILD_TESTS)
     file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cc)
     if(tests)

@@ -9,5 +9,8 @@ find_library(AUTOGRASP_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFA
 add_library(autograsp_ompl INTERFACE)
 target_include_directories(autograsp_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR})
 target_link_libraries(autograsp_ompl INTERFACE ${AUTOGRASP_OMPL_LIBRARY})
+# An installed package has no autograsp_ompl: its autograspConfig.cmake finds
+# OMPL the same way and makes autograsp::ompl (cmake/autograspConfig.cmake.in).
 autograsp_module(NAME planning DEPS autograsp::robot autograsp::collision
-                 PRIVATE_DEPS autograsp_ompl)
+                 PRIVATE_DEPS $<BUILD_INTERFACE:autograsp_ompl>)
+target_link_libraries(autograsp_planning INTERFACE $<INSTALL_INTERFACE:$<LINK_ONLY:autograsp::ompl>>)
