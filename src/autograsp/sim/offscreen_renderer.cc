@@ -69,33 +69,31 @@ bool OffscreenRenderer::MakeCurrent() {
 
 Status OffscreenRenderer::Render(const mjModel* m, mjData* d, int camera_id, unsigned char* rgb,
                                  float* depth) {
-  if (!MakeCurrent()) return SensorFailure("renderer: OSMesaMakeCurrent failed");
-  GlState& g = *gl_;
-  mjr_setBuffer(mjFB_OFFSCREEN, &g.con);
-  g.cam.fixedcamid = camera_id;
-  mjv_updateScene(m, d, &g.opt, nullptr, &g.cam, mjCAT_ALL, &g.scn);
-  const mjrRect viewport = {0, 0, width_, height_};
-  mjr_render(viewport, &g.scn, &g.con);
-  mjr_readPixels(rgb, depth, viewport, &g.con);
-  const int err = mjr_getError();
-  if (err != 0) return SensorFailure("renderer: OpenGL error " + std::to_string(err));
-  return Status::Ok();
+  mjvCamera cam = gl_->cam;
+  cam.fixedcamid = camera_id;
+  return Draw(m, d, cam, "", "", rgb, depth);
 }
 
 Status OffscreenRenderer::RenderView(const mjModel* m, mjData* d, const mjvCamera& camera,
                                      const std::string& title, const std::string& text,
                                      unsigned char* rgb) {
+  return Draw(m, d, camera, title, text, rgb, nullptr);
+}
+
+Status OffscreenRenderer::Draw(const mjModel* m, mjData* d, const mjvCamera& camera,
+                               const std::string& title, const std::string& text,
+                               unsigned char* rgb, float* depth) {
   if (!MakeCurrent()) return SensorFailure("renderer: OSMesaMakeCurrent failed");
   GlState& g = *gl_;
   mjr_setBuffer(mjFB_OFFSCREEN, &g.con);
-  mjvCamera cam = camera;
+  mjvCamera cam = camera;  // mjv_updateScene takes it non-const
   mjv_updateScene(m, d, &g.opt, nullptr, &cam, mjCAT_ALL, &g.scn);
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_render(viewport, &g.scn, &g.con);
   if (!title.empty() || !text.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, title.c_str(), text.c_str(), &g.con);
   }
-  mjr_readPixels(rgb, nullptr, viewport, &g.con);
+  mjr_readPixels(rgb, depth, viewport, &g.con);
   const int err = mjr_getError();
   if (err != 0) return SensorFailure("renderer: OpenGL error " + std::to_string(err));
   return Status::Ok();

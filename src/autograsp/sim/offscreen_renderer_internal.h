@@ -37,6 +37,10 @@ class OffscreenRenderer {
  private:
   OffscreenRenderer() = default;
   bool MakeCurrent();
+  /// Render() and RenderView(): draws `camera`'s view with the overlay text
+  /// and reads it back (depth if non-null).
+  Status Draw(const mjModel* m, mjData* d, const mjvCamera& camera, const std::string& title,
+              const std::string& text, unsigned char* rgb, float* depth);
 
   struct GlState;
   std::unique_ptr<GlState> gl_;

@@ -8,7 +8,6 @@
 
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -21,19 +20,15 @@
 #include "autograsp/common/check.h"
 #include "autograsp/sim/replay_mesh_internal.h"
 #include "autograsp/sim/sim_world.h"
+#include "sim_test_util.h"
 
 namespace autograsp::sim {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::TempDir;
 
 const std::string kScene = std::string(AUTOGRASP_SOURCE_DIR) + "/models/scenes/pick_place.json";
-
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
 
 /// A world whose limp arm falls for 0.5 s, replayed at 30 Hz from t = 0.
 struct FallingArm {
@@ -131,7 +126,8 @@ Measure MeasureSoup(const TriangleSoup& s) {
 
 /// A model with one geom of each drawn type (sizes in MJCF's convention).
 mjModel* ShapesModel() {
-  const fs::path file = TempDir("replay_shapes") / "shapes.xml";
+  const TempDir tmp;
+  const fs::path file = tmp.path() / "shapes.xml";
   std::ofstream(file) << R"(<mujoco><worldbody>
     <geom name="box" type="box" size="0.1 0.2 0.3"/>
     <geom name="sphere" type="sphere" size="0.1" pos="1 0 0"/>
@@ -185,7 +181,8 @@ TEST(ReplayMesh, PrimitivesMatchClosedFormAreaAndVolume) {
 
 TEST(TrialReplay, GltfReadsBackWithTheBodiesAndTheirMotion) {
   const FallingArm& f = Fallen();
-  const fs::path file = TempDir("replay_gltf") / "trial.glb";
+  const TempDir tmp;
+  const fs::path file = tmp.path() / "trial.glb";
   auto stats = f.replay->WriteGltf(file.string());
   ASSERT_TRUE(stats.ok()) << stats.status().ToString();
   EXPECT_EQ(stats->bytes, fs::file_size(file));
@@ -266,7 +263,8 @@ TEST(TrialReplay, GltfToAMissingFolderFailsCleanly) {
 
 TEST(TrialReplay, VideoHasAFramePerReplayFrame) {
   const FallingArm& f = Fallen();
-  const fs::path dir = TempDir("replay_video");
+  const TempDir tmp;
+  const fs::path& dir = tmp.path();
   const fs::path file = dir / "trial.mp4";
   ReplayVideoOptions options;
   options.width = 320;
@@ -291,7 +289,8 @@ TEST(TrialReplay, VideoHasAFramePerReplayFrame) {
 // picture up to the codec's loss.
 TEST(TrialReplay, VideoFromAModelCameraIsWhatTheCameraSaw) {
   const FallingArm& f = Fallen();
-  const fs::path dir = TempDir("replay_video_camera");
+  const TempDir tmp;
+  const fs::path& dir = tmp.path();
   const std::string file = (dir / "trial.mp4").string();
   ReplayVideoOptions options;
   options.camera = "head_camera";
@@ -321,7 +320,8 @@ TEST(TrialReplay, VideoFromAModelCameraIsWhatTheCameraSaw) {
 
 TEST(TrialReplay, VideoErrorsNameTheProblem) {
   const FallingArm& f = Fallen();
-  const std::string file = (TempDir("replay_video_bad") / "trial.mp4").string();
+  const TempDir tmp;
+  const std::string file = (tmp.path() / "trial.mp4").string();
   ReplayVideoOptions options;
   options.ffmpeg = "/nonexistent/ffmpeg";
   Status s = f.replay->WriteVideo(file, options, {});
