@@ -72,7 +72,7 @@ Command AddRunPickPlaceCommand(CLI::App& run) {
     }
     s->world.ApplyTo(&to);
     to.keep_diagnostics = !record_dir.empty();
-    if (!record_dir.empty()) to.replay_rate_hz = 30;
+    if (!record_dir.empty()) to.replay_rate_hz = eval::kRecordReplayRateHz;
     if (s->video && record_dir.empty()) return Fail(InvalidInput("--video needs --record DIR"));
     auto progress = [](const task::ActionRecord& a) {
       std::printf("  %-16s %-8s compute %8.2f ms  sim %6.2f-%6.2f s  %s\n", a.name.c_str(),

@@ -81,7 +81,7 @@ Result<SuiteReport> RunPickPlaceSuite(const PickPlaceSuiteOptions& o,
     // Whether a trial fails is known only afterwards: keep every trial's
     // pictures and replay, write those asked for.
     to.keep_diagnostics = true;
-    to.replay_rate_hz = 30;
+    to.replay_rate_hz = kRecordReplayRateHz;
   }
   Status recorded = Status::Ok();
   for (int i = 0; i < o.trials; ++i) {

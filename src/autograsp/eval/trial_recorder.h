@@ -14,6 +14,10 @@
 
 namespace autograsp::eval {
 
+/// The rate recorded trials keep their replay at (PickPlaceTrialOptions::
+/// replay_rate_hz): the video's frame rate, Hz.
+inline constexpr double kRecordReplayRateHz = 30;
+
 struct RecordOptions {
   bool video = false;  ///< also trial.mp4 (needs the trial's replay)
   sim::ReplayVideoOptions video_options;
