@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -52,24 +53,32 @@ TEST(ReplayPage, NeedsTheSceneAndAJsonObject) {
   EXPECT_FALSE(fs::exists(dir + "/replay.html"));
 }
 
-/// One recorded trial (the ideal robot with the package's calibration).
+/// One recorded trial (the ideal robot with the package's calibration), in a
+/// folder of this process's own: ctest runs each test of this file as its own
+/// process, two at a time, and each records the trial.
 struct Recorded {
   std::string dir;
   PickPlaceTrialResult result;
+  ~Recorded() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
 };
 
 const Recorded& Trial() {
-  static const Recorded* recorded = [] {
+  static const std::unique_ptr<const Recorded> recorded = [] {
     PickPlaceTrialOptions o;
     o.instance_errors.enabled = false;
     o.keep_diagnostics = true;
     o.replay_rate_hz = 30;
     auto r = RunPickPlaceTrial(0, 7, o);
     if (!r.ok()) throw std::runtime_error(r.status().ToString());
-    auto* rec = new Recorded{::testing::TempDir() + "/replay_page_trial", std::move(r).value()};
+    std::unique_ptr<Recorded> rec(
+        new Recorded{::testing::TempDir() + "/replay_page_trial_" + std::to_string(::getpid()),
+                     std::move(r).value()});
     auto files = RecordTrial(rec->dir, rec->result);
     if (!files.ok()) throw std::runtime_error(files.status().ToString());
-    return rec;
+    return std::unique_ptr<const Recorded>(std::move(rec));
   }();
   return *recorded;
 }
