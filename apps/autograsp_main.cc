@@ -68,6 +68,11 @@ int main(int argc, char** argv) {
   report->require_subcommand(1);
   commands.push_back(apps::AddReportMergeCommand(*report));
 
+  CLI::App* reach = app.add_subcommand("reach", "reachability maps of an arm (paper 000)");
+  reach->require_subcommand(1);
+  commands.push_back(apps::AddReachBuildCommand(*reach));
+  commands.push_back(apps::AddReachShowCommand(*reach));
+
   CLI::App* dataset = app.add_subcommand("dataset", "render a training data set");
   dataset->require_subcommand(1);
   commands.push_back(apps::AddDatasetOrientationCommand(*dataset));

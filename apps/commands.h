@@ -79,6 +79,14 @@ Command AddSweepPickPlaceCommand(CLI::App& sweep);
 /// status 1 if they do not form one whole run, 3 if a trial failed.
 Command AddReportMergeCommand(CLI::App& report);
 
+/// `autograsp reach build --out FILE [--robot NAME] [--chain NAME] [--cell M]
+/// [--joint-step DEG] ...`: an arm's reachability map (paper 000, IV-B).
+Command AddReachBuildCommand(CLI::App& reach);
+
+/// `autograsp reach show --map FILE --out PNG [--robot NAME]`: a picture of a
+/// map like paper 000's Fig. 4 (cells by how well they are reached).
+Command AddReachShowCommand(CLI::App& reach);
+
 /// `autograsp dataset orientation --n N --seed S --out DIR`.
 Command AddDatasetOrientationCommand(CLI::App& dataset);
 

@@ -83,7 +83,8 @@ Status SampleOptions::Check() const {
   if (!(posture_travel_m >= 0) || !std::isfinite(posture_travel_m)) {
     return bad("posture_travel_m must be finite and >= 0 m (0 disables the posture drift)");
   }
-  if (!(posture_rotation_weight_m_per_rad >= 0) || !std::isfinite(posture_rotation_weight_m_per_rad)) {
+  if (!(posture_rotation_weight_m_per_rad >= 0) ||
+      !std::isfinite(posture_rotation_weight_m_per_rad)) {
     return bad("posture_rotation_weight_m_per_rad must be finite and >= 0 m/rad");
   }
   if (!q_posture.allFinite()) return bad("q_posture must be finite");
@@ -301,8 +302,8 @@ Result<JointTrajectory> SampleIntoJointSpace(const CartesianPath& path,
       const Worst& w = worst[s_i];
       std::ostringstream os;
       os << "SampleIntoJointSpace: " << Where(segs[s_i], w.t) << ": joint "
-         << JointName(arm, w.joint) << (w.step ? " steps at " : " velocity ") << w.value
-         << " /s, " << ratio[s_i] << " times its limit " << v_max[w.joint]
+         << JointName(arm, w.joint) << (w.step ? " steps at " : " velocity ") << w.value << " /s, "
+         << ratio[s_i] << " times its limit " << v_max[w.joint]
          << " /s: more than the largest slow-down " << options.max_time_scale
          << " (avoid the singularity)";
       return LimitExceeded(os.str());
@@ -319,15 +320,16 @@ Result<JointTrajectory> SampleIntoJointSpace(const CartesianPath& path,
     t_out[k] = k == 0 ? 0.0 : t_start_new[s_k] + scale[s_k] * (times[k].t - segs[s_k].t_start_s);
     qd_out[k] /= scale[s_k];
     for (int i = 0; i < n; ++i) {
-      diag.max_velocity_ratio = std::max(diag.max_velocity_ratio, std::abs(qd_out[k][i]) / v_max[i]);
+      diag.max_velocity_ratio =
+          std::max(diag.max_velocity_ratio, std::abs(qd_out[k][i]) / v_max[i]);
     }
   }
 
   std::vector<NamedSpan> spans;
   spans.reserve(segs.size());
   for (size_t s_i = 0; s_i < segs.size(); ++s_i) {
-    spans.push_back({segs[s_i].name, t_start_new[s_i],
-                     t_start_new[s_i] + scale[s_i] * segs[s_i].duration_s()});
+    spans.push_back(
+        {segs[s_i].name, t_start_new[s_i], t_start_new[s_i] + scale[s_i] * segs[s_i].duration_s()});
   }
   Result<JointTrajectory> traj = JointTrajectory::Create(t_out, q_out, qd_out, std::move(spans));
   if (!traj.ok()) {
