@@ -162,11 +162,34 @@ const T* FindNamed(const std::vector<T>& v, const std::string& name) {
   return nullptr;
 }
 
+/// robot.json "poses": chain name -> pose name -> one value per joint of that
+/// chain (the limits are checked against the model in CheckAgainstModel).
+void ReadPoses(const JsonFields& poses, const nlohmann::json& j, RobotDescription& d) {
+  for (const auto& [chain_name, chain_poses] : j.items()) {
+    if (chain_name.rfind("_comment", 0) == 0) continue;
+    const ChainDescription* chain = FindNamed(d.chains, chain_name);
+    if (!chain) {
+      throw FieldError{poses.Name(chain_name),
+                       "no chain named '" + chain_name + "' (chains: " + Names(d.chains) + ")"};
+    }
+    const JsonFields named = poses.Child(chain_name);
+    std::map<std::string, Eigen::VectorXd>& out = d.poses[chain_name];
+    for (const auto& [pose_name, values] : chain_poses.items()) {
+      if (pose_name.rfind("_comment", 0) == 0) continue;
+      out[pose_name] = ToVector(named.Numbers(pose_name, chain->joints.size()));
+    }
+    if (out.empty()) {
+      throw FieldError{poses.Name(chain_name), "expected at least one named pose of chain '" +
+                                                   chain_name + "' (pose name -> joint values)"};
+    }
+  }
+}
+
 RobotDescription Parse(const nlohmann::json& root, const std::string& json_path) {
   const JsonFields top(root, "");
   top.CheckKnownKeys({"format", "name", "summary", "model", "base", "chains", "manipulator",
                       "hands", "cameras", "camera_roles", "ft_sensors", "tactile_arrays", "neck",
-                      "scenes", "calibrations", "collision"});
+                      "scenes", "calibrations", "collision", "poses"});
   const std::string format = top.String("format");
   if (format != kFormat) {
     throw FieldError{"format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\""};
@@ -254,6 +277,7 @@ RobotDescription Parse(const nlohmann::json& root, const std::string& json_path)
       }
     }
   }
+  if (top.Has("poses")) ReadPoses(top.Child("poses"), root.at("poses"), d);
   for (auto [key, paths] : {std::pair{"scenes", &d.scenes}, std::pair{"calibrations", &d.calibrations}}) {
     if (!top.Has(key)) continue;
     const JsonFields files = top.Child(key);
@@ -311,6 +335,23 @@ Result<CameraDescription> RobotDescription::CameraForRole(const std::string& rol
                     "' (field camera_roles has: " + (roles.empty() ? "none" : roles) + ")");
   }
   return camera(it->second);
+}
+
+Result<Eigen::VectorXd> RobotDescription::NamedPose(const std::string& chain_name,
+                                                    const std::string& pose) const {
+  const auto chain_it = poses.find(chain_name);
+  if (chain_it != poses.end()) {
+    const auto it = chain_it->second.find(pose);
+    if (it != chain_it->second.end()) return it->second;
+  }
+  std::string known;
+  if (chain_it != poses.end()) {
+    for (const auto& [pose_name, q] : chain_it->second)
+      known += (known.empty() ? "" : ", ") + pose_name;
+  }
+  return NotFound("robot " + name + " (" + path + "): field 'poses." + chain_name +
+                  "': no pose named '" + pose + "' (poses of chain " + chain_name + ": " +
+                  (known.empty() ? "none" : known) + ")");
 }
 
 Result<RobotDescription> LoadRobotDescription(const std::string& json_path) {

@@ -149,6 +149,11 @@ struct RobotDescription {
   /// YAML of its stereo pair); paths resolved against path's folder. The file
   /// need not exist yet (`autograsp calibrate` writes it).
   std::map<std::string, std::string> calibrations;
+  /// Named configurations of chains (robot.json "poses"): chain name -> pose
+  /// name -> joint values (rad for hinges, m for slides; one per joint of the
+  /// chain, in its order, within the joint limits), e.g. the torso chain's
+  /// "stand", "sit", "lean_left" and "lean_right" (paper 000, Fig. 4).
+  std::map<std::string, std::map<std::string, Eigen::VectorXd>> poses;
 
   const ChainDescription& chain(const std::string& chain_name) const;
   const ChainDescription& manipulator_chain() const { return chain(manipulator); }
@@ -156,6 +161,9 @@ struct RobotDescription {
   const CameraDescription& camera(const std::string& camera_name) const;
   /// The camera playing `role`; kNotFound naming the roles the package has.
   Result<CameraDescription> CameraForRole(const std::string& role) const;
+  /// The named pose `pose` of chain `chain_name` (joint values, rad or m);
+  /// kNotFound naming the poses the package has for that chain.
+  Result<Eigen::VectorXd> NamedPose(const std::string& chain_name, const std::string& pose) const;
 };
 
 /// Reads robot.json and checks it on its own (fields, types, names referring
@@ -166,7 +174,7 @@ Result<RobotDescription> LoadRobotDescription(const std::string& json_path);
 /// Checks a description against its model: every body, site, joint and
 /// actuator exists; each chain's joints are exactly the model's chain from base
 /// to tip; actuators drive their joints in the declared control mode; home
-/// configurations lie within the joint limits. kInvalidInput naming the file,
+/// configurations and named poses lie within the joint limits. kInvalidInput naming the file,
 /// the field and the problem.
 Status CheckAgainstModel(const RobotDescription& description, const RobotModel& model);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "autograsp/robot/arm_kinematics.h"
 
@@ -123,6 +124,23 @@ void CheckChain(Checker& c, const RobotModel& m, const ChainDescription& chain,
   }
 }
 
+/// Every named pose of `chain` within its joints' limits.
+void CheckPoses(Checker& c, const RobotModel& m, const ChainDescription& chain,
+                const std::map<std::string, Eigen::VectorXd>& named) {
+  for (const auto& [pose, q] : named) {
+    for (size_t i = 0; i < chain.joints.size(); ++i) {
+      const robot::Joint& j = m.joint(m.FindJoint(chain.joints[i]));
+      const double v = q[static_cast<Eigen::Index>(i)];
+      if (j.limited && (v < j.lower || v > j.upper)) {
+        c.Fail("poses." + chain.name + "." + pose + "[" + std::to_string(i) + "]",
+               std::to_string(v) + " is outside joint " + j.name + "'s limits [" +
+                   std::to_string(j.lower) + ", " + std::to_string(j.upper) + "]");
+        return;
+      }
+    }
+  }
+}
+
 void CheckHand(Checker& c, const RobotModel& m, const HandDescription& h, const std::string& field) {
   c.Body(h.mount, field + ".mount");
   if (h.kind == HandKind::kParallelJaw) {
@@ -144,8 +162,20 @@ void CheckHand(Checker& c, const RobotModel& m, const HandDescription& h, const 
     }
     if (!c.ok()) return;
     // One motor per finger: it drives one of the finger's joints, or a tendon.
+    // Fingers may share one motor (an underactuated hand, e.g. Nao's): then it
+    // must pull a tendon over their joints (the sim checks the tendon's joints).
     const int a = m.FindActuator(finger.actuator);
     const int driven = a >= 0 ? m.actuator(a).joint : -1;
+    for (size_t g = 0; g < h.fingers.size(); ++g) {
+      if (g != f && h.fingers[g].actuator == finger.actuator && driven >= 0) {
+        c.Fail(ff + ".actuator", "actuator '" + finger.actuator + "' is shared with finger " +
+                                     h.fingers[g].name + " but drives the single joint '" +
+                                     m.joint(driven).name +
+                                     "'; a motor shared by fingers must act on a tendon "
+                                     "over their joints");
+        return;
+      }
+    }
     const bool on_finger = driven < 0 || std::find(joints.begin(), joints.end(), driven) != joints.end();
     if (!on_finger) {
       c.Fail(ff + ".actuator", "actuator '" + finger.actuator + "' drives no joint of finger " +
@@ -168,6 +198,10 @@ Status CheckAgainstModel(const RobotDescription& d, const RobotModel& m) {
     const ChainDescription& chain = d.chains[i];
     CheckChain(c, m, chain, "chains[" + std::to_string(i) + "]",
                chain.name == d.manipulator ? d.tool_frame : "");
+    if (!c.ok()) return c.status();
+  }
+  for (const auto& [chain_name, named] : d.poses) {
+    CheckPoses(c, m, d.chain(chain_name), named);
     if (!c.ok()) return c.status();
   }
   for (size_t i = 0; i < d.hands.size(); ++i) {

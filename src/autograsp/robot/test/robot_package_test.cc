@@ -212,6 +212,88 @@ TEST(RobotPackage, MultiFingerHandsAreCheckedAgainstTheModel) {
               "hands[1].fingers[0].strain_sensor", "'f1_tip' is not one of the finger's joints");
 }
 
+TEST(RobotPackage, FingersMayShareOnlyATendonMotor) {
+  // Two fingers naming one joint motor: a shared motor must pull a tendon.
+  const auto shared = [](json& j) {
+    json hand = {{"name", "two"},
+                 {"kind", "multi_finger"},
+                 {"mount", "r_flange"},
+                 {"control", "torque"},
+                 {"max_force_N", 20}};
+    hand["fingers"] = json::array({{{"name", "a"},
+                                    {"joints", {"r_finger_left_joint"}},
+                                    {"coupling", {1.0}},
+                                    {"actuator", "r_finger_left_motor"}},
+                                   {{"name", "b"},
+                                    {"joints", {"r_finger_right_joint"}},
+                                    {"coupling", {1.0}},
+                                    {"actuator", "r_finger_left_motor"}}});
+    j["hands"].push_back(hand);
+  };
+  ExpectError(LoadEdited("shared_joint_motor", shared), "hands[1].fingers[0].actuator",
+              "is shared with finger b but drives the single joint 'r_finger_left_joint'");
+}
+
+TEST(RobotPackage, NamedPosesAreReadAndChecked) {
+  const auto poses = [](json& j) {
+    j["poses"] = {{"_comment", "ignored"},
+                  {"left_arm",
+                   {{"home", {1.524, -0.279, -2.868, 1.709, 0.161, 1.920, -1.294}},
+                    {"tucked", {0, 0, 0, 1, 0, 0, 0}}}}};
+  };
+  Result<RobotPackage> good = LoadEdited("poses_good", poses);
+  ASSERT_TRUE(good.ok()) << good.status().ToString();
+  const RobotDescription& d = good->description;
+  ASSERT_EQ(d.poses.size(), 1u);
+  ASSERT_EQ(d.poses.at("left_arm").size(), 2u);
+  Result<Eigen::VectorXd> tucked = d.NamedPose("left_arm", "tucked");
+  ASSERT_TRUE(tucked.ok());
+  EXPECT_EQ(tucked->size(), 7);
+  EXPECT_DOUBLE_EQ((*tucked)[3], 1.0);
+  Result<Eigen::VectorXd> none = d.NamedPose("left_arm", "wave");
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.status().code(), StatusCode::kNotFound);
+  EXPECT_NE(none.status().message().find("home, tucked"), std::string::npos)
+      << none.status().message();
+  EXPECT_FALSE(d.NamedPose("right_arm", "home").ok());
+
+  ExpectError(LoadEdited("poses_chain",
+                         [&](json& j) {
+                           poses(j);
+                           j["poses"]["torso"] = {{"sit", {0.0}}};
+                         }),
+              "poses.torso", "no chain named 'torso' (chains: right_arm, left_arm)");
+  ExpectError(LoadEdited("poses_length",
+                         [&](json& j) {
+                           poses(j);
+                           j["poses"]["left_arm"]["tucked"] = {0, 0, 1};
+                         }),
+              "poses.left_arm.tucked", "expected an array of 7 numbers");
+  ExpectError(LoadEdited("poses_type",
+                         [&](json& j) {
+                           poses(j);
+                           j["poses"]["left_arm"]["tucked"] = "folded";
+                         }),
+              "poses.left_arm.tucked", "expected an array of 7 numbers");
+  ExpectError(LoadEdited("poses_not_object",
+                         [](json& j) {
+                           j["poses"] = {{"left_arm", 3}};
+                         }),
+              "poses.left_arm", "expected an object");
+  ExpectError(LoadEdited("poses_empty",
+                         [](json& j) {
+                           j["poses"] = {{"left_arm", json::object()}};
+                         }),
+              "poses.left_arm", "expected at least one named pose");
+  // l_e1's limits are [-0.05, 2.618]: 3.0 is outside (checked against the model).
+  ExpectError(LoadEdited("poses_limits",
+                         [&](json& j) {
+                           poses(j);
+                           j["poses"]["left_arm"]["tucked"][3] = 3.0;
+                         }),
+              "poses.left_arm.tucked[3]", "3.000000 is outside joint l_e1's limits");
+}
+
 TEST(RobotPackage, TheTestHandAndSensorRigPackagesLoad) {
   Result<RobotPackage> hand = LoadRobotPackage(std::string(AUTOGRASP_SOURCE_DIR) +
                                                "/models/robots/test_three_finger_hand");
