@@ -107,8 +107,9 @@ class SimParallelJaw final : public StreamedDriver<robot::HandDriver, robot::Han
   void Sample(Rng& rng);
 };
 
-/// The manipulator's multi-finger hand: one motor per finger (then the
-/// spread motor) in the hand's control mode, positive closes.
+/// The manipulator's multi-finger hand: one motor per finger, a motor shared
+/// by fingers (an underactuated hand's tendon) listed once at its first
+/// finger, then the spread motor; in the hand's control mode, positive closes.
 class SimMultiFingerHand final : public StreamedDriver<robot::HandDriver, robot::HandState> {
  public:
   SimMultiFingerHand(SimWorld::Impl& world, const SensorStreamOptions& stream);

@@ -9,8 +9,8 @@
 ///   every other chain (a second arm, a neck) under its position servos, held
 ///   at home_q until commanded; encoders stream (SimOptions::streams.encoders).
 /// - hand(name): the manipulator's hand: a parallel jaw (two finger motors,
-///   force) or a multi-finger hand (a motor per finger, coupled joints,
-///   breakaway, strain gauges; docs/hardware.md).
+///   force) or a multi-finger hand (a motor per finger or one tendon motor
+///   for all, coupled joints, breakaway, strain gauges; docs/hardware.md).
 /// - ft_sensor(name): the wrench the sensor's body receives from its parent,
 ///   in the sensor's site frame (MuJoCo's force/torque sensor quantity).
 /// - tactile(name): contact normal forces on the pad's link binned into its

@@ -127,6 +127,27 @@ void ResolveJoints(Resolver& r, const mjModel* m, const std::vector<std::string>
   }
 }
 
+/// A finger motor on a tendon must pull it over at least one of the finger's
+/// joints (`joint_ids`); for a motor shared by fingers this is what makes it
+/// drive each of them. A joint motor was checked against the finger on load.
+bool TendonSpansFinger(Resolver& r, const mjModel* m, int act, const std::vector<int>& joint_ids,
+                       const std::string& rpath, const std::string& ff) {
+  if (m->actuator_trntype[act] != mjTRN_TENDON) return true;
+  const int t = m->actuator_trnid[2 * act];
+  for (int w = m->tendon_adr[t]; w < m->tendon_adr[t] + m->tendon_num[t]; ++w) {
+    if (m->wrap_type[w] == mjWRAP_JOINT &&
+        std::find(joint_ids.begin(), joint_ids.end(), m->wrap_objid[w]) != joint_ids.end()) {
+      return true;
+    }
+  }
+  const char* tendon = mj_id2name(m, mjOBJ_TENDON, t);
+  r.Fail("robot", "robot description " + rpath + ", field '" + ff + ".actuator': actuator " +
+                      mj_id2name(m, mjOBJ_ACTUATOR, act) + " pulls tendon " +
+                      (tendon ? tendon : std::to_string(t)) +
+                      ", which spans no joint of the finger");
+  return false;
+}
+
 /// The multi-finger hand's joints, motors, couplings (joint equality
 /// constraints among a finger's joints) and strain gauges.
 void ResolveMultiFingerHand(Resolver& r, const mjModel* m, const robot::HandDescription& hand,
@@ -150,8 +171,12 @@ void ResolveMultiFingerHand(Resolver& r, const mjModel* m, const robot::HandDesc
     }
     ids.act = r.RobotId(mjOBJ_ACTUATOR, fd.actuator, rpath, ff + ".actuator");
     if (ids.act < 0) return;
-    h.actuator_names.push_back(fd.actuator);
-    h.actuators.push_back(ids.act);
+    if (!TendonSpansFinger(r, m, ids.act, joint_ids, rpath, ff)) return;
+    // Fingers sharing one motor (an underactuated hand) list it once.
+    if (std::find(h.actuators.begin(), h.actuators.end(), ids.act) == h.actuators.end()) {
+      h.actuator_names.push_back(fd.actuator);
+      h.actuators.push_back(ids.act);
+    }
     for (int e = 0; e < m->neq; ++e) {
       const auto in_finger = [&](int j) {
         return std::find(joint_ids.begin(), joint_ids.end(), j) != joint_ids.end();
