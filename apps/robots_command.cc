@@ -60,6 +60,11 @@ void PrintPackage(const robot::RobotPackage& p) {
                 t.rows, t.cols, t.cell_m * 1e3);
   }
   if (!d.neck.empty()) std::printf("  neck   chain %s\n", d.neck.c_str());
+  for (const auto& [chain, named] : d.poses) {
+    std::string list;
+    for (const auto& [pose, q] : named) list += (list.empty() ? "" : ", ") + pose;
+    std::printf("  poses  chain %s: %s\n", chain.c_str(), list.c_str());
+  }
 }
 
 }  // namespace
