@@ -132,4 +132,44 @@ double PointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
   return (p - (a + t * ab)).norm();
 }
 
+namespace {
+
+double PointSegmentDistanceSquared(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double L2 = ab.squaredNorm();
+  const double t = L2 > 0 ? std::clamp((p - a).dot(ab) / L2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).squaredNorm();
+}
+
+}  // namespace
+
+double SegmentSegmentDistance(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1) {
+  // f(s, t) = |a0 + s u - b0 - t v|^2 is a convex quadratic on [0, 1]^2: its
+  // minimum is at the interior stationary point or on one of the four edges,
+  // and each edge is an endpoint-to-segment distance.
+  double best = std::min(
+      std::min(PointSegmentDistanceSquared(a0, b0, b1), PointSegmentDistanceSquared(a1, b0, b1)),
+      std::min(PointSegmentDistanceSquared(b0, a0, a1), PointSegmentDistanceSquared(b1, a0, a1)));
+  // The lines' closest parameters by cross products (accurate at small
+  // angles, where a c - (u.v)^2 cancels): n = u x v, r = b0 - a0,
+  // s = ((r x v).n) / |n|^2, t = ((r x u).n) / |n|^2. Any (s, t) inside the
+  // square is a pair of real points, so a rounded one can only overestimate,
+  // and the edges hold the minimum when the segments are (nearly) parallel.
+  const Vec3 u = a1 - a0, v = b1 - b0, r = b0 - a0;
+  const Vec3 n = u.cross(v);
+  const double n2 = n.squaredNorm();
+  if (n2 > 0) {
+    const double s = r.cross(v).dot(n) / n2;
+    const double t = r.cross(u).dot(n) / n2;
+    if (s > 0 && s < 1 && t > 0 && t < 1) {
+      best = std::min(best, (a0 + s * u - b0 - t * v).squaredNorm());
+    }
+  }
+  return std::sqrt(best);
+}
+
+bool RoundSegmentsCollide(const RoundSegment& a, const RoundSegment& b) {
+  return SegmentSegmentDistance(a.p0, a.p1, b.p0, b.p1) < a.radius_m + b.radius_m;
+}
+
 }  // namespace autograsp::collision

@@ -62,4 +62,28 @@ double SignedDistance(const Obstacle& obstacle, const Vec3& p_B);
 /// Distance from p to the segment [a, b], m.
 double PointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b);
 
+/// Closest distance between the segments [a0, a1] and [b0, b1] (any frame, the
+/// same for all four points), m. Exact up to rounding for every case: crossing,
+/// skew, parallel (overlapping or not), touching, and zero-length segments
+/// (points). The minimum is taken over the interior stationary point of
+/// |a(s) - b(t)|^2 (when the segments are not parallel and it lies inside the
+/// unit square) and the four endpoint-to-segment distances, so nearly parallel
+/// segments cannot lose accuracy by an ill-conditioned solve.
+double SegmentSegmentDistance(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1);
+
+/// A segment [p0, p1] swept by a ball of radius_m: paper 000's fingers (section
+/// IV-D2, "Grab a Mug") and its obstacle cylinders as that paper checks them
+/// (the axis segment with the cylinder's radius, so the ends are rounded: a
+/// capsule, slightly conservative beyond the flat caps). Frame: the owner's; m.
+struct RoundSegment {
+  Vec3 p0 = Vec3::Zero();
+  Vec3 p1 = Vec3::Zero();
+  double radius_m = 0;
+};
+
+/// Paper 000's finger-vs-cylinder test: true if the shortest distance between
+/// the two axis segments is below the sum of the radii (touching exactly is
+/// not a collision). Both in the same frame.
+bool RoundSegmentsCollide(const RoundSegment& a, const RoundSegment& b);
+
 }  // namespace autograsp::collision
