@@ -8,12 +8,15 @@
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/reach_figure.h"
 #include "autograsp/planning/reachability_map.h"
+#include "autograsp/planning/shoulder_poses.h"
+#include "autograsp/robot/robot_package.h"
 
 namespace autograsp::apps {
 
 Command AddReachShowCommand(CLI::App& reach) {
   struct Settings {
     std::string map, out;
+    bool union_over_poses = true;
   };
   auto s = std::make_shared<Settings>();
   Command command;
@@ -21,12 +24,36 @@ Command AddReachShowCommand(CLI::App& reach) {
   CLI::App* cmd = command.app;
   cmd->add_option("--map", s->map, "the map file (autograsp reach build)")->required();
   cmd->add_option("--out", s->out, "the PNG to write")->required();
-  command.run = [s](const std::string&) {
+  cmd->add_flag("!--no-poses", s->union_over_poses,
+                "leave out the union over the robot's shoulder poses (Fig. 4 right)");
+  command.run = [s](const std::string& root) {
     const WallTimer timer;
     auto map = planning::LoadReachabilityMap(s->map);
     const double load_ms = timer.ElapsedMs();
     if (!map.ok()) return Fail(map.status());
-    if (Status st = eval::WriteReachabilityFigure(*map, s->out); !st.ok()) return Fail(st);
+    // The union over the shoulder poses of the robot the map was built for,
+    // checked against that robot.
+    std::vector<planning::ShoulderPose> poses;
+    if (s->union_over_poses) {
+      auto package = robot::LoadRobotPackage(root + "/models/robots/" + map->robot);
+      if (!package.ok()) return Fail(package.status());
+      const robot::ChainDescription* chain = nullptr;
+      for (const auto& c : package->description.chains)
+        if (c.name == map->chain) chain = &c;
+      if (!chain)
+        return Fail(InvalidInput(s->map + ": built for chain '" + map->chain + "', which " +
+                                 package->dir + "/robot.json does not have"));
+      auto arm = robot::ArmKinematics::Create(package->model, chain->base, chain->tip);
+      if (!arm.ok()) return Fail(arm.status());
+      if (map->fingerprint != planning::KinematicsFingerprint(*arm))
+        return Fail(InvalidInput(s->map + ": built for other kinematics than " + package->dir +
+                                 "'s: rebuild it with `autograsp reach build --robot " +
+                                 map->robot + "`"));
+      auto sp = planning::ShoulderPoses(*package, *map);
+      if (!sp.ok()) return Fail(sp.status());
+      poses = std::move(sp).value();
+    }
+    if (Status st = eval::WriteReachabilityFigure(*map, poses, s->out); !st.ok()) return Fail(st);
     std::printf("%s: %s chain '%s' (tip %s), loaded in %.1f ms\n", s->map.c_str(),
                 map->robot.c_str(), map->chain.c_str(), map->tip_frame.c_str(), load_ms);
     std::printf(

@@ -47,8 +47,10 @@ struct ReachabilityMapOptions {
   double half_extent_m = 0;
   /// A cell with at least this many directions is reached well, at least
   /// less_well_min_directions less well, at least one badly.
-  int well_min_directions = 12;
-  int less_well_min_directions = 4;
+  /// The defaults split nao_like's map at 2 cm into about half well, a third
+  /// less well and a sixth badly reached cells (the median cell has 19).
+  int well_min_directions = 20;
+  int less_well_min_directions = 8;
   Status Check() const;
 };
 

@@ -14,8 +14,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 
+#include "autograsp/planning/shoulder_poses.h"
 #include "autograsp/planning/sphere_directions.h"
 #include "autograsp/robot/robot_package.h"
 
@@ -279,6 +281,69 @@ TEST(ReachabilityMap, TheFileRoundTripsAndIsCheckedAgainstItsRobot) {
   EXPECT_NE(r.status().message().find("version 2"), std::string::npos) << r.status().message();
   EXPECT_EQ(LoadReachabilityMap(dir + "/none.reach").status().code(), StatusCode::kNotFound);
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace autograsp::planning
+
+namespace autograsp::planning {
+namespace {
+
+robot::RobotPackage Nao() {
+  auto p = robot::LoadRobotPackage(std::string(AUTOGRASP_SOURCE_DIR) + "/models/robots/nao_like");
+  if (!p.ok()) throw std::runtime_error(p.status().ToString());
+  return std::move(p).value();
+}
+
+// The shipped map (data/reach/nao_like_arm.reach, `autograsp reach build
+// --robot nao_like`) was built for today's nao_like arm: a change to the
+// arm's kinematics fails here until the map is rebuilt.
+TEST(ShippedReachabilityMap, FitsTheNaoLikeArm) {
+  const robot::RobotPackage nao = Nao();
+  const auto& chain = nao.description.manipulator_chain();
+  const auto arm = robot::ArmKinematics::Create(nao.model, chain.base, chain.tip).value();
+  auto map = LoadReachabilityMapFor(
+      std::string(AUTOGRASP_SOURCE_DIR) + "/data/reach/nao_like_arm.reach", arm);
+  ASSERT_TRUE(map.ok()) << map.status().ToString();
+  EXPECT_EQ(map->grid.directions_S.size(), 512u);
+  EXPECT_DOUBLE_EQ(map->grid.cell_m, 0.02);
+  // The palm at home is in a reachable cell, and its lower-arm direction is
+  // one of that cell's.
+  Vec3 p, d;
+  HandInS(*map, arm, chain.home_q, &p, &d);
+  std::array<int, 3> ijk;
+  ASSERT_TRUE(map->grid.CellOf(p, &ijk));
+  const SphereDirections dirs(512);
+  EXPECT_TRUE(map->grid.cells[map->grid.Index(ijk[0], ijk[1], ijk[2])].test(dirs.Nearest(d)));
+}
+
+TEST(ShoulderPoses, AreTheTorsoChainsNamedPoses) {
+  const robot::RobotPackage nao = Nao();
+  const auto& chain = nao.description.manipulator_chain();
+  const auto arm = robot::ArmKinematics::Create(nao.model, chain.base, chain.tip).value();
+  ReachabilityMap map;  // only its chain and shoulder frame matter here
+  map.chain = "arm";
+  std::vector<Pose> frames;
+  arm.JointFrames(Eigen::VectorXd::Zero(5), &frames);
+  map.X_R_S.translation() = frames[0].translation();
+  auto poses = ShoulderPoses(nao, map);
+  ASSERT_TRUE(poses.ok()) << poses.status().ToString();
+  ASSERT_EQ(poses->size(), 4u);
+  std::map<std::string, Pose> by_name;
+  for (const auto& p : *poses) by_name[p.name] = p.X_B_S;
+  ASSERT_EQ(by_name.count("stand") + by_name.count("sit") + by_name.count("lean_left") +
+                by_name.count("lean_right"),
+            4u);
+  // Sitting lowers the shoulder by the torso lift (0.12 m), straight down.
+  const Vec3 down = by_name["sit"].translation() - by_name["stand"].translation();
+  EXPECT_NEAR(down.z(), -0.12, 1e-12);
+  EXPECT_NEAR(down.head<2>().norm(), 0, 1e-12);
+  // Leaning turns the right shoulder (y < 0) about the hips' x axis: to the
+  // robot's left it rises, to its right it drops.
+  EXPECT_GT(by_name["lean_left"].translation().z(), by_name["lean_right"].translation().z());
+  EXPECT_NEAR(by_name["lean_left"].translation().x(), by_name["stand"].translation().x(), 1e-12);
+  map.chain = "no_such_chain";
+  EXPECT_FALSE(ShoulderPoses(nao, map).ok());
 }
 
 }  // namespace
