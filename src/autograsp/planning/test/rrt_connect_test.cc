@@ -60,6 +60,9 @@ TEST(RrtConnectTest, FindsTheMazesNarrowPassage) {
     RrtConnectOptions o;
     o.range_rad = 0.1;
     o.seed = seed;
+    // The node budget bounds the search; the wall-clock one must not decide
+    // a test's outcome (a sanitizer build is several times slower).
+    o.time_budget_s = 60;
     auto plan = PlanRrtConnect(maze, start, goal, o);
     ASSERT_TRUE(plan.ok()) << plan.status().ToString();
     const auto& w = plan->waypoints;
@@ -199,6 +202,7 @@ TEST(ArmConfigurationCheckerTest, PandaPlansAroundAWallAndEverySegmentHoldsAtOne
   for (uint64_t seed = 1; seed <= 5; ++seed) {
     RrtConnectOptions o;
     o.seed = seed;
+    o.time_budget_s = 60;  // as above: nodes bound it, not the clock
     auto plan = PlanRrtConnect(coarse, start, goal, o);
     ASSERT_TRUE(plan.ok()) << plan.status().ToString();
     for (size_t i = 0; i < plan->waypoints.size(); ++i) {
@@ -224,7 +228,7 @@ TEST(OmplPlannerTest, OmplRrtConnectAndBkpieceFindTheMazesPassageThroughOurCheck
     OmplOptions o;
     o.planner = kind;
     o.range_rad = 0.1;
-    o.time_budget_s = 2;
+    o.time_budget_s = 30;  // OMPL returns at its first exact solution
     auto plan = PlanWithOmpl(maze, start, goal, o);
     ASSERT_TRUE(plan.ok()) << plan.status().ToString();
     for (size_t i = 1; i < plan->waypoints.size(); ++i) {
