@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   commands.push_back(apps::AddEvalMugTrackCommand(*eval));
   commands.push_back(apps::AddEvalOrientationCommand(*eval));
   commands.push_back(apps::AddEvalIkCommand(*eval));
+  commands.push_back(apps::AddEvalReachPlanCommand(*eval));
 
   CLI::App* sweep = app.add_subcommand("sweep", "run a suite at each value of one fault");
   sweep->require_subcommand(1);

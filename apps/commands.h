@@ -57,6 +57,10 @@ Command AddEvalPickPlaceCommand(CLI::App& eval);
 /// random reachable targets; exit status 3 if one was not solved.
 Command AddEvalIkCommand(CLI::App& eval);
 
+/// `autograsp eval reach-plan --out DIR [--robot NAME] [--map FILE] [--grasps N]
+/// [--seed S]`: paper 000's Table I rerun; exit status 3 if a grasp failed.
+Command AddEvalReachPlanCommand(CLI::App& eval);
+
 /// `autograsp eval mug-convergence --seed S --out DIR [--trials-per-cell N]`.
 Command AddEvalMugConvergenceCommand(CLI::App& eval);
 

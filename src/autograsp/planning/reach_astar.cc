@@ -84,10 +84,11 @@ Status UnitOf(const char* name, const Vec3& v, Vec3* unit) {
   return Status::Ok();
 }
 
-/// Index of the direction in `set` with the largest score[i] (the nearest by
-/// chord when score is the dot product with the reference), ties to the lower
-/// index; -1 if the set has no direction below `num_directions`.
-int NearestInSet(const DirectionSet& set, const double* score, int num_directions) {
+/// Index of the direction in `set` with the largest score(i) (the nearest by
+/// chord when the score is the dot product with the reference), ties to the
+/// lower index; -1 if the set has no direction below `num_directions`.
+template <typename Score>
+int NearestInSet(const DirectionSet& set, const Score& score, int num_directions) {
   int best = -1;
   double best_score = -std::numeric_limits<double>::infinity();
   for (size_t w = 0; w < set.bits.size(); ++w) {
@@ -96,8 +97,9 @@ int NearestInSet(const DirectionSet& set, const double* score, int num_direction
       const int i = static_cast<int>(w * 64) + __builtin_ctzll(word);
       word &= word - 1;
       if (i >= num_directions) return best;
-      if (score[i] > best_score) {
-        best_score = score[i];
+      const double si = score(i);
+      if (si > best_score) {
+        best_score = si;
         best = i;
       }
     }
@@ -390,6 +392,8 @@ Status ReachAStar::Plan(const ReachGrid& grid, const ReachQuery& query,
   const int grasp = grid.Index(grasp_ijk[0], grasp_ijk[1], grasp_ijk[2]);
   const Vec3 p_goal = grid.Centre_S(hand_ijk[0], hand_ijk[1], hand_ijk[2]);
   Vec3 d_goal = Vec3::Zero();  // set when the hand cell is evaluated
+  const Vec3 p_grasp = grid.Centre_S(grasp_ijk[0], grasp_ijk[1], grasp_ijk[2]);
+  const bool blend = options.direction_reference == DirectionReference::kBlend;
 
   // Evaluates cell c (the paper's check before the heuristic): reachability,
   // d(x), fingers against obstacles, then h for a free cell. Returns the
@@ -397,7 +401,19 @@ Status ReachAStar::Plan(const ReachGrid& grid, const ReachQuery& query,
   const auto evaluate = [&](int c, const double* score, bool check_collision) {
     CellState& s = ws.cells[c];
     s.eval_gen = gen;
-    s.direction = static_cast<int16_t>(NearestInSet(grid.cells[c], score, num_dirs));
+    if (blend && score == ws.score.data()) {
+      // d(x) nearest to the blend of d_grasp and d_hand by the cell's distances.
+      const int bi = c % nx, bj = (c / nx) % grid.ny, bk = c / nxy;
+      const Vec3 p = grid.Centre_S(bi, bj, bk);
+      const double a = (p - p_grasp).norm(), b = (p - p_goal).norm();
+      Vec3 ref = b * d_grasp + a * d_hand;
+      ref = ref.norm() > 1e-12 ? Vec3(ref.normalized()) : d_hand;
+      s.direction = static_cast<int16_t>(NearestInSet(
+          grid.cells[c], [&](int i) { return grid.directions_S[i].dot(ref); }, num_dirs));
+    } else {
+      s.direction = static_cast<int16_t>(NearestInSet(
+          grid.cells[c], [score](int i) { return score[i]; }, num_dirs));
+    }
     int hit = -1;
     if (s.direction < 0) {
       s.verdict = CellVerdict::kUnreachable;
@@ -448,8 +464,8 @@ Status ReachAStar::Plan(const ReachGrid& grid, const ReachQuery& query,
     }
   } else {
     // One cell: its single waypoint carries the grasp's direction.
-    ws.cells[grasp].direction =
-        static_cast<int16_t>(NearestInSet(grid.cells[grasp], ws.grasp_score.data(), num_dirs));
+    ws.cells[grasp].direction = static_cast<int16_t>(NearestInSet(
+        grid.cells[grasp], [&](int i) { return ws.grasp_score[i]; }, num_dirs));
   }
 
   // The 26 neighbour steps.

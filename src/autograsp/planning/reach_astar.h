@@ -95,6 +95,17 @@ struct FingerModel {
   double spread_m = 0.0;       ///< distance of the finger axes from the lower-arm axis, m (>= 0)
 };
 
+/// What d(x) is nearest to (the file comment). kHand: the current lower-arm
+/// direction d_hand for every cell but the grasp cell. kBlend: for a cell at
+/// distances a from the grasp cell's centre and b from the hand cell's, the
+/// unit vector along (b d_grasp + a d_hand) / (a + b) (d_hand where that sum
+/// vanishes): cells near the grasp take the grasp's direction, cells near the
+/// hand the hand's. Both are functions of the cell alone, so the search graph
+/// is fixed and A*'s guarantees hold. kBlend lets the fingers come in along
+/// the grasp's direction where the object is (with kHand, the cells beside an
+/// object point the fingers the way the hand points now, often into it).
+enum class DirectionReference { kHand, kBlend };
+
 /// Options of ReachAStar::Plan.
 struct ReachAStarOptions {
   double f_c0 = 1.0;  ///< eq. 9: weight of the path length c_0, per m
@@ -102,6 +113,7 @@ struct ReachAStarOptions {
   double f_h0 = 1.0;  ///< eq. 6: weight of the distance to the goal h_0, per m
   double f_h1 = 0.5;  ///< eq. 6: weight of the direction chord to the goal's h_1
   FingerModel fingers;
+  DirectionReference direction_reference = DirectionReference::kHand;
   /// Node budget: the plan fails with kTimeout (ReachFailure::kBudgetExhausted)
   /// after this many expansions (> 0).
   int max_expanded_nodes = 200000;

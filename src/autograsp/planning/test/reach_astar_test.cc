@@ -91,7 +91,15 @@ double DijkstraCost(const ReachGrid& g, const ReachQuery& q,
   std::vector<int> dir(n, -1);
   std::vector<bool> free(n, false);
   for (int c = 0; c < n; ++c) {
-    dir[c] = NearestByChord(g, c, q.d_hand_S.normalized());
+    Vec3 reference = q.d_hand_S.normalized();
+    if (o.direction_reference == DirectionReference::kBlend) {
+      // b d_grasp + a d_hand, a and b the distances to the grasp and hand cells.
+      const double a = (CentreOf(g, c) - CentreOf(g, grasp)).norm();
+      const double b = (CentreOf(g, c) - CentreOf(g, hand)).norm();
+      const Vec3 blend = b * q.d_grasp_S.normalized() + a * q.d_hand_S.normalized();
+      if (blend.norm() > 1e-12) reference = blend.normalized();
+    }
+    dir[c] = NearestByChord(g, c, reference);
     if (c == grasp) dir[c] = NearestByChord(g, c, q.d_grasp_S.normalized());
     free[c] = dir[c] >= 0 && (c == grasp || !FingerCollides(o.fingers, CentreOf(g, c),
                                                             g.directions_S[dir[c]], obstacles));
@@ -226,6 +234,12 @@ TEST(ReachAStarTest, AdmissibleSettingsMatchDijkstra) {
   ReachAStarOptions dijkstra;  // no heuristic at all
   dijkstra.f_c0 = 2.0, dijkstra.f_c1 = 0.25, dijkstra.f_h0 = 0, dijkstra.f_h1 = 0;
   settings.push_back(dijkstra);
+  // The same with d(x) nearest to the blend of the grasp's and the hand's directions.
+  for (size_t k = 0, n = settings.size(); k < n; ++k) {
+    ReachAStarOptions blend = settings[k];
+    blend.direction_reference = DirectionReference::kBlend;
+    settings.push_back(blend);
+  }
   ReachAStar planner;  // one workspace for every plan: the generations must keep them apart
   ReachPlan plan;
   int solved = 0, unsolved = 0;
