@@ -26,6 +26,21 @@ Command AddEvalReachPlanCommand(CLI::App& eval) {
   cmd->add_option("--map", s->map, "reachability map file (default: data/reach/<robot>_arm.reach)");
   cmd->add_option("--grasps", s->options.grasps, "number of mug poses");
   cmd->add_option("--seed", s->options.seed, "seed of the mug poses");
+  cmd->add_option_function<std::string>(
+         "--direction-reference",
+         [s](const std::string& v) {
+           if (v == "hand") {
+             s->options.direction_reference = planning::DirectionReference::kHand;
+           } else if (v == "blend") {
+             s->options.direction_reference = planning::DirectionReference::kBlend;
+           } else {
+             throw CLI::ValidationError("--direction-reference: 'hand' or 'blend', got '" + v +
+                                        "'");
+           }
+         },
+         "what a cell's lower-arm direction is nearest to: hand (the arm's current one) or blend "
+         "(the grasp's near the grasp, the hand's near the hand; default)")
+      ->type_name("hand|blend");
   cmd->add_option("--out", s->out, "output directory")->required();
   command.run = [s](const std::string& root) {
     Result<robot::RobotPackage> package =

@@ -145,6 +145,7 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
   }
   report.metric_units["grasp_quality"] = "1-3";
   report.metric_units["mug_draws"] = "draws";
+  report.metric_units["nodes_expanded_dijkstra"] = "nodes";
   planning::ReachAStar planner;
   bool figure_written = options.figure_dir.empty();
   for (int i = 0; i < options.grasps; ++i) {
@@ -228,6 +229,22 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
               t.metrics["obstacle_path_length_set" + k + "_m"] = {sp.plan.path_length_m};
             }
           }
+        }
+      }
+      // The in-run baseline: Dijkstra (set 1's costs, no heuristic) on the
+      // same query, so that a timing can be given as a ratio on any host.
+      {
+        planning::ReachAStarOptions o = planning::ReachAStarOptions::Preset(kSets[0]);
+        o.f_h0 = o.f_h1 = 0;
+        o.fingers = options.fingers;
+        o.direction_reference = options.direction_reference;
+        planning::ReachPlan plan;
+        const ThreadCpuTimer cpu;
+        const Status st = planner.Plan(map.grid, query, obstacles, o, &plan);
+        const double ms = cpu.ElapsedMs();
+        if (st.ok()) {
+          t.timings_ms["plan_dijkstra"] = {ms};
+          t.metrics["nodes_expanded_dijkstra"] = {static_cast<double>(plan.nodes_expanded)};
         }
       }
       t.success = all_ok;

@@ -16,6 +16,9 @@
 /// obstacle, plan_obstacle_set1 ..; metrics per set: nodes_expanded_setK,
 /// nodes_evaluated_setK, path_length_setK_m, and with the obstacle
 /// obstacle_solved_setK (1 or 0) and the same counts; grasp_quality (1..3).
+/// The baseline for the timings, measured in the same run on the same
+/// queries: plan_dijkstra, set 1's costs with no heuristic (and
+/// nodes_expanded_dijkstra).
 /// Ground truth is not involved: the mug pose is the planner's input as the
 /// detector would give it. The fingers are two segments beside the lower
 /// arm's axis, opened around the mug (FingerModel count 2), the table is not
