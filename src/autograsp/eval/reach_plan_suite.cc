@@ -145,6 +145,10 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
   }
   report.metric_units["grasp_quality"] = "1-3";
   report.metric_units["mug_draws"] = "draws";
+  report.metric_units["mug_x_m"] = "m";
+  report.metric_units["mug_y_m"] = "m";
+  report.metric_units["grasp_rule"] = "index";
+  report.metric_units["shoulder_pose"] = "index";
   report.metric_units["nodes_expanded_dijkstra"] = "nodes";
   planning::ReachAStar planner;
   bool figure_written = options.figure_dir.empty();
@@ -180,6 +184,10 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
       t.failure_reason = "grasp: " + match.status().message();
     } else {
       t.metrics["grasp_quality"] = {static_cast<double>(match->quality)};
+      t.metrics["mug_x_m"] = {X_B_O.translation().x()};
+      t.metrics["mug_y_m"] = {X_B_O.translation().y()};
+      t.metrics["grasp_rule"] = {static_cast<double>(match->rule)};
+      t.metrics["shoulder_pose"] = {static_cast<double>(match->pose)};
       const Pose X_S_O = (*poses)[match->pose].X_B_S.inverse() * X_B_O;
       std::vector<planning::ReachObstacle> obstacles = {planning::VerticalCylinder(
           "mug", X_S_O.translation(), options.mug_height_m, options.mug_radius_m)};

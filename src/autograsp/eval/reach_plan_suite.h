@@ -15,7 +15,9 @@
 /// plan_set1 .. plan_set4 (thread CPU time of one plan, ms) and, with the
 /// obstacle, plan_obstacle_set1 ..; metrics per set: nodes_expanded_setK,
 /// nodes_evaluated_setK, path_length_setK_m, and with the obstacle
-/// obstacle_solved_setK (1 or 0) and the same counts; grasp_quality (1..3).
+/// obstacle_solved_setK (1 or 0) and the same counts; grasp_quality (1..3),
+/// mug_x_m and mug_y_m (B), grasp_rule (index into MugGraspRules) and
+/// shoulder_pose (index into ShoulderPoses, sorted by name).
 /// The baseline for the timings, measured in the same run on the same
 /// queries: plan_dijkstra, set 1's costs with no heuristic (and
 /// nodes_expanded_dijkstra).
