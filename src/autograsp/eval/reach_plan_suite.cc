@@ -145,6 +145,7 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
   }
   report.metric_units["grasp_quality"] = "1-3";
   report.metric_units["mug_draws"] = "draws";
+  report.metric_units["grasp_attempts"] = "matches";
   report.metric_units["mug_x_m"] = "m";
   report.metric_units["mug_y_m"] = "m";
   report.metric_units["grasp_rule"] = "index";
@@ -162,7 +163,7 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
     // Within reach of some shoulder pose (a grasp rule matches the map) and
     // not where the hand is (the mug's axis within the hand's reach of the
     // palm at home, the palm level with the mug): redrawn until both hold.
-    Result<planning::GraspMatch> match = NoSolution("not drawn");
+    Result<std::vector<planning::GraspMatch>> ranked = NoSolution("not drawn");
     int draws = 0;
     while (draws < 1000) {
       ++draws;
@@ -176,12 +177,39 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
       const double clear = options.mug_radius_m + options.fingers.length_m +
                            options.fingers.spread_m + options.fingers.radius_m;
       if (level && off.head<2>().norm() <= clear) continue;
-      match = planning::MatchGraspRules(map, *poses, rules, X_B_O);
-      if (match.ok()) break;
+      ranked = planning::RankGraspRules(map, *poses, rules, X_B_O);
+      if (ranked.ok()) break;
     }
     t.metrics["mug_draws"] = {static_cast<double>(draws)};
-    if (!match.ok()) {
-      t.failure_reason = "grasp: " + match.status().message();
+    // The grasp: the best match whose plan (set 1, the mug as the obstacle)
+    // exists, trying up to max_grasp_attempts of them in rank order.
+    const planning::GraspMatch* match = nullptr;
+    if (ranked.ok()) {
+      planning::ReachAStarOptions o = planning::ReachAStarOptions::Preset(kSets[0]);
+      o.fingers = options.fingers;
+      o.direction_reference = options.direction_reference;
+      int attempts = 0;
+      for (const planning::GraspMatch& m : *ranked) {
+        if (attempts == options.max_grasp_attempts) break;
+        ++attempts;
+        const Pose X_S_O = (*poses)[m.pose].X_B_S.inverse() * X_B_O;
+        planning::ReachQuery q{hand_S, hand_d_S, m.p_S, m.d_S};
+        planning::ReachPlan plan;
+        if (planner
+                .Plan(map.grid, q,
+                      {planning::VerticalCylinder("mug", X_S_O.translation(), options.mug_height_m,
+                                                  options.mug_radius_m)},
+                      o, &plan)
+                .ok()) {
+          match = &m;
+          break;
+        }
+      }
+      t.metrics["grasp_attempts"] = {static_cast<double>(attempts)};
+      if (!match) match = &ranked->front();  // reported as the best's plan failure below
+    }
+    if (!ranked.ok()) {
+      t.failure_reason = "grasp: " + ranked.status().message();
     } else {
       t.metrics["grasp_quality"] = {static_cast<double>(match->quality)};
       t.metrics["mug_x_m"] = {X_B_O.translation().x()};

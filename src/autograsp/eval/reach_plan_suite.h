@@ -4,11 +4,12 @@
 /// table top in front of the robot (x, y uniform in the region, yaw uniform;
 /// redrawn while it would stand where the hand is at home, standing, or no
 /// grasp rule matches the reachability map at any shoulder pose: "within
-/// reach of some shoulder pose"; metric mug_draws), takes the best match as
-/// the grasp (grasp_rules.h), and plans with A* (reach_astar.h)
-/// from the grasp to the hand at its home configuration, with each of Table
-/// I's four parameter sets, first with the mug as the only obstacle and then
-/// with an extra upright cylinder halfway between the hand and the mug.
+/// reach of some shoulder pose"; metric mug_draws), takes as the grasp the
+/// best rule match (grasp_rules.h) that set 1 finds a path to, trying up to
+/// max_grasp_attempts matches in rank order (metric grasp_attempts), and plans with A*
+/// (reach_astar.h) from the grasp to the hand at its home configuration, with each of Table I's
+/// four parameter sets, first with the mug as the only obstacle and then with an extra upright
+/// cylinder halfway between the hand and the mug.
 ///
 /// Written in the eval schema: one trial per grasp; success = a grasp matched
 /// and all four sets found a path without the extra obstacle. Timings
@@ -47,6 +48,7 @@ struct ReachPlanEvalOptions {
   double table_top_z_m = 0.032;
   double mug_radius_m = 0.0375;  ///< paper 000's cup: 95 x 75 mm
   double mug_height_m = 0.095;
+  int max_grasp_attempts = 5;        ///< rule matches tried in rank order, >= 1
   double obstacle_radius_m = 0.015;  ///< the extra cylinder
   double obstacle_height_m = 0.15;
   planning::FingerModel fingers;  ///< two fingers opened around the mug (set in the constructor)

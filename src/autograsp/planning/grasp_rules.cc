@@ -1,5 +1,6 @@
 #include "autograsp/planning/grasp_rules.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -38,14 +39,15 @@ std::vector<GraspRule> MugGraspRules(double radius_m, double height_m, double pa
   return rules;
 }
 
-Result<GraspMatch> MatchGraspRules(const ReachabilityMap& map,
-                                   const std::vector<ShoulderPose>& poses,
-                                   const std::vector<GraspRule>& rules, const Pose& X_B_O) {
+Result<std::vector<GraspMatch>> RankGraspRules(const ReachabilityMap& map,
+                                               const std::vector<ShoulderPose>& poses,
+                                               const std::vector<GraspRule>& rules,
+                                               const Pose& X_B_O) {
   if (!X_B_O.matrix().allFinite()) return InvalidInput("MatchGraspRules: X_B_O is not finite");
   for (const GraspRule& r : rules)
     if (Status s = r.Check(); !s.ok()) return s;
   const ReachGrid& g = map.grid;
-  GraspMatch best;
+  std::vector<GraspMatch> matches;
   for (size_t pi = 0; pi < poses.size(); ++pi) {
     const Pose X_S_O = poses[pi].X_B_S.inverse() * X_B_O;
     for (size_t ri = 0; ri < rules.size(); ++ri) {
@@ -71,28 +73,40 @@ Result<GraspMatch> MatchGraspRules(const ReachabilityMap& map,
       if (best_k < 0) continue;
       const double angle = std::acos(std::min(1.0, best_cos));
       const ReachQuality q = map.quality[cell];
-      const double score = static_cast<int>(q) + (1 - angle / rule.max_angle_rad);
-      if (score > best.score) {
-        best.rule = static_cast<int>(ri);
-        best.pose = static_cast<int>(pi);
-        best.cell = cell;
-        best.direction = best_k;
-        best.p_S = p_S;
-        best.d_S = g.directions_S[best_k];
-        best.quality = q;
-        best.angle_rad = angle;
-        best.score = score;
-      }
+      GraspMatch m;
+      m.rule = static_cast<int>(ri);
+      m.pose = static_cast<int>(pi);
+      m.cell = cell;
+      m.direction = best_k;
+      m.p_S = p_S;
+      m.d_S = g.directions_S[best_k];
+      m.quality = q;
+      m.angle_rad = angle;
+      m.score = static_cast<int>(q) + (1 - angle / rule.max_angle_rad);
+      matches.push_back(m);
     }
   }
-  if (best.rule < 0) {
+  if (matches.empty()) {
     std::ostringstream os;
     os << "no grasp rule matches the reachability map for the object at ("
        << X_B_O.translation().transpose() << ") m in B at any of " << poses.size()
        << " shoulder poses";
     return NoSolution(os.str());
   }
-  return best;
+  // Best first; equal scores keep the rule-major order they were found in.
+  std::stable_sort(matches.begin(), matches.end(), [](const GraspMatch& a, const GraspMatch& b) {
+    if (a.score != b.score) return a.score > b.score;
+    return a.rule != b.rule ? a.rule < b.rule : a.pose < b.pose;
+  });
+  return matches;
+}
+
+Result<GraspMatch> MatchGraspRules(const ReachabilityMap& map,
+                                   const std::vector<ShoulderPose>& poses,
+                                   const std::vector<GraspRule>& rules, const Pose& X_B_O) {
+  auto ranked = RankGraspRules(map, poses, rules, X_B_O);
+  if (!ranked.ok()) return ranked.status();
+  return ranked->front();
 }
 
 }  // namespace autograsp::planning

@@ -52,10 +52,17 @@ struct GraspMatch {
   double score = 0;
 };
 
-/// Matches every rule at every pose (X_B_O: the object in B) and returns the
-/// best (ties: the first rule, then the first pose). kNoSolution naming the
-/// object's position if no rule's cell holds a direction in its cone;
-/// kInvalidInput for a bad rule or a non-finite X_B_O.
+/// Matches every rule at every pose (X_B_O: the object in B): one match per
+/// (rule, pose) whose cell holds a direction in the rule's cone, best score
+/// first (ties: the first rule, then the first pose), so that a caller whose
+/// plan to the best fails can try the next. kNoSolution naming the object's
+/// position if there is none; kInvalidInput for a bad rule or a non-finite X_B_O.
+Result<std::vector<GraspMatch>> RankGraspRules(const ReachabilityMap& map,
+                                               const std::vector<ShoulderPose>& poses,
+                                               const std::vector<GraspRule>& rules,
+                                               const Pose& X_B_O);
+
+/// The best of RankGraspRules (the paper's "the best match is selected").
 Result<GraspMatch> MatchGraspRules(const ReachabilityMap& map,
                                    const std::vector<ShoulderPose>& poses,
                                    const std::vector<GraspRule>& rules, const Pose& X_B_O);
