@@ -17,6 +17,7 @@
 #include <cmath>
 
 #include "autograsp/planning/reach_astar.h"
+#include "autograsp/planning/sphere_directions.h"
 
 namespace ag = autograsp;
 namespace pl = autograsp::planning;
@@ -25,24 +26,13 @@ namespace {
 
 constexpr double kUpperArm = 0.25, kLowerArm = 0.25;
 
-std::vector<ag::Vec3> SpiralDirections(int n) {
-  std::vector<ag::Vec3> d;
-  const double golden = M_PI * (3 - std::sqrt(5.0));
-  for (int i = 0; i < n; ++i) {
-    const double z = 1 - 2 * (i + 0.5) / n;
-    const double r = std::sqrt(1 - z * z);
-    d.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
-  }
-  return d;
-}
-
 const pl::ReachGrid& Grid() {
   static const pl::ReachGrid grid = [] {
     pl::ReachGrid g;
     g.nx = g.ny = g.nz = 30;
     g.cell_m = 0.02;
     g.origin_S = ag::Vec3(-0.3, -0.3, -0.3);
-    g.directions_S = SpiralDirections(pl::DirectionSet::kMaxDirections);
+    g.directions_S = pl::SaffKuijlaarsSpiral(pl::DirectionSet::kMaxDirections);
     g.cells.resize(g.num_cells());
     for (int k = 0; k < g.nz; ++k) {
       for (int j = 0; j < g.ny; ++j) {
