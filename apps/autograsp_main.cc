@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   commands.push_back(apps::AddEvalMugConvergenceCommand(*eval));
   commands.push_back(apps::AddEvalMugDetectCommand(*eval));
   commands.push_back(apps::AddEvalMugTrackCommand(*eval));
+  commands.push_back(apps::AddEvalNaoDetectCommand(*eval));
   commands.push_back(apps::AddEvalOrientationCommand(*eval));
   commands.push_back(apps::AddEvalIkCommand(*eval));
   commands.push_back(apps::AddEvalReachPlanCommand(*eval));

@@ -70,6 +70,9 @@ Command AddEvalMugDetectCommand(CLI::App& eval);
 /// `autograsp eval mug-track --sequences N --seed S --out DIR [--frames F] [--speed MM]`.
 Command AddEvalMugTrackCommand(CLI::App& eval);
 
+/// `autograsp eval nao-detect --trials N --seed S --out DIR [--instance-errors off]`.
+Command AddEvalNaoDetectCommand(CLI::App& eval);
+
 /// `autograsp eval orientation --samples N --seed S --out DIR [--weights FILE]
 /// [--variant FILE]`.
 Command AddEvalOrientationCommand(CLI::App& eval);

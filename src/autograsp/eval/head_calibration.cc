@@ -8,8 +8,11 @@
 #include "autograsp/common/files.h"
 #include "autograsp/common/rng.h"
 #include "autograsp/eval/pick_place_trial.h"
+#include "autograsp/robot/arm_kinematics.h"
+#include "autograsp/robot/robot_package.h"
 #include "autograsp/sim/scenarios/camera_model.h"
 #include "autograsp/sim/scene_renderer.h"
+#include "autograsp/sim/sim_world.h"
 
 namespace autograsp::eval {
 namespace {
@@ -103,8 +106,16 @@ Result<HeadCalibrationResult> CalibrateStereoHead(const HeadCalibrationOptions& 
       perception::CalibrateStereo(views_l, views_r, spec, co);
   if (!cal.ok()) return cal.status();
 
+  return ScoreHeadCalibration(std::move(cal).value(), *cam_l, *cam_r);
+}
+
+HeadCalibrationResult ScoreHeadCalibration(perception::StereoCalibration calibration,
+                                           const sim::CameraTruth& left,
+                                           const sim::CameraTruth& right) {
+  const sim::CameraTruth* cam_l = &left;
+  const sim::CameraTruth* cam_r = &right;
   HeadCalibrationResult r;
-  r.calibration = std::move(cal).value();
+  r.calibration = std::move(calibration);
   const Pose X_LR_true = cam_l->X_WC.inverse() * cam_r->X_WC;
   const Pose X_LR = perception::Camera2InCamera1(r.calibration);
   r.baseline_error_mm =
@@ -121,6 +132,138 @@ Result<HeadCalibrationResult> CalibrateStereoHead(const HeadCalibrationOptions& 
                                            std::abs(K->K(1, 2) - t->cy)});
   }
   return r;
+}
+
+}  // namespace autograsp::eval
+
+namespace autograsp::eval {
+
+Status RobotHeadCalibrationOptions::Check() const {
+  if (robot.empty()) return InvalidInput("RobotHeadCalibrationOptions.robot must not be empty");
+  if (neck_pose.empty()) {
+    return InvalidInput("RobotHeadCalibrationOptions.neck_pose must not be empty");
+  }
+  if (!(neck_move_s >= 0.1 && neck_move_s <= 10)) {
+    return InvalidInput("RobotHeadCalibrationOptions.neck_move_s must be in [0.1, 10] s");
+  }
+  if (num_views < 8) return InvalidInput("RobotHeadCalibrationOptions.num_views must be >= 8");
+  if (!(views.min_distance_m > 0.1) || !(views.max_distance_m >= views.min_distance_m)) {
+    return InvalidInput(
+        "RobotHeadCalibrationOptions.views: need 0.1 < min_distance_m <= max_distance_m");
+  }
+  if (!(pixel_noise_sigma >= 0 && pixel_noise_sigma <= 50)) {
+    return InvalidInput("RobotHeadCalibrationOptions.pixel_noise_sigma must be in [0, 50]");
+  }
+  if (!(optics_blur_sigma_px >= 0 && optics_blur_sigma_px <= 5)) {
+    return InvalidInput("RobotHeadCalibrationOptions.optics_blur_sigma_px must be in [0, 5]");
+  }
+  return Status::Ok();
+}
+
+Result<std::string> RobotHeadScene(const RobotHeadCalibrationOptions& o) {
+  if (!o.scene.empty()) return ResolvePath(o.root_dir, o.scene);
+  const std::string json = ResolvePath(o.root_dir, "models/robots/" + o.robot + "/robot.json");
+  Result<robot::RobotDescription> d = robot::LoadRobotDescription(json);
+  if (!d.ok()) return d.status();
+  auto it = d->scenes.find("mug");
+  if (it == d->scenes.end()) {
+    return InvalidInput("robot description " + json +
+                        ": field 'scenes.mug': missing (the head calibration's default scene); "
+                        "give a scene");
+  }
+  return it->second;
+}
+
+Result<HeadCalibrationResult> CalibrateRobotHead(sim::SimWorld& world,
+                                                 const RobotHeadCalibrationOptions& o) {
+  AG_RETURN_IF_ERROR(o.Check());
+  Result<robot::RobotPackage> package = robot::LoadRobotPackage(world.scene().robot_package);
+  if (!package.ok()) return package.status();
+  const robot::RobotDescription& d = package->description;
+  if (d.neck.empty()) {
+    return InvalidInput("head calibration: robot " + d.name + " (" + d.path +
+                        ") has no neck chain");
+  }
+  Result<Eigen::VectorXd> neck_target = d.NamedPose(d.neck, o.neck_pose);
+  if (!neck_target.ok()) {
+    return InvalidInput("head calibration: " + neck_target.status().message());
+  }
+  std::string names[2];
+  const char* roles[2] = {"stereo_reference", "stereo_second"};
+  for (int i = 0; i < 2; ++i) {
+    Result<robot::CameraDescription> cam = d.CameraForRole(roles[i]);
+    if (!cam.ok()) return InvalidInput("head calibration: " + cam.status().message());
+    names[i] = cam->name;
+  }
+
+  // The robot turns its head to look level; the manipulator is held against
+  // gravity meanwhile (the stack's gravity model and a light PD).
+  world.ClearTable();
+  Result<robot::ArmKinematics> arm = robot::ArmKinematics::Create(
+      package->model, d.manipulator_chain().base, d.manipulator_chain().tip);
+  if (!arm.ok()) return arm.status();
+  const Eigen::VectorXd arm_hold = world.manipulator_arm().Read().q;
+  robot::ArmDriver& neck = world.arm(d.neck);
+  const Eigen::VectorXd neck_start = neck.Read().q;
+  const int steps = static_cast<int>(std::lround(o.neck_move_s / world.control_period_s()));
+  for (int k = 0; k < steps; ++k) {
+    const double a = std::min(1.0, (k + 1.0) / (0.6 * steps));
+    neck.Command(robot::ControlMode::kPosition, neck_start + a * (*neck_target - neck_start));
+    if (world.manipulator_arm().control_mode() == robot::ControlMode::kTorque) {
+      const robot::ArmState s = world.manipulator_arm().Read();
+      world.manipulator_arm().Command(
+          robot::ControlMode::kTorque,
+          arm->GravityTorques(s.q) + 8.0 * (arm_hold - s.q) - 0.3 * s.qd);
+    }
+    AG_RETURN_IF_ERROR(world.Advance());
+  }
+
+  const sim::CameraTruth cam_l = world.ReadCameraTruth(names[0]);
+  const sim::CameraTruth cam_r = world.ReadCameraTruth(names[1]);
+  const sim::ChessboardSpec& board = world.chessboard_spec();
+  perception::ChessboardSpec spec;
+  spec.cols = board.inner_cols;
+  spec.rows = board.inner_rows;
+  spec.square_m = board.square_m;
+  const Vec3 span((spec.cols - 1) * spec.square_m, (spec.rows - 1) * spec.square_m, 0);
+  const sim::GroundTruth truth = world.ReadGroundTruth();
+  sim::scenarios::BoardViewRanges ranges = o.views;
+  ranges.min_height_m =
+      truth.table_top.X_WO.translation().z() + truth.table_top.half_size_m.z() + 0.03;
+  Rng rng(o.seed);
+  Rng noise(rng.NextSeed());
+  std::vector<robot::CameraImage> views_l, views_r;
+  for (int i = 0; i < o.num_views; ++i) {
+    world.SetChessboardPose(sim::scenarios::SampleBoardView(cam_l, cam_r, span, ranges, &rng));
+    for (auto [camera, views] : {std::pair{&names[0], &views_l}, std::pair{&names[1], &views_r}}) {
+      Result<robot::CameraImage> captured = world.camera(*camera).Capture(false);
+      if (!captured.ok()) return captured.status();
+      robot::CameraImage img = std::move(captured).value();
+      sim::scenarios::BlurImage(&img, o.optics_blur_sigma_px);
+      sim::scenarios::AddPixelNoise(&img, o.pixel_noise_sigma, &noise);
+      views->push_back(std::move(img));
+    }
+  }
+  world.HideChessboard();
+  perception::StereoCalibrationOptions co;
+  co.zero_radial_dist = true;
+  Result<perception::StereoCalibration> cal =
+      perception::CalibrateStereo(views_l, views_r, spec, co);
+  if (!cal.ok()) return cal.status();
+  return ScoreHeadCalibration(std::move(cal).value(), cam_l, cam_r);
+}
+
+Result<HeadCalibrationResult> CalibrateRobotHead(const RobotHeadCalibrationOptions& o) {
+  AG_RETURN_IF_ERROR(o.Check());
+  Result<std::string> scene = RobotHeadScene(o);
+  if (!scene.ok()) return scene.status();
+  sim::SimOptions so;
+  so.scene_path = *scene;
+  so.seed = o.seed;
+  so.instance_errors = o.instance_errors;
+  Result<std::unique_ptr<sim::SimWorld>> world = sim::SimWorld::Create(so);
+  if (!world.ok()) return world.status();
+  return CalibrateRobotHead(**world, o);
 }
 
 }  // namespace autograsp::eval

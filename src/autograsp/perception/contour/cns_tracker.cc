@@ -49,6 +49,19 @@ void CnsTracker::Reset() {
   search_->Reset();
 }
 
+Status CnsTracker::MoveCamera(const Pose& X_LnewLold) {
+  if (!X_LnewLold.matrix().allFinite()) {
+    return InvalidInput("CnsTracker::MoveCamera: X_LnewLold must be finite");
+  }
+  if (mode_ == TrackerMode::kTracking) {
+    X_LO_ = X_LnewLold * X_LO_;
+  } else {
+    next_patch_ = 0;
+    search_->Reset();
+  }
+  return Status::Ok();
+}
+
 Result<TrackerUpdate> CnsTracker::Update(const CnsImage& cns_left, const CnsImage& cns_right,
                                          const Vec3& up_L) {
   if (!up_L.allFinite() || up_L.norm() < 1e-9) {

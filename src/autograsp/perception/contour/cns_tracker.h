@@ -76,6 +76,14 @@ class CnsTracker {
   Result<TrackerUpdate> Update(const CnsImage& cns_left, const CnsImage& cns_right,
                                const Vec3& up_L);
   TrackerMode mode() const { return mode_; }
+  /// The left camera moved since the last frame (a head turned by its neck):
+  /// X_LnewLold is the old left camera frame in the new one (from the robot's
+  /// kinematics), m. While tracking, the tracked pose is carried into the new
+  /// frame (X_LO := X_LnewLold X_LO) so that the next local search starts
+  /// where the object now appears; while detecting, a spread search's peaks
+  /// are forgotten (they were found in the old frame). Errors: InvalidInput if
+  /// the pose is not finite.
+  Status MoveCamera(const Pose& X_LnewLold);
   /// Back to detection from the first patch.
   void Reset();
 
