@@ -188,6 +188,15 @@ Result<SuiteReport> RunNaoDetect(const NaoDetectOptions& o, const NaoDetectProgr
       // The robot instance calibrates its own head pair first (its world's
       // table cleared), the same instance as the detection world (same seed).
       Result<std::unique_ptr<sim::SimWorld>> cal_world = sim::SimWorld::Create(so);
+      if (!cal_world.ok() && cal_world.status().code() == StatusCode::kNoSolution) {
+        // No mug place in view of this robot instance's cameras: the scene's
+        // failure, recorded, not the suite's.
+        t.failure_reason = "scene: " + cal_world.status().message();
+        t.wall_time_s = wall.ElapsedMs() / 1000;
+        report.trials.push_back(t);
+        if (progress) progress(t);
+        continue;
+      }
       if (!cal_world.ok()) return cal_world.status();
       RobotHeadCalibrationOptions co = o.head_calibration;
       co.root_dir = o.root_dir;
@@ -214,6 +223,13 @@ Result<SuiteReport> RunNaoDetect(const NaoDetectOptions& o, const NaoDetectProgr
       rig = *file_rig;
     }
     Result<std::unique_ptr<sim::SimWorld>> created = sim::SimWorld::Create(so);
+    if (!created.ok() && created.status().code() == StatusCode::kNoSolution) {
+      t.failure_reason = "scene: " + created.status().message();
+      t.wall_time_s = wall.ElapsedMs() / 1000;
+      report.trials.push_back(t);
+      if (progress) progress(t);
+      continue;
+    }
     if (!created.ok()) return created.status();
     sim::SimWorld& world = **created;
     Result<perception::HeadMugDetector> detector =
