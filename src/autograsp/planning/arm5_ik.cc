@@ -146,8 +146,8 @@ Result<Arm5Ik> Arm5Ik::Create(const robot::ArmKinematics& arm, const Pose& X_R_S
     const Vec3 axis = frames[wrist_joint].linear() * arm.chain_joint(wrist_joint).axis;
     if (axis.cross(lower_arm.normalized()).norm() > 1e-6)
       return InvalidInput("Arm5Ik: the axis of the wrist joint '" + arm.joint_names()[wrist_joint] +
-                          "' is not along the lower arm (elbow '" +
-                          arm.joint_names()[elbow_joint] + "' to wrist anchor)");
+                          "' is not along the lower arm (elbow '" + arm.joint_names()[elbow_joint] +
+                          "' to wrist anchor)");
   }
   // Reach: the anchors and the tip are rigidly spaced along the chain.
   std::vector<Pose> frames;
@@ -155,7 +155,8 @@ Result<Arm5Ik> Arm5Ik::Create(const robot::ArmKinematics& arm, const Pose& X_R_S
   arm.JointFrames(q0, &frames);
   const Pose X_R_T = arm.ForwardKinematics(q0);
   double reach = (X_R_T.translation() - frames[n - 1].translation()).norm();
-  for (int j = 1; j < n; ++j) reach += (frames[j].translation() - frames[j - 1].translation()).norm();
+  for (int j = 1; j < n; ++j)
+    reach += (frames[j].translation() - frames[j - 1].translation()).norm();
   ik.reach_m_ = reach;
   ik.wrist_axis_T_ = (X_R_T.linear().transpose() * frames[wrist_joint].linear() *
                       arm.chain_joint(wrist_joint).axis)
@@ -195,7 +196,8 @@ Result<double> Arm5Ik::WristAngle(const Eigen::VectorXd& q, const WristRule& rul
   if (rule.kind == WristRuleKind::kFixedAngle) {
     if (rule.angle_rad < lo - 1e-12 || rule.angle_rad > hi + 1e-12) {
       char b[160];
-      std::snprintf(b, sizeof b, "wrist rule: angle %.4f rad is outside joint '%s''s limits [%.4f, %.4f]",
+      std::snprintf(b, sizeof b,
+                    "wrist rule: angle %.4f rad is outside joint '%s''s limits [%.4f, %.4f]",
                     rule.angle_rad, arm_.joint_names()[wrist_].c_str(), lo, hi);
       return InvalidInput(b);
     }
@@ -267,7 +269,8 @@ Arm5Ik::Attempt Arm5Ik::Run(const Arm5Target& target, Eigen::VectorXd q,
       const Vec3 a_k = frames[k].linear() * arm_.chain_joint(k).axis;
       const Vec3 o_k = frames[k].translation();
       const Vec3 dw = a_k.cross(frames[wrist_].translation() - o_k);
-      const Vec3 de = k < elbow_ ? Vec3(a_k.cross(frames[elbow_].translation() - o_k)) : Vec3::Zero();
+      const Vec3 de =
+          k < elbow_ ? Vec3(a_k.cross(frames[elbow_].translation() - o_k)) : Vec3::Zero();
       J2.col(k) = P * (R_S_R * (dw - de));
     }
     // Prioritized damped step; joints at a limit the step pushes further are frozen.
@@ -312,7 +315,8 @@ Result<Arm5IkSolution> Arm5Ik::Solve(const Arm5Target& target, const Eigen::Vect
     throw UsageError("Arm5Ik::Solve: q_seed has " + std::to_string(q_seed.size()) +
                      " entries, the chain has " + std::to_string(n) + " joints");
   if (Status s = options.Check(); !s.ok()) return s;
-  if (!Finite(target.p_S)) return InvalidInput("Arm5Ik: the palm target is not finite: " + Fmt(target.p_S));
+  if (!Finite(target.p_S))
+    return InvalidInput("Arm5Ik: the palm target is not finite: " + Fmt(target.p_S));
   if (!Finite(target.d_S) || !(target.d_S.norm() > 1e-12))
     return InvalidInput("Arm5Ik: the lower-arm direction must be finite and non-zero, got " +
                         Fmt(target.d_S));
@@ -323,7 +327,8 @@ Result<Arm5IkSolution> Arm5Ik::Solve(const Arm5Target& target, const Eigen::Vect
 
   const double dist = target.p_S.norm();
   char where[200];
-  std::snprintf(where, sizeof where, "palm target %s m in S (%.4f m from the shoulder; the arm reaches at most %.4f m)",
+  std::snprintf(where, sizeof where,
+                "palm target %s m in S (%.4f m from the shoulder; the arm reaches at most %.4f m)",
                 Fmt(target.p_S).c_str(), dist, reach_m_);
   if (dist > reach_m_ + options.max_position_error_m)
     return NoSolution(std::string("Arm5Ik: ") + where + ": beyond the arm's reach");
@@ -386,12 +391,12 @@ Result<Arm5IkSolution> Arm5Ik::Solve(const Arm5Target& target, const Eigen::Vect
                   where, best.position_error_m * 1e3, options.max_position_error_m * 1e3,
                   best.direction_error_rad * 180 / M_PI, options.restarts + 1);
   } else {
-    std::snprintf(b, sizeof b,
-                  "Arm5Ik: lower-arm direction %s not reached at the %s: best %.2f deg off (allowed "
-                  "%.2f deg), after %d attempts",
-                  Fmt(target.d_S.normalized()).c_str(), where,
-                  best.direction_error_rad * 180 / M_PI,
-                  options.max_direction_error_rad * 180 / M_PI, options.restarts + 1);
+    std::snprintf(
+        b, sizeof b,
+        "Arm5Ik: lower-arm direction %s not reached at the %s: best %.2f deg off (allowed "
+        "%.2f deg), after %d attempts",
+        Fmt(target.d_S.normalized()).c_str(), where, best.direction_error_rad * 180 / M_PI,
+        options.max_direction_error_rad * 180 / M_PI, options.restarts + 1);
   }
   return NoSolution(b);
 }

@@ -118,11 +118,11 @@ struct Arm5IkSolution {
 
 /// Where the arm's hand is at q, in S.
 struct Arm5HandState {
-  Vec3 p_S = Vec3::Zero();           ///< tip frame origin (palm), m
-  Vec3 d_S = Vec3::UnitX();          ///< unit lower-arm direction
-  Mat3 R_S_T = Mat3::Identity();     ///< tip frame orientation
-  Vec3 elbow_S = Vec3::Zero();       ///< the elbow joint's anchor, m
-  Vec3 wrist_S = Vec3::Zero();       ///< the wrist joint's anchor, m
+  Vec3 p_S = Vec3::Zero();            ///< tip frame origin (palm), m
+  Vec3 d_S = Vec3::UnitX();           ///< unit lower-arm direction
+  Mat3 R_S_T = Mat3::Identity();      ///< tip frame orientation
+  Vec3 elbow_S = Vec3::Zero();        ///< the elbow joint's anchor, m
+  Vec3 wrist_S = Vec3::Zero();        ///< the wrist joint's anchor, m
   Vec3 wrist_axis_S = Vec3::UnitX();  ///< the wrist joint's unit axis (along d_S)
 };
 

@@ -44,8 +44,7 @@ const Arm5Ik& Ik() {
 
 Eigen::VectorXd RandomQ(Rng* rng) {
   Eigen::VectorXd q(5);
-  for (int j = 0; j < 5; ++j)
-    q[j] = rng->Uniform(Arm().lower_limits()[j], Arm().upper_limits()[j]);
+  for (int j = 0; j < 5; ++j) q[j] = rng->Uniform(Arm().lower_limits()[j], Arm().upper_limits()[j]);
   return q;
 }
 
