@@ -4,18 +4,24 @@
 /// table top in front of the robot (x, y uniform in the region, yaw uniform;
 /// redrawn while it would stand where the hand is at home, standing, or no
 /// grasp rule matches the reachability map at any shoulder pose: "within
-/// reach of some shoulder pose"; metric mug_draws), takes the best match as
-/// the grasp (grasp_rules.h), and plans with A* (reach_astar.h)
-/// from the grasp to the hand at its home configuration, with each of Table
-/// I's four parameter sets, first with the mug as the only obstacle and then
-/// with an extra upright cylinder halfway between the hand and the mug.
+/// reach of some shoulder pose"; metric mug_draws), takes as the grasp the
+/// best rule match (grasp_rules.h) that set 1 finds a path to, trying up to
+/// max_grasp_attempts matches in rank order (metric grasp_attempts), and plans with A*
+/// (reach_astar.h) from the grasp to the hand at its home configuration, with each of Table I's
+/// four parameter sets, first with the mug as the only obstacle and then with an extra upright
+/// cylinder halfway between the hand and the mug.
 ///
 /// Written in the eval schema: one trial per grasp; success = a grasp matched
 /// and all four sets found a path without the extra obstacle. Timings
 /// plan_set1 .. plan_set4 (thread CPU time of one plan, ms) and, with the
 /// obstacle, plan_obstacle_set1 ..; metrics per set: nodes_expanded_setK,
 /// nodes_evaluated_setK, path_length_setK_m, and with the obstacle
-/// obstacle_solved_setK (1 or 0) and the same counts; grasp_quality (1..3).
+/// obstacle_solved_setK (1 or 0) and the same counts; grasp_quality (1..3),
+/// mug_x_m and mug_y_m (B), grasp_rule (index into MugGraspRules) and
+/// shoulder_pose (index into ShoulderPoses, sorted by name).
+/// The baseline for the timings, measured in the same run on the same
+/// queries: plan_dijkstra, set 1's costs with no heuristic (and
+/// nodes_expanded_dijkstra).
 /// Ground truth is not involved: the mug pose is the planner's input as the
 /// detector would give it. The fingers are two segments beside the lower
 /// arm's axis, opened around the mug (FingerModel count 2), the table is not
@@ -42,6 +48,7 @@ struct ReachPlanEvalOptions {
   double table_top_z_m = 0.032;
   double mug_radius_m = 0.0375;  ///< paper 000's cup: 95 x 75 mm
   double mug_height_m = 0.095;
+  int max_grasp_attempts = 5;        ///< rule matches tried in rank order, >= 1
   double obstacle_radius_m = 0.015;  ///< the extra cylinder
   double obstacle_height_m = 0.15;
   planning::FingerModel fingers;  ///< two fingers opened around the mug (set in the constructor)
