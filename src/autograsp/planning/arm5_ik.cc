@@ -91,6 +91,8 @@ Status Arm5IkOptions::Check() const {
     e << "max_step_rad must be > 0 (rad), got " << max_step_rad;
   else if (restarts < 0)
     e << "restarts must be >= 0, got " << restarts;
+  else if (!(max_direction_motion_rad > 0))
+    e << "max_direction_motion_rad must be > 0 (rad), got " << max_direction_motion_rad;
   if (e.str().empty()) return Status::Ok();
   return InvalidInput("Arm5IkOptions: " + e.str());
 }
@@ -236,6 +238,8 @@ Result<double> Arm5Ik::WristAngle(const Eigen::VectorXd& q, const WristRule& rul
 Arm5Ik::Attempt Arm5Ik::Run(const Arm5Target& target, Eigen::VectorXd q,
                             const Arm5IkOptions& o) const {
   const int m = wrist_;
+  const bool bounded = std::isfinite(o.max_direction_motion_rad);
+  const Eigen::VectorXd q_seed = q.head(m);
   const Vec3 d_target = target.d_S.normalized();
   const Mat3 R_S_R = X_S_R_.linear();
   Attempt a;
@@ -261,6 +265,8 @@ Arm5Ik::Attempt Arm5Ik::Run(const Arm5Target& target, Eigen::VectorXd q,
     a.iterations = it;
     if (it >= o.max_iterations) break;
     if (a.position_error_m <= o.position_tolerance_m && last_step <= o.step_tolerance_rad) break;
+    // Path mode: a palm held off its target by the limits settles too.
+    if (bounded && last_step <= o.step_tolerance_rad) break;
     // Jacobians of the palm and of the unit lower-arm direction over the
     // first m joints, in S. An anchor moves with the joints before it only.
     const Mat3 P = (Mat3::Identity() - d_S * d_S.transpose()) / len;
@@ -282,7 +288,16 @@ Arm5Ik::Attempt Arm5Ik::Run(const Arm5Target& target, Eigen::VectorXd q,
         if (frozen[k]) A1.col(k).setZero(), A2.col(k).setZero();
       const Eigen::VectorXd d1 = DampedStep(A1, e1, o.position_damping, &N1);
       const Eigen::VectorXd r2 = e2 - A2 * d1;
-      dq = d1 + DampedStep(A2 * N1, r2, o.direction_damping, nullptr);
+      Eigen::VectorXd dq2 = N1 * DampedStep(A2 * N1, r2, o.direction_damping, nullptr);
+      if (bounded) {
+        // Path mode: the null-space displacement from the seed after this
+        // step, projected into the ball of max_direction_motion_rad (both
+        // parts lie in the current null space, so the palm task is untouched).
+        const Eigen::VectorXd v = N1 * (q.head(m) + d1 - q_seed);
+        const double r = (v + dq2).norm();
+        if (r > o.max_direction_motion_rad) dq2 = (v + dq2) * (o.max_direction_motion_rad / r) - v;
+      }
+      dq = d1 + dq2;
       bool changed = false;
       for (int k = 0; k < m; ++k) {
         if (frozen[k]) {

@@ -36,6 +36,7 @@
 /// inputs and the options' seed.
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "autograsp/common/status.h"
@@ -99,6 +100,14 @@ struct Arm5IkOptions {
   /// configuration first, then seeded uniform random ones, >= 0.
   int restarts = 12;
   uint64_t seed = 1;  ///< seed of the random restarts
+  /// Path mode (FollowArmPath): the largest joint motion the direction task
+  /// may make in the palm's null space away from the seed, rad (the 2-norm of
+  /// the null-space part of q - q_seed), > 0; infinity (default): unbounded,
+  /// the direction as near as the arm allows. A bound keeps the elbow's swivel
+  /// continuous from sample to sample where the direction-optimal swivel
+  /// switches between local optima: the palm stays exact and the direction
+  /// follows as fast as the bound allows (its residual is reported).
+  double max_direction_motion_rad = std::numeric_limits<double>::infinity();
   /// kInvalidInput naming the first bad field.
   Status Check() const;
 };

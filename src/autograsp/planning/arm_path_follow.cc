@@ -26,6 +26,10 @@ Status ArmPathFollowOptions::Check() const {
     e << "velocity_margin must be in (0, 1], got " << velocity_margin;
   else if (!(max_joint_step_rad > 0) || !std::isfinite(max_joint_step_rad))
     e << "max_joint_step_rad must be > 0 rad, got " << max_joint_step_rad;
+  else if (!(direction_motion_rad_per_m > 0))
+    e << "direction_motion_rad_per_m must be > 0 rad/m, got " << direction_motion_rad_per_m;
+  else if (!(max_palm_error_m > 0) || !(max_palm_error_m < 0.002))
+    e << "max_palm_error_m must be in (0, 0.002) m, got " << max_palm_error_m;
   else if (!(max_direction_error_rad > 0) || !(max_direction_error_rad <= M_PI))
     e << "max_direction_error_rad must be in (0, pi] rad, got " << max_direction_error_rad;
   else if (!(start_tolerance_m > 0) || !std::isfinite(start_tolerance_m))
@@ -88,6 +92,9 @@ Result<ArmPathTrajectory> FollowArmPath(const Arm5Ik& ik, const BezierPath& path
   // the direction is bounded over the path below.
   Arm5IkOptions ik_options = options.ik;
   ik_options.max_direction_error_rad = M_PI;
+  // Path mode: the swivel moves at most this far per sample (see the option).
+  ik_options.max_direction_motion_rad = options.direction_motion_rad_per_m * ds;
+  ik_options.max_position_error_m = options.max_palm_error_m;
   Eigen::VectorXd seed = q_start;
   for (int i = 0; i < num; ++i) {
     const double s = i == num - 1 ? length : i * ds;

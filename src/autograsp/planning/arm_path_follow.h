@@ -34,6 +34,21 @@ struct ArmPathFollowOptions {
   /// Largest change of any joint between neighbouring samples, rad, > 0: more
   /// is a jump between IK branches (kNoSolution).
   double max_joint_step_rad = 0.1;
+  /// How fast the direction task may move the joints in the palm's null
+  /// space (the elbow's swivel about the shoulder-wrist line), rad per metre
+  /// of path, > 0: each sample's IK runs in path mode with
+  /// Arm5IkOptions::max_direction_motion_rad = this times the sample spacing.
+  /// Where the direction-optimal swivel switches between local optima, the
+  /// swivel then moves there continuously (the timing slows the hand where
+  /// that passes a joint's speed limit) instead of jumping; the direction
+  /// lags meanwhile (max_direction_error_rad bounds it). Infinity: unbounded
+  /// (the direction as near as possible at every sample; may jump).
+  double direction_motion_rad_per_m = 10.0;
+  /// The largest palm residual a sample's IK may leave, m, in (0, 0.002):
+  /// where the path runs along the joint limits (two joints at a limit leave
+  /// too few to hold the palm exactly) the IK's least residual within the
+  /// limits is accepted up to this; elsewhere the palm is exact.
+  double max_palm_error_m = 0.001;
   /// When true the wrist rule is kHandAxisToward with `wrist.hand_axis_T`
   /// held toward the direction it has at q_start; otherwise `wrist` as given.
   bool hold_start_hand_axis = true;
