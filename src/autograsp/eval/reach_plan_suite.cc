@@ -7,6 +7,9 @@
 #include "autograsp/common/rng.h"
 #include "autograsp/common/timer.h"
 #include "autograsp/eval/plot_internal.h"
+#include "autograsp/planning/arm5_ik.h"
+#include "autograsp/planning/arm_path_follow.h"
+#include "autograsp/planning/bezier_path.h"
 #include "autograsp/planning/grasp_rules.h"
 #include "autograsp/planning/shoulder_poses.h"
 
@@ -125,6 +128,8 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
                                            frames[map.options.elbow_joint].translation()))
                             .normalized();
 
+  auto ik = planning::Arm5Ik::ForMap(*arm, map);
+  if (!ik.ok()) return ik.status();
   // The robot starts standing (the pose named "stand", else the first).
   const planning::ShoulderPose* start_pose = &poses->front();
   for (const auto& p : *poses)
@@ -146,6 +151,8 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
   report.metric_units["grasp_quality"] = "1-3";
   report.metric_units["mug_draws"] = "draws";
   report.metric_units["grasp_attempts"] = "matches";
+  report.metric_units["followed_set1"] = "1";
+  report.metric_units["follow_direction_error_deg_set1"] = "deg";
   report.metric_units["mug_x_m"] = "m";
   report.metric_units["mug_y_m"] = "m";
   report.metric_units["grasp_rule"] = "index";
@@ -266,6 +273,30 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
             }
           }
         }
+      }
+      // Can the arm follow set 1's path? Its smoothed path from the hand's
+      // exact position to the grasp's (the plan's ends are cell centres),
+      // followed by the arm's IK from home (arm_path_follow.h).
+      if (plans[0].status.ok() && plans[0].plan.waypoints.size() >= 2) {
+        std::vector<Vec3> positions, directions;
+        for (const planning::ReachWaypoint& w : plans[0].plan.waypoints) {
+          positions.push_back(w.p_S);
+          directions.push_back(w.d_S);
+        }
+        positions.front() = hand_S;
+        directions.front() = hand_d_S;
+        positions.back() = match->p_S;
+        directions.back() = match->d_S;
+        auto path = planning::BezierPath::Create(positions, directions);
+        bool followed = false;
+        if (path.ok()) {
+          auto traj = planning::FollowArmPath(*ik, *path, chain->home_q);
+          followed = traj.ok();
+          if (followed)
+            t.metrics["follow_direction_error_deg_set1"] = {traj->max_direction_error_rad * 180 /
+                                                            M_PI};
+        }
+        t.metrics["followed_set1"] = {followed ? 1.0 : 0.0};
       }
       // The in-run baseline: Dijkstra (set 1's costs, no heuristic) on the
       // same query, so that a timing can be given as a ratio on any host.

@@ -19,6 +19,10 @@
 /// obstacle_solved_setK (1 or 0) and the same counts; grasp_quality (1..3),
 /// mug_x_m and mug_y_m (B), grasp_rule (index into MugGraspRules) and
 /// shoulder_pose (index into ShoulderPoses, sorted by name).
+/// followed_set1 (1 or 0): whether the arm's IK follows set 1's smoothed
+/// path from home (planning/arm_path_follow.h; the path's ends moved to the
+/// exact hand and grasp positions), with follow_direction_error_deg_set1, the
+/// largest lower-arm direction error along it, when it does.
 /// The baseline for the timings, measured in the same run on the same
 /// queries: plan_dijkstra, set 1's costs with no heuristic (and
 /// nodes_expanded_dijkstra).

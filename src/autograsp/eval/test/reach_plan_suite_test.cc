@@ -47,6 +47,7 @@ TEST(ReachPlanEval, PlansEveryGraspWithTheFourSetsAndRepeats) {
                 t.metrics.at("nodes_expanded_set" + k)[0]);
       EXPECT_EQ(t.metrics.count("obstacle_solved_set" + k), 1u);
     }
+    EXPECT_EQ(t.metrics.count("followed_set1"), 1u) << t.trial;
     // Set 2 is the admissible distance-only search: the shortest of the four.
     for (int s : {1, 3, 4})
       EXPECT_GE(t.metrics.at("path_length_set" + std::to_string(s) + "_m")[0] + 1e-9,
