@@ -249,7 +249,6 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
           const ThreadCpuTimer cpu;
           sp.status = planner.Plan(map.grid, query, variant ? with_extra : obstacles, o, &sp.plan);
           sp.cpu_ms = cpu.ElapsedMs();
-          const std::string pre = variant ? "obstacle_" : "";
           if (variant == 0) {
             if (!sp.status.ok()) {
               all_ok = false;
