@@ -48,8 +48,7 @@ Command AddEvalReachPlanCommand(CLI::App& eval) {
     if (!package.ok()) return Fail(package.status());
     const std::string map_path =
         s->map.empty() ? root + "/data/reach/" + s->robot + "_arm.reach" : s->map;
-    const auto& chain = package->description.manipulator_chain();
-    auto arm = robot::ArmKinematics::Create(package->model, chain.base, chain.tip);
+    auto arm = robot::ChainKinematics(*package, package->description.manipulator);
     if (!arm.ok()) return Fail(arm.status());
     auto map = planning::LoadReachabilityMapFor(map_path, *arm);
     if (!map.ok()) return Fail(map.status());

@@ -46,12 +46,7 @@ Command AddReachBuildCommand(CLI::App& reach) {
     if (!package.ok()) return Fail(package.status());
     const robot::RobotDescription& d = package->description;
     const std::string chain_name = s->chain.empty() ? d.manipulator : s->chain;
-    const robot::ChainDescription* chain = nullptr;
-    for (const auto& c : d.chains)
-      if (c.name == chain_name) chain = &c;
-    if (!chain)
-      return Fail(InvalidInput(package->dir + "/robot.json: no chain '" + chain_name + "'"));
-    auto arm = robot::ArmKinematics::Create(package->model, chain->base, chain->tip);
+    auto arm = robot::ChainKinematics(*package, chain_name);
     if (!arm.ok()) return Fail(arm.status());
     std::unique_ptr<ProgressReporter> progress;
     const WallTimer timer;

@@ -37,18 +37,10 @@ Command AddReachShowCommand(CLI::App& reach) {
     if (s->union_over_poses) {
       auto package = robot::LoadRobotPackage(root + "/models/robots/" + map->robot);
       if (!package.ok()) return Fail(package.status());
-      const robot::ChainDescription* chain = nullptr;
-      for (const auto& c : package->description.chains)
-        if (c.name == map->chain) chain = &c;
-      if (!chain)
-        return Fail(InvalidInput(s->map + ": built for chain '" + map->chain + "', which " +
-                                 package->dir + "/robot.json does not have"));
-      auto arm = robot::ArmKinematics::Create(package->model, chain->base, chain->tip);
+      auto arm = robot::ChainKinematics(*package, map->chain);
       if (!arm.ok()) return Fail(arm.status());
-      if (map->fingerprint != planning::KinematicsFingerprint(*arm))
-        return Fail(InvalidInput(s->map + ": built for other kinematics than " + package->dir +
-                                 "'s: rebuild it with `autograsp reach build --robot " +
-                                 map->robot + "`"));
+      if (Status st = planning::CheckReachabilityMapFor(*map, *arm, s->map); !st.ok())
+        return Fail(st);
       auto sp = planning::ShoulderPoses(*package, *map);
       if (!sp.ok()) return Fail(sp.status());
       poses = std::move(sp).value();

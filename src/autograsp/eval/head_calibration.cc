@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,59 @@ perception::ChessboardSpec SceneBoard() {
   return spec;
 }
 
+/// The checks both sessions' options share; `who` names the options struct.
+Status CheckBoardSession(const char* who, int num_views,
+                         const sim::scenarios::BoardViewRanges& views, double pixel_noise_sigma,
+                         double optics_blur_sigma_px) {
+  const std::string w = who;
+  if (num_views < 8) return InvalidInput(w + ".num_views must be >= 8");
+  if (!(views.min_distance_m > 0.1) || !(views.max_distance_m >= views.min_distance_m)) {
+    return InvalidInput(w + ".views: need 0.1 < min_distance_m <= max_distance_m");
+  }
+  if (!(pixel_noise_sigma >= 0 && pixel_noise_sigma <= 50)) {
+    return InvalidInput(w + ".pixel_noise_sigma must be in [0, 50]");
+  }
+  if (!(optics_blur_sigma_px >= 0 && optics_blur_sigma_px <= 5)) {
+    return InvalidInput(w + ".optics_blur_sigma_px must be in [0, 5]");
+  }
+  return Status::Ok();
+}
+
+/// The board session both calibrations run: num_views board poses drawn
+/// about the two cameras from `seed` (board_rng; pixel noise from a second
+/// stream it seeds), each placed by `place_board` (X_W_board) and seen by
+/// camera 0 (left) and 1 (right) through `capture`, with the evals' lens blur
+/// and pixel noise; then CalibrateStereo (radial distortion held at zero: the
+/// detector's pinhole model) scored against the two cameras.
+Result<HeadCalibrationResult> CalibrateFromBoardViews(
+    const sim::CameraTruth& cam_l, const sim::CameraTruth& cam_r,
+    const perception::ChessboardSpec& spec, const sim::scenarios::BoardViewRanges& ranges,
+    int num_views, double optics_blur_sigma_px, double pixel_noise_sigma, uint64_t seed,
+    const std::function<Status(const Pose&)>& place_board,
+    const std::function<Result<robot::CameraImage>(int camera)>& capture) {
+  const Vec3 span((spec.cols - 1) * spec.square_m, (spec.rows - 1) * spec.square_m, 0);
+  Rng rng(seed);
+  Rng noise(rng.NextSeed());
+  std::vector<robot::CameraImage> views[2];
+  for (int i = 0; i < num_views; ++i) {
+    AG_RETURN_IF_ERROR(place_board(sim::scenarios::SampleBoardView(cam_l, cam_r, span, ranges, &rng)));
+    for (int camera = 0; camera < 2; ++camera) {
+      Result<robot::CameraImage> captured = capture(camera);
+      if (!captured.ok()) return captured.status();
+      robot::CameraImage img = std::move(captured).value();
+      sim::scenarios::BlurImage(&img, optics_blur_sigma_px);
+      sim::scenarios::AddPixelNoise(&img, pixel_noise_sigma, &noise);
+      views[camera].push_back(std::move(img));
+    }
+  }
+  perception::StereoCalibrationOptions co;
+  co.zero_radial_dist = true;
+  Result<perception::StereoCalibration> cal =
+      perception::CalibrateStereo(views[0], views[1], spec, co);
+  if (!cal.ok()) return cal.status();
+  return ScoreHeadCalibration(std::move(cal).value(), cam_l, cam_r);
+}
+
 }  // namespace
 
 Result<perception::StereoRig> LoadHeadRig(const std::string& root_dir, const std::string& path) {
@@ -38,16 +92,8 @@ Result<perception::StereoRig> LoadHeadRig(const std::string& root_dir, const std
 }
 
 Status HeadCalibrationOptions::Check() const {
-  if (num_views < 8) return InvalidInput("HeadCalibrationOptions.num_views must be >= 8");
-  if (!(views.min_distance_m > 0.1) || !(views.max_distance_m >= views.min_distance_m)) {
-    return InvalidInput("HeadCalibrationOptions.views: need 0.1 < min_distance_m <= max_distance_m");
-  }
-  if (!(pixel_noise_sigma >= 0 && pixel_noise_sigma <= 50)) {
-    return InvalidInput("HeadCalibrationOptions.pixel_noise_sigma must be in [0, 50]");
-  }
-  if (!(optics_blur_sigma_px >= 0 && optics_blur_sigma_px <= 5)) {
-    return InvalidInput("HeadCalibrationOptions.optics_blur_sigma_px must be in [0, 5]");
-  }
+  AG_RETURN_IF_ERROR(CheckBoardSession("HeadCalibrationOptions", num_views, views,
+                                       pixel_noise_sigma, optics_blur_sigma_px));
   if (left_camera.empty() || right_camera.empty() || head_body.empty()) {
     return InvalidInput("HeadCalibrationOptions: camera and head body names must not be empty");
   }
@@ -82,31 +128,11 @@ Result<HeadCalibrationResult> CalibrateStereoHead(const HeadCalibrationOptions& 
   if (!cam_l.ok()) return cam_l.status();
   if (!cam_r.ok()) return cam_r.status();
 
-  const perception::ChessboardSpec spec = SceneBoard();
-  const Vec3 span((spec.cols - 1) * spec.square_m, (spec.rows - 1) * spec.square_m, 0);
-  Rng rng(o.seed);
-  Rng noise(rng.NextSeed());
-  std::vector<robot::CameraImage> views_l, views_r;
-  for (int i = 0; i < o.num_views; ++i) {
-    const Pose X_W_board = sim::scenarios::SampleBoardView(*cam_l, *cam_r, span, o.views, &rng);
-    AG_RETURN_IF_ERROR(scene.SetFreeBodyPose("chessboard", X_W_board));
-    for (auto [camera, views] : {std::pair{&o.left_camera, &views_l},
-                                 std::pair{&o.right_camera, &views_r}}) {
-      Result<robot::CameraImage> rendered = scene.Render(*camera);
-      if (!rendered.ok()) return rendered.status();
-      robot::CameraImage img = std::move(rendered).value();
-      sim::scenarios::BlurImage(&img, o.optics_blur_sigma_px);
-      sim::scenarios::AddPixelNoise(&img, o.pixel_noise_sigma, &noise);
-      views->push_back(std::move(img));
-    }
-  }
-  perception::StereoCalibrationOptions co;
-  co.zero_radial_dist = true;
-  Result<perception::StereoCalibration> cal =
-      perception::CalibrateStereo(views_l, views_r, spec, co);
-  if (!cal.ok()) return cal.status();
-
-  return ScoreHeadCalibration(std::move(cal).value(), *cam_l, *cam_r);
+  return CalibrateFromBoardViews(
+      *cam_l, *cam_r, SceneBoard(), o.views, o.num_views, o.optics_blur_sigma_px,
+      o.pixel_noise_sigma, o.seed,
+      [&](const Pose& X_W_board) { return scene.SetFreeBodyPose("chessboard", X_W_board); },
+      [&](int camera) { return scene.Render(camera == 0 ? o.left_camera : o.right_camera); });
 }
 
 HeadCalibrationResult ScoreHeadCalibration(perception::StereoCalibration calibration,
@@ -134,10 +160,6 @@ HeadCalibrationResult ScoreHeadCalibration(perception::StereoCalibration calibra
   return r;
 }
 
-}  // namespace autograsp::eval
-
-namespace autograsp::eval {
-
 Status RobotHeadCalibrationOptions::Check() const {
   if (robot.empty()) return InvalidInput("RobotHeadCalibrationOptions.robot must not be empty");
   if (neck_pose.empty()) {
@@ -146,18 +168,8 @@ Status RobotHeadCalibrationOptions::Check() const {
   if (!(neck_move_s >= 0.1 && neck_move_s <= 10)) {
     return InvalidInput("RobotHeadCalibrationOptions.neck_move_s must be in [0.1, 10] s");
   }
-  if (num_views < 8) return InvalidInput("RobotHeadCalibrationOptions.num_views must be >= 8");
-  if (!(views.min_distance_m > 0.1) || !(views.max_distance_m >= views.min_distance_m)) {
-    return InvalidInput(
-        "RobotHeadCalibrationOptions.views: need 0.1 < min_distance_m <= max_distance_m");
-  }
-  if (!(pixel_noise_sigma >= 0 && pixel_noise_sigma <= 50)) {
-    return InvalidInput("RobotHeadCalibrationOptions.pixel_noise_sigma must be in [0, 50]");
-  }
-  if (!(optics_blur_sigma_px >= 0 && optics_blur_sigma_px <= 5)) {
-    return InvalidInput("RobotHeadCalibrationOptions.optics_blur_sigma_px must be in [0, 5]");
-  }
-  return Status::Ok();
+  return CheckBoardSession("RobotHeadCalibrationOptions", num_views, views, pixel_noise_sigma,
+                           optics_blur_sigma_px);
 }
 
 Result<std::string> RobotHeadScene(const RobotHeadCalibrationOptions& o) {
@@ -225,32 +237,19 @@ Result<HeadCalibrationResult> CalibrateRobotHead(sim::SimWorld& world,
   spec.cols = board.inner_cols;
   spec.rows = board.inner_rows;
   spec.square_m = board.square_m;
-  const Vec3 span((spec.cols - 1) * spec.square_m, (spec.rows - 1) * spec.square_m, 0);
   const sim::GroundTruth truth = world.ReadGroundTruth();
   sim::scenarios::BoardViewRanges ranges = o.views;
   ranges.min_height_m =
       truth.table_top.X_WO.translation().z() + truth.table_top.half_size_m.z() + 0.03;
-  Rng rng(o.seed);
-  Rng noise(rng.NextSeed());
-  std::vector<robot::CameraImage> views_l, views_r;
-  for (int i = 0; i < o.num_views; ++i) {
-    world.SetChessboardPose(sim::scenarios::SampleBoardView(cam_l, cam_r, span, ranges, &rng));
-    for (auto [camera, views] : {std::pair{&names[0], &views_l}, std::pair{&names[1], &views_r}}) {
-      Result<robot::CameraImage> captured = world.camera(*camera).Capture(false);
-      if (!captured.ok()) return captured.status();
-      robot::CameraImage img = std::move(captured).value();
-      sim::scenarios::BlurImage(&img, o.optics_blur_sigma_px);
-      sim::scenarios::AddPixelNoise(&img, o.pixel_noise_sigma, &noise);
-      views->push_back(std::move(img));
-    }
-  }
+  Result<HeadCalibrationResult> result = CalibrateFromBoardViews(
+      cam_l, cam_r, spec, ranges, o.num_views, o.optics_blur_sigma_px, o.pixel_noise_sigma, o.seed,
+      [&](const Pose& X_W_board) {
+        world.SetChessboardPose(X_W_board);
+        return Status::Ok();
+      },
+      [&](int camera) { return world.camera(names[camera]).Capture(false); });
   world.HideChessboard();
-  perception::StereoCalibrationOptions co;
-  co.zero_radial_dist = true;
-  Result<perception::StereoCalibration> cal =
-      perception::CalibrateStereo(views_l, views_r, spec, co);
-  if (!cal.ok()) return cal.status();
-  return ScoreHeadCalibration(std::move(cal).value(), cam_l, cam_r);
+  return result;
 }
 
 Result<HeadCalibrationResult> CalibrateRobotHead(const RobotHeadCalibrationOptions& o) {

@@ -105,31 +105,21 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
                                      const std::function<void(int, int)>& progress) {
   if (Status s = options.Check(); !s.ok()) return s;
   const robot::RobotDescription& d = package.description;
-  const robot::ChainDescription* chain = nullptr;
-  for (const auto& c : d.chains)
-    if (c.name == map.chain) chain = &c;
-  if (!chain) return InvalidInput(package.dir + "/robot.json: no chain '" + map.chain + "'");
-  auto arm = robot::ArmKinematics::Create(package.model, chain->base, chain->tip);
+  auto arm = robot::ChainKinematics(package, map.chain);
   if (!arm.ok()) return arm.status();
-  if (map.fingerprint != planning::KinematicsFingerprint(*arm))
-    return InvalidInput("the reachability map was built for other kinematics than " + package.dir +
-                        "'s chain '" + map.chain + "'");
+  if (Status s = planning::CheckReachabilityMapFor(map, *arm, "the reachability map"); !s.ok())
+    return s;
+  const Eigen::VectorXd& home_q = d.chain(map.chain).home_q;
   auto poses = planning::ShoulderPoses(package, map);
   if (!poses.ok()) return poses.status();
   const std::vector<planning::GraspRule> rules =
       planning::MugGraspRules(options.mug_radius_m, options.mug_height_m);
 
-  // The hand at home, in S (the same at every shoulder pose: S moves with the torso).
-  std::vector<Pose> frames;
-  arm->JointFrames(chain->home_q, &frames);
-  const Pose X_S_R = map.X_R_S.inverse();
-  const Vec3 hand_S = X_S_R * arm->ForwardKinematics(chain->home_q).translation();
-  const Vec3 hand_d_S = (X_S_R.linear() * (frames[map.options.wrist_joint].translation() -
-                                           frames[map.options.elbow_joint].translation()))
-                            .normalized();
-
   auto ik = planning::Arm5Ik::ForMap(*arm, map);
   if (!ik.ok()) return ik.status();
+  // The hand at home, in S (the same at every shoulder pose: S moves with the torso).
+  const planning::Arm5HandState home = ik->Forward(home_q);
+  const Vec3 hand_S = home.p_S, hand_d_S = home.d_S;
   // The robot starts standing (the pose named "stand", else the first).
   const planning::ShoulderPose* start_pose = &poses->front();
   for (const auto& p : *poses)
@@ -289,7 +279,7 @@ Result<SuiteReport> RunReachPlanEval(const robot::RobotPackage& package,
         auto path = planning::BezierPath::Create(positions, directions);
         bool followed = false;
         if (path.ok()) {
-          auto traj = planning::FollowArmPath(*ik, *path, chain->home_q);
+          auto traj = planning::FollowArmPath(*ik, *path, home_q);
           followed = traj.ok();
           if (followed)
             t.metrics["follow_direction_error_deg_set1"] = {traj->max_direction_error_rad * 180 /

@@ -167,11 +167,8 @@ Result<Arm5Ik> Arm5Ik::Create(const robot::ArmKinematics& arm, const Pose& X_R_S
 }
 
 Result<Arm5Ik> Arm5Ik::ForMap(const robot::ArmKinematics& arm, const ReachabilityMap& map) {
-  if (map.joint_names != arm.joint_names() || map.tip_frame != arm.tip_name() ||
-      map.fingerprint != KinematicsFingerprint(arm))
-    return InvalidInput("Arm5Ik: the reachability map of robot '" + map.robot + "' chain '" +
-                        map.chain + "' was built for other kinematics than the chain to '" +
-                        arm.tip_name() + "'");
+  if (Status s = CheckReachabilityMapFor(map, arm, "Arm5Ik: the reachability map"); !s.ok())
+    return s;
   return Create(arm, map.X_R_S, map.options.elbow_joint, map.options.wrist_joint);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "autograsp/planning/fnv1a_internal.h"
 #include "autograsp/planning/sphere_directions.h"
 
 namespace autograsp::planning {
@@ -11,17 +12,10 @@ namespace {
 
 constexpr double kDeg = M_PI / 180;
 
-/// FNV-1a, 64 bit.
+/// The fingerprint's hash: FNV-1a over integers, rounded doubles and strings.
 class Fnv64 {
  public:
-  void Add(const void* data, size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < n; ++i) {
-      h_ ^= p[i];
-      h_ *= 1099511628211ull;
-    }
-  }
-  void Add(int64_t v) { Add(&v, sizeof v); }
+  void Add(int64_t v) { h_.Add(&v, sizeof v); }
   /// A double rounded to 1e-9 (infinite limits as +-2^62).
   void Add(double v) {
     const double scaled = v * 1e9;
@@ -31,12 +25,12 @@ class Fnv64 {
   }
   void Add(const std::string& s) {
     Add(static_cast<int64_t>(s.size()));
-    Add(s.data(), s.size());
+    h_.Add(s.data(), s.size());
   }
-  uint64_t value() const { return h_; }
+  uint64_t value() const { return h_.value(); }
 
  private:
-  uint64_t h_ = 1469598103934665603ull;
+  internal::Fnv1a64 h_;
 };
 
 ReachQuality Classify(int directions, const ReachabilityMapOptions& o) {

@@ -102,10 +102,14 @@ Status SaveReachabilityMap(const ReachabilityMap& map, const std::string& path);
 /// corrupted file (checksum), or fields out of range.
 Result<ReachabilityMap> LoadReachabilityMap(const std::string& path);
 
-/// LoadReachabilityMap, then checks that the map was built for `arm`: the
+/// Whether `map` (read from `path`, for messages) was built for `arm`: the
 /// same joint names and tip frame and the same kinematics fingerprint
 /// (kInvalidInput naming the file, the robot it was built for and what
 /// differs, with the command that rebuilds it).
+Status CheckReachabilityMapFor(const ReachabilityMap& map, const robot::ArmKinematics& arm,
+                               const std::string& path);
+
+/// LoadReachabilityMap, then CheckReachabilityMapFor.
 Result<ReachabilityMap> LoadReachabilityMapFor(const std::string& path,
                                                const robot::ArmKinematics& arm);
 

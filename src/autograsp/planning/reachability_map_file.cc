@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "autograsp/common/files.h"
+#include "autograsp/planning/fnv1a_internal.h"
 #include "autograsp/planning/reachability_map.h"
 #include "autograsp/planning/sphere_directions.h"
 
@@ -30,12 +31,9 @@ constexpr char kMagic[8] = {'A', 'G', 'R', 'E', 'A', 'C', 'H', '\n'};
 constexpr uint32_t kVersion = 1;
 
 uint64_t Fnv1a(const char* p, size_t n) {
-  uint64_t h = 1469598103934665603ull;
-  for (size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(p[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
+  internal::Fnv1a64 h;
+  h.Add(p, n);
+  return h.value();
 }
 
 class Writer {
@@ -214,20 +212,26 @@ Result<ReachabilityMap> LoadReachabilityMap(const std::string& path) {
   return map;
 }
 
+Status CheckReachabilityMapFor(const ReachabilityMap& map, const robot::ArmKinematics& arm,
+                               const std::string& path) {
+  const std::string rebuild =
+      ": rebuild it with `autograsp reach build --robot " + map.robot + " --out " + path + "`";
+  if (map.joint_names != arm.joint_names() || map.tip_frame != arm.tip_name())
+    return InvalidInput(path + ": built for robot " + map.robot + " chain '" + map.chain +
+                        "' (tip " + map.tip_frame + "), whose joints differ from this arm's" +
+                        rebuild);
+  if (map.fingerprint != KinematicsFingerprint(arm))
+    return InvalidInput(path + ": built for robot " + map.robot + " chain '" + map.chain +
+                        "' with other kinematics (link offsets, axes or limits changed since)" +
+                        rebuild);
+  return Status::Ok();
+}
+
 Result<ReachabilityMap> LoadReachabilityMapFor(const std::string& path,
                                                const robot::ArmKinematics& arm) {
   auto map = LoadReachabilityMap(path);
   if (!map.ok()) return map.status();
-  const std::string rebuild =
-      ": rebuild it with `autograsp reach build --robot " + map->robot + " --out " + path + "`";
-  if (map->joint_names != arm.joint_names() || map->tip_frame != arm.tip_name())
-    return InvalidInput(path + ": built for robot " + map->robot + " chain '" + map->chain +
-                        "' (tip " + map->tip_frame + "), whose joints differ from this arm's" +
-                        rebuild);
-  if (map->fingerprint != KinematicsFingerprint(arm))
-    return InvalidInput(path + ": built for robot " + map->robot + " chain '" + map->chain +
-                        "' with other kinematics (link offsets, axes or limits changed since)" +
-                        rebuild);
+  if (Status s = CheckReachabilityMapFor(*map, arm, path); !s.ok()) return s;
   return map;
 }
 

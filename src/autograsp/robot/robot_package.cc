@@ -263,4 +263,15 @@ Result<std::vector<std::string>> FindRobotPackages(const std::string& robots_dir
   return out;
 }
 
+Result<ArmKinematics> ChainKinematics(const RobotPackage& package, const std::string& chain_name) {
+  const RobotDescription& d = package.description;
+  for (const ChainDescription& c : d.chains) {
+    if (c.name == chain_name) return ArmKinematics::Create(package.model, c.base, c.tip);
+  }
+  std::string names;
+  for (const ChainDescription& c : d.chains) names += (names.empty() ? "" : ", ") + c.name;
+  return InvalidInput(package.dir + "/robot.json: no chain '" + chain_name + "' (chains: " + names +
+                      ")");
+}
+
 }  // namespace autograsp::robot

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "autograsp/common/status.h"
+#include "autograsp/robot/arm_kinematics.h"
 #include "autograsp/robot/robot_description.h"
 #include "autograsp/robot/robot_model.h"
 
@@ -23,6 +24,11 @@ struct RobotPackage {
 /// robot.json file itself. Errors name the file, the field and the problem
 /// (kNotFound for a missing folder or file, kInvalidInput otherwise).
 Result<RobotPackage> LoadRobotPackage(const std::string& path);
+
+/// The kinematics of `package`'s chain `chain_name` from its base to its tip.
+/// kInvalidInput naming robot.json and the chains it has if there is no such
+/// chain; the errors of ArmKinematics::Create otherwise.
+Result<ArmKinematics> ChainKinematics(const RobotPackage& package, const std::string& chain_name);
 
 /// The package folders directly under `robots_dir` (those holding a
 /// robot.json), sorted by name. kNotFound if `robots_dir` is not a folder.

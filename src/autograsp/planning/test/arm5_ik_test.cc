@@ -11,36 +11,17 @@
 
 #include "autograsp/common/check.h"
 #include "autograsp/common/rng.h"
+#include "autograsp/planning/test/nao_arm_test_util.h"
 #include "autograsp/robot/robot_package.h"
 
 namespace autograsp::planning {
 namespace {
 
-const robot::RobotPackage& Nao() {
-  static const robot::RobotPackage p =
-      robot::LoadRobotPackage(std::string(AUTOGRASP_SOURCE_DIR) + "/models/robots/nao_like")
-          .value();
-  return p;
-}
-
-const robot::ArmKinematics& Arm() {
-  static const robot::ArmKinematics arm =
-      robot::ArmKinematics::Create(Nao().model, "torso", "palm").value();
-  return arm;
-}
-
-const ReachabilityMap& Map() {
-  static const ReachabilityMap map =
-      LoadReachabilityMapFor(std::string(AUTOGRASP_SOURCE_DIR) + "/data/reach/nao_like_arm.reach",
-                             Arm())
-          .value();
-  return map;
-}
-
-const Arm5Ik& Ik() {
-  static const Arm5Ik ik = Arm5Ik::ForMap(Arm(), Map()).value();
-  return ik;
-}
+using testing::Arm;
+using testing::Home;
+using testing::Ik;
+using testing::Map;
+using testing::Nao;
 
 Eigen::VectorXd RandomQ(Rng* rng) {
   Eigen::VectorXd q(5);
@@ -48,7 +29,6 @@ Eigen::VectorXd RandomQ(Rng* rng) {
   return q;
 }
 
-Eigen::VectorXd Home() { return Nao().description.manipulator_chain().home_q; }
 
 /// The palm and lower arm at q from the robot's own kinematics, independently
 /// of Arm5Ik: the tip pose and the bodies at the elbow roll and wrist yaw

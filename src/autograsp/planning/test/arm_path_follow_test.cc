@@ -17,34 +17,17 @@
 #include "autograsp/planning/grasp_rules.h"
 #include "autograsp/planning/reach_astar.h"
 #include "autograsp/planning/shoulder_poses.h"
+#include "autograsp/planning/test/nao_arm_test_util.h"
 #include "autograsp/robot/robot_package.h"
 
 namespace autograsp::planning {
 namespace {
 
-const robot::RobotPackage& Nao() {
-  static const robot::RobotPackage p =
-      robot::LoadRobotPackage(std::string(AUTOGRASP_SOURCE_DIR) + "/models/robots/nao_like")
-          .value();
-  return p;
-}
-const robot::ArmKinematics& Arm() {
-  static const robot::ArmKinematics arm =
-      robot::ArmKinematics::Create(Nao().model, "torso", "palm").value();
-  return arm;
-}
-const ReachabilityMap& Map() {
-  static const ReachabilityMap map =
-      LoadReachabilityMapFor(std::string(AUTOGRASP_SOURCE_DIR) + "/data/reach/nao_like_arm.reach",
-                             Arm())
-          .value();
-  return map;
-}
-const Arm5Ik& Ik() {
-  static const Arm5Ik ik = Arm5Ik::ForMap(Arm(), Map()).value();
-  return ik;
-}
-Eigen::VectorXd Home() { return Nao().description.manipulator_chain().home_q; }
+using testing::Arm;
+using testing::Home;
+using testing::Ik;
+using testing::Map;
+using testing::Nao;
 
 /// The path from the hand at home to the best grasp of a mug standing on the
 /// table in B (the nao_mug scene's table top is 0.032 m above the pelvis),

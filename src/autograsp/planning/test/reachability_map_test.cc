@@ -19,6 +19,7 @@
 
 #include "autograsp/planning/shoulder_poses.h"
 #include "autograsp/planning/sphere_directions.h"
+#include "autograsp/planning/test/nao_arm_test_util.h"
 #include "autograsp/robot/robot_package.h"
 
 namespace autograsp::planning {
@@ -289,17 +290,13 @@ TEST(ReachabilityMap, TheFileRoundTripsAndIsCheckedAgainstItsRobot) {
 namespace autograsp::planning {
 namespace {
 
-robot::RobotPackage Nao() {
-  auto p = robot::LoadRobotPackage(std::string(AUTOGRASP_SOURCE_DIR) + "/models/robots/nao_like");
-  if (!p.ok()) throw std::runtime_error(p.status().ToString());
-  return std::move(p).value();
-}
+using testing::Nao;
 
 // The shipped map (data/reach/nao_like_arm.reach, `autograsp reach build
 // --robot nao_like`) was built for today's nao_like arm: a change to the
 // arm's kinematics fails here until the map is rebuilt.
 TEST(ShippedReachabilityMap, FitsTheNaoLikeArm) {
-  const robot::RobotPackage nao = Nao();
+  const robot::RobotPackage& nao = Nao();
   const auto& chain = nao.description.manipulator_chain();
   const auto arm = robot::ArmKinematics::Create(nao.model, chain.base, chain.tip).value();
   auto map = LoadReachabilityMapFor(
@@ -318,7 +315,7 @@ TEST(ShippedReachabilityMap, FitsTheNaoLikeArm) {
 }
 
 TEST(ShoulderPoses, AreTheTorsoChainsNamedPoses) {
-  const robot::RobotPackage nao = Nao();
+  const robot::RobotPackage& nao = Nao();
   const auto& chain = nao.description.manipulator_chain();
   const auto arm = robot::ArmKinematics::Create(nao.model, chain.base, chain.tip).value();
   ReachabilityMap map;  // only its chain and shoulder frame matter here
